@@ -165,19 +165,45 @@ fn errors(run: &Trajectory, reference: &Trajectory) -> (f64, f64) {
 }
 
 fn main() {
-    // `cargo bench` passes --bench; nothing else to parse.
+    // `cargo bench` passes --bench; figure numbers after `--` choose figures
+    // (`cargo bench --bench figures -- 1 3`); none: all five.
+    let chosen: Vec<u32> = std::env::args()
+        .skip(1)
+        .filter_map(|a| a.parse().ok())
+        .collect();
+    let want = |n: u32| chosen.is_empty() || chosen.contains(&n);
     let m = model(1.0);
+    if want(1) {
+        figure_1(&m);
+    }
+    if want(2) {
+        figure_2(&m);
+    }
+    if want(3) {
+        figure_3();
+    }
+    if want(4) {
+        figure_4();
+    }
+    if want(5) {
+        figure_5(&m);
+    }
+}
+
+fn figure_1(m: &Arc<Model>) {
     println!("== 1. one internal step (median ns; Δt = 1 ms)");
     for (stage, at, n) in [
         ("powered", 0.3, 2000),
         ("transition", 2.65, 300),
         ("coast", 10.0, 2000),
     ] {
-        println!("   {stage:<10} {:>7.0} ns", step_ns(&m, at, n));
+        println!("   {stage:<10} {:>7.0} ns", step_ns(m, at, n));
     }
+}
 
+fn figure_2(m: &Arc<Model>) {
     println!("== 2. the whole example, 25 s at Δt = 1 ms (T0 = 23 000 N)");
-    let runs: Vec<f64> = (0..15).map(|_| whole_run(&m, 1e-3).0 * 1e3).collect();
+    let runs: Vec<f64> = (0..15).map(|_| whole_run(m, 1e-3).0 * 1e3).collect();
     println!(
         "   in-process (solver from a loaded vehicle to the last point) {:>7.2} ms",
         median(runs)
@@ -191,6 +217,9 @@ fn main() {
         ),
     }
 
+}
+
+fn figure_3() {
     println!("== 3. the FMU through a native importer (dlopen), H = Δt = 1 ms");
     let rel = root().join("target/release");
     let g = guid_of(&root().join("modelDescription/RocketGuidance.xml"));
@@ -212,6 +241,9 @@ fn main() {
         _ => println!("   modelDescription/ missing: run `cargo xtask fmu` first"),
     }
 
+}
+
+fn figure_4() {
     println!("== 4. the FMU through fmpy");
     let py = root().join("fmu-test/.venv/bin/python");
     if py.exists() {
@@ -243,6 +275,9 @@ fn main() {
         );
     }
 
+}
+
+fn figure_5(m: &Arc<Model>) {
     println!(
         "== 5. accuracy per cost (T0 = 23 000 N, 25 s; errors against the paper's method at Δt = 1/64 ms)"
     );

@@ -71,6 +71,14 @@ impl Aerodynamics {
         self.coeffs_hinted(mach, &mut 0)
     }
 
+    /// The drag coefficients alone, `[C_D0, k_D, C_Dfd]`, with the caller's
+    /// interval hint: the values [`Aerodynamics::coeffs_hinted`] gives for
+    /// them, to the bit (the three are the spline's first columns).
+    #[inline]
+    pub fn drag_hinted(&self, mach: f64, hint: &mut usize) -> ([f64; 3], Clamp) {
+        self.spline.eval_first_hinted::<3>(mach, hint)
+    }
+
     /// [`Aerodynamics::coeffs`] with the caller's interval hint (see
     /// [`Spline::eval_hinted`]); the same values.
     #[inline]

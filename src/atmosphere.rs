@@ -134,6 +134,7 @@ impl Atmosphere {
     }
 
     /// Density and sound speed at geometric altitude `h` (m).
+    #[inline]
     pub fn at(self, h: f64) -> Result<AirState, AltitudeOutOfRange> {
         match self {
             Atmosphere::Paper => paper(h),
@@ -215,6 +216,7 @@ fn paper_k_nodes() -> &'static [f64; 20] {
 }
 
 /// The paper's k_ρ(h), 1/m: linear between the 1-km nodes, k_1 below 1 km.
+#[inline]
 pub fn paper_k_rho(h: f64) -> f64 {
     let k = paper_k_nodes();
     if h <= 1000.0 {
@@ -228,6 +230,7 @@ pub fn paper_k_rho(h: f64) -> f64 {
     k[j - 1] + (k[j] - k[j - 1]) * (s - j as f64)
 }
 
+#[inline]
 fn paper(h: f64) -> Result<AirState, AltitudeOutOfRange> {
     if h.is_nan() || h > PAPER_H_MAX {
         return Err(AltitudeOutOfRange {

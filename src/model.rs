@@ -14,7 +14,7 @@
 //! * Angles are radians inside; degrees only for display.
 
 use crate::aero::{AeroCoeffs, Aerodynamics};
-use crate::atmosphere::{Atmosphere, G0};
+use crate::atmosphere::{AirState, Atmosphere, G0};
 use crate::error::{GuidanceError, InvalidParameter, require};
 use crate::spline::Clamp;
 use crate::tables;
@@ -222,23 +222,13 @@ impl Model {
         stage: Stage,
         hints: &mut Hints,
     ) -> Result<Conditions, GuidanceError> {
-        if v.is_nan() || v <= 0.0 {
-            return Err(GuidanceError::NonPositiveSpeed { t, v });
-        }
-        let h = self.altitude(x);
-        let air = self
-            .atmosphere
-            .at(h)
-            .map_err(|source| GuidanceError::Altitude { t, source })?;
+        let (h, air) = self.air(t, x, v)?;
         let mach = v / air.a;
         let (aero, clamp) = self.aero.coeffs_hinted(mach, &mut hints.aero);
         let veh = self.vehicle.at_hinted(t, stage, &mut hints.mass);
         let p = self.vehicle.params();
         let qd = 0.5 * air.rho * v * v * p.area;
-        let cd_zero = match stage {
-            Stage::Coast => aero.cd0 + aero.cdfd,
-            _ => aero.cd0,
-        };
+        let cd_zero = cd_zero(stage, aero.cd0, aero.cdfd);
         Ok(Conditions {
             t,
             x,
@@ -261,6 +251,55 @@ impl Model {
         })
     }
 
+    /// The altitude and the air at (x, V), after checking V > 0 (the checks
+    /// of every look-up).
+    #[inline]
+    fn air(&self, t: f64, x: f64, v: f64) -> Result<(f64, AirState), GuidanceError> {
+        if v.is_nan() || v <= 0.0 {
+            return Err(GuidanceError::NonPositiveSpeed { t, v });
+        }
+        let h = self.altitude(x);
+        let air = self
+            .atmosphere
+            .at(h)
+            .map_err(|source| GuidanceError::Altitude { t, source })?;
+        Ok((h, air))
+    }
+
+    /// V̇ (13.b) at (t, x, V) under `stage`, for incidence α with cosine
+    /// `cos_alpha`, from only the look-ups V̇ needs: the atmosphere, the drag
+    /// columns (C_D0, k_D, C_Dfd), mass and thrust; not the moment
+    /// coefficients, J, ξ or the groups of the α equation. The inner
+    /// Runge-Kutta stages of a step use it. Same checks as
+    /// [`Model::conditions_hinted`], and the same value, to the bit, as
+    /// [`Model::v_dot_cos`] on those conditions.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub fn v_dot_at(
+        &self,
+        t: f64,
+        x: f64,
+        v: f64,
+        stage: Stage,
+        alpha: f64,
+        cos_alpha: f64,
+        hints: &mut Hints,
+    ) -> Result<f64, GuidanceError> {
+        let (_, air) = self.air(t, x, v)?;
+        let ([cd0, kd, cdfd], _) = self.aero.drag_hinted(v / air.a, &mut hints.aero);
+        let (mass, thrust) = self.vehicle.mass_thrust(t, stage);
+        let qd = 0.5 * air.rho * v * v * self.vehicle.params().area;
+        Ok(self.accel(
+            thrust,
+            mass,
+            qd,
+            cd_zero(stage, cd0, cdfd),
+            kd,
+            alpha,
+            cos_alpha,
+        ))
+    }
+
     /// Acceleration along the line, eq. (13.b) in dimensional form:
     /// `V̇ = (T cos α − D)/m − g sin θ`, which equals
     /// `g [(T* cos α − C_D) cos θ / G* − sin θ]`. m/s².
@@ -272,7 +311,42 @@ impl Model {
     /// [`Model::v_dot`] with cos α given.
     #[inline]
     pub fn v_dot_cos(&self, c: &Conditions, alpha: f64, cos_alpha: f64) -> f64 {
-        (c.veh.thrust * cos_alpha - c.qd * c.cd(alpha)) / c.veh.mass - self.g * self.sin_theta
+        self.accel(
+            c.veh.thrust,
+            c.veh.mass,
+            c.qd,
+            c.cd_zero,
+            c.aero.kd,
+            alpha,
+            cos_alpha,
+        )
+    }
+
+    /// `(T cos α − qd C_D)/m − g sin θ` with `C_D = cd_zero + k_D α²` (7):
+    /// the one expression of V̇, whichever look-up fed it.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn accel(
+        &self,
+        thrust: f64,
+        mass: f64,
+        qd: f64,
+        cd_zero: f64,
+        kd: f64,
+        alpha: f64,
+        cos_alpha: f64,
+    ) -> f64 {
+        (thrust * cos_alpha - qd * (cd_zero + kd * alpha * alpha)) / mass - self.g * self.sin_theta
+    }
+}
+
+/// The drag coefficient at zero incidence under `stage`: C_D0, plus the base
+/// drag C_Dfd in the coast (7).
+#[inline]
+fn cd_zero(stage: Stage, cd0: f64, cdfd: f64) -> f64 {
+    match stage {
+        Stage::Coast => cd0 + cdfd,
+        _ => cd0,
     }
 }
 

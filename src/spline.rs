@@ -90,7 +90,7 @@ impl<const N: usize> Spline<N> {
         }
         // Interval i with x_i <= x (the last interval includes its right end).
         let i = (self.x.partition_point(|&k| k <= x) - 1).min(self.pieces.len() - 1);
-        (self.piece(i, x), Clamp::Inside)
+        (self.piece::<N>(i, x), Clamp::Inside)
     }
 
     /// [`Spline::eval`] starting the interval search at `*hint` (the interval
@@ -99,21 +99,31 @@ impl<const N: usize> Spline<N> {
     /// Gives exactly the values of [`Spline::eval`].
     #[inline]
     pub fn eval_hinted(&self, x: f64, hint: &mut usize) -> ([f64; N], Clamp) {
+        self.eval_first_hinted::<N>(x, hint)
+    }
+
+    /// The first `M` columns only (M ≤ N), otherwise as
+    /// [`Spline::eval_hinted`]: the same values, to the bit, for those columns.
+    /// A caller that needs a few columns (the drag pair of the aerodynamic
+    /// table) skips the work on the others.
+    #[inline]
+    pub fn eval_first_hinted<const M: usize>(&self, x: f64, hint: &mut usize) -> ([f64; M], Clamp) {
+        const { assert!(M <= N, "more columns asked for than the spline has") };
         let last = self.pieces.len() - 1;
         let h = (*hint).min(last);
         let inside = x >= self.x[h] && (x < self.x[h + 1] || (h == last && x <= self.x[h + 1]));
         if !inside {
-            let r = self.eval(x);
-            if r.1 == Clamp::Inside && x.is_finite() {
+            let (r, clamp) = self.eval(x);
+            if clamp == Clamp::Inside && x.is_finite() {
                 *hint = (self.x.partition_point(|&k| k <= x) - 1).min(last);
             }
-            return r;
+            return (std::array::from_fn(|c| r[c]), clamp);
         }
-        (self.piece(h, x), Clamp::Inside)
+        (self.piece::<M>(h, x), Clamp::Inside)
     }
 
     #[inline]
-    fn piece(&self, i: usize, x: f64) -> [f64; N] {
+    fn piece<const M: usize>(&self, i: usize, x: f64) -> [f64; M] {
         let s = x - self.x[i];
         let p = &self.pieces[i];
         std::array::from_fn(|c| {
@@ -219,6 +229,13 @@ mod tests {
             assert_eq!(s.eval_hinted(xe, &mut hint), s.eval(xe), "x = {xe}");
         }
         assert_eq!(s.eval_hinted(x[11], &mut hint), s.eval(x[11]));
+        // The first column alone: the same values to the bit, and the same clamp.
+        let mut hint = 0;
+        for k in -20..300 {
+            let xe = k as f64 * 0.07;
+            let ([a, _], c) = s.eval(xe);
+            assert_eq!(s.eval_first_hinted::<1>(xe, &mut hint), ([a], c), "x = {xe}");
+        }
     }
 
     #[test]

@@ -196,27 +196,33 @@ impl Vehicle {
     /// [`Vehicle::at`] with the caller's interval hint into the mass table.
     #[inline]
     pub fn at_hinted(&self, t: f64, stage: Stage, hint: &mut usize) -> VehicleState {
+        let (mass, thrust) = self.mass_thrust(t, stage);
+        let [j, xi] = match stage {
+            Stage::Coast => self.props_end,
+            Stage::Powered | Stage::Transition => {
+                self.props.eval_hinted(t.clamp(0.0, self.params.t_a), hint).0
+            }
+        };
+        VehicleState {
+            mass,
+            thrust,
+            j,
+            xi,
+        }
+    }
+
+    /// Mass and thrust alone at `t` under the law of `stage`, eqs. (2)-(5) (no
+    /// table look-up): the values [`Vehicle::at`] gives for them.
+    #[inline]
+    pub fn mass_thrust(&self, t: f64, stage: Stage) -> (f64, f64) {
         let p = &self.params;
         match stage {
-            Stage::Coast => VehicleState {
-                mass: p.m_f,
-                thrust: 0.0,
-                j: self.props_end[0],
-                xi: self.props_end[1],
-            },
-            Stage::Powered | Stage::Transition => {
-                let ([j, xi], _) = self.props.eval_hinted(t.clamp(0.0, p.t_a), hint);
-                let thrust = match stage {
-                    Stage::Powered => p.thrust,
-                    _ => p.thrust * (1.0 - (t - p.t_a + p.t_tr) / p.t_tr),
-                };
-                VehicleState {
-                    mass: p.m0 * (1.0 - self.q_rate * t),
-                    thrust,
-                    j,
-                    xi,
-                }
-            }
+            Stage::Coast => (p.m_f, 0.0),
+            Stage::Powered => (p.m0 * (1.0 - self.q_rate * t), p.thrust),
+            Stage::Transition => (
+                p.m0 * (1.0 - self.q_rate * t),
+                p.thrust * (1.0 - (t - p.t_a + p.t_tr) / p.t_tr),
+            ),
         }
     }
 }

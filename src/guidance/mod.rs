@@ -311,13 +311,16 @@ pub fn rk_gill_step(
         (a_mid, sc0.at(a_mid).cos),
         (a1, sc0.at(a1).cos),
     );
+    // The inner stages need V̇ only: its look-ups alone (see [`Model::v_dot_at`]).
     let mut rate = |tt: f64,
                     xx: f64,
                     vv: f64,
                     (alpha, cos): (f64, f64)|
      -> Result<(f64, f64), GuidanceError> {
-        let k = model.conditions_hinted(tt, xx, vv, stage, hints)?;
-        Ok((h * vv, h * model.v_dot_cos(&k, alpha, cos)))
+        Ok((
+            h * vv,
+            h * model.v_dot_at(tt, xx, vv, stage, alpha, cos, hints)?,
+        ))
     };
     let r = std::f64::consts::FRAC_1_SQRT_2;
     let (k1x, k1v) = match start {

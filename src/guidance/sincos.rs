@@ -23,6 +23,21 @@ pub struct SinCos {
 /// Largest increment taken by the series, rad.
 const MAX_STEP: f64 = 1e-3;
 
+/// Largest increment taken by the short series (to δ² and δ³: the next terms,
+/// δ⁴/24 and δ⁵/120, are below 5e-22 there), rad.
+const SHORT_STEP: f64 = 1e-5;
+
+/// 1/n for the series' denominators.
+const INV: [f64; 43] = {
+    let mut t = [0.0; 43];
+    let mut n = 1;
+    while n < 43 {
+        t[n] = 1.0 / n as f64;
+        n += 1;
+    }
+    t
+};
+
 impl SinCos {
     /// sin and cos by libm.
     #[inline]
@@ -38,9 +53,19 @@ impl SinCos {
         if d.is_nan() || d.abs() > MAX_STEP {
             return SinCos::new(angle);
         }
+        // The series' divisions as products with the reciprocals (the compiler
+        // may not do that itself: 1/12 is not exact): it changes the inner
+        // terms by an ulp of quantities ≤ 1e-7 of the result, below its rounding.
         let d2 = d * d;
-        let cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
-        let sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+        if d.abs() <= SHORT_STEP {
+            return SinCos {
+                angle,
+                sin: self.sin * (1.0 - d2 * 0.5) + self.cos * (d - d * d2 * INV[6]),
+                cos: self.cos * (1.0 - d2 * 0.5) - self.sin * (d - d * d2 * INV[6]),
+            };
+        }
+        let cd = 1.0 - d2 * 0.5 * (1.0 - d2 * INV[12] * (1.0 - d2 * INV[30]));
+        let sd = d * (1.0 - d2 * INV[6] * (1.0 - d2 * INV[20] * (1.0 - d2 * INV[42])));
         SinCos {
             angle,
             sin: self.sin * cd + self.cos * sd,
