@@ -136,8 +136,16 @@ impl Atmosphere {
     /// Density and sound speed at geometric altitude `h` (m).
     #[inline]
     pub fn at(self, h: f64) -> Result<AirState, AltitudeOutOfRange> {
+        self.at_hinted(h, &mut 0)
+    }
+
+    /// [`Atmosphere::at`] with the caller's hint of the band the last
+    /// altitude fell in (the paper's model; the 1976 standard ignores it):
+    /// the same values.
+    #[inline]
+    pub fn at_hinted(self, h: f64, hint: &mut usize) -> Result<AirState, AltitudeOutOfRange> {
         match self {
-            Atmosphere::Paper => paper(h),
+            Atmosphere::Paper => paper(h, hint),
             Atmosphere::Isa76 => isa76(h),
         }
     }
@@ -216,7 +224,8 @@ fn paper_k_nodes() -> &'static [f64; 20] {
 }
 
 /// The paper's k_ρ(h), 1/m: linear between the 1-km nodes, k_1 below 1 km.
-#[inline]
+/// (The reference form; [`Atmosphere::at`] evaluates the same law per band,
+/// see [`paper_bands`].)
 pub fn paper_k_rho(h: f64) -> f64 {
     let k = paper_k_nodes();
     if h <= 1000.0 {
@@ -230,8 +239,67 @@ pub fn paper_k_rho(h: f64) -> f64 {
     k[j - 1] + (k[j] - k[j - 1]) * (s - j as f64)
 }
 
+/// One band of the paper's density law: on `[lo, hi)` the exponent
+/// `−k_ρ(h) h` is the quadratic `h (p + q h)`.
+#[derive(Debug, Clone, Copy)]
+struct PaperBand {
+    lo: f64,
+    hi: f64,
+    p: f64,
+    q: f64,
+}
+
+/// The paper's law per band: band 0 is `h < 1 km` (k_ρ = k_1: p = −k_1,
+/// q = 0), band j = 1…19 is `[j, j+1) km`, where
+/// `k_ρ = k_j + (k_{j+1} − k_j)(h/1000 − j)` (k_j the node at j km), so
+/// `p = −(k_j − j Δ)`, `q = −Δ/1000` with `Δ = k_{j+1} − k_j`; band 19 also
+/// takes h = 20 km. The same function as [`paper_k_rho`] to rounding (the
+/// exponent's terms are regrouped), with no division and no band search on the
+/// way from h to ρ when the caller keeps the band as a hint.
+fn paper_bands() -> &'static [PaperBand; 20] {
+    use std::sync::OnceLock;
+    static BANDS: OnceLock<[PaperBand; 20]> = OnceLock::new();
+    BANDS.get_or_init(|| {
+        let k = paper_k_nodes();
+        std::array::from_fn(|j| {
+            if j == 0 {
+                PaperBand {
+                    lo: f64::NEG_INFINITY,
+                    hi: 1000.0,
+                    p: -k[0],
+                    q: 0.0,
+                }
+            } else {
+                let delta = k[j] - k[j - 1];
+                PaperBand {
+                    lo: 1000.0 * j as f64,
+                    hi: if j == 19 {
+                        f64::INFINITY
+                    } else {
+                        1000.0 * (j + 1) as f64
+                    },
+                    p: -(k[j - 1] - j as f64 * delta),
+                    q: -delta / 1000.0,
+                }
+            }
+        })
+    })
+}
+
+/// The band of altitude h (not NaN, at most 20 km).
+fn paper_band_of(h: f64, bands: &[PaperBand; 20]) -> usize {
+    let mut j = ((h / 1000.0).max(0.0) as usize).min(19);
+    // h/1000 may round across a node: step back or on by one.
+    if h < bands[j].lo {
+        j -= 1;
+    } else if h >= bands[j].hi {
+        j += 1;
+    }
+    j
+}
+
 #[inline]
-fn paper(h: f64) -> Result<AirState, AltitudeOutOfRange> {
+fn paper(h: f64, hint: &mut usize) -> Result<AirState, AltitudeOutOfRange> {
     if h.is_nan() || h > PAPER_H_MAX {
         return Err(AltitudeOutOfRange {
             h,
@@ -240,7 +308,14 @@ fn paper(h: f64) -> Result<AirState, AltitudeOutOfRange> {
             max: PAPER_H_MAX,
         });
     }
-    let rho = PAPER_RHO0 * (-paper_k_rho(h) * h).exp();
+    let bands = paper_bands();
+    let mut j = (*hint).min(19);
+    if !(h >= bands[j].lo && h < bands[j].hi) {
+        j = paper_band_of(h, bands);
+        *hint = j;
+    }
+    let b = &bands[j];
+    let rho = PAPER_RHO0 * (h * (b.p + b.q * h)).exp();
     let a = if h <= PAPER_H_ISOTHERMAL {
         PAPER_A0 - PAPER_KS * h
     } else {
@@ -331,6 +406,34 @@ mod tests {
             assert!(((p - s) / s).abs() < 0.01, "h = {h}: {p} vs {s}");
         }
         assert!(Atmosphere::Paper.at(20_000.1).is_err());
+    }
+
+    /// The per-band form of the density equals the reference form
+    /// `ρ0 exp(−k_ρ(h) h)` to rounding, whatever the hint, across every band
+    /// and at the nodes.
+    #[test]
+    fn paper_bands_equal_the_k_rho_form() {
+        let mut hint = 7;
+        let mut heights: Vec<f64> = (-40..=4000).map(|k| 5.0 * k as f64 + 0.37).collect();
+        heights.extend((1..=20).flat_map(|j| {
+            let h = 1000.0 * j as f64;
+            [h.next_down(), h, h.next_up()]
+        }));
+        heights.retain(|&h| h <= PAPER_H_MAX);
+        for (i, &h) in heights.iter().enumerate() {
+            let reference = PAPER_RHO0 * (-paper_k_rho(h) * h).exp();
+            let plain = Atmosphere::Paper.at(h).unwrap().rho;
+            let hinted = Atmosphere::Paper.at_hinted(h, &mut hint).unwrap().rho;
+            assert_eq!(plain, hinted, "h = {h}");
+            // The exponent (up to ~2.8) regrouped: a few ulp of it.
+            assert!(
+                ((plain - reference) / reference).abs() < 2e-15,
+                "h = {h}: {plain} vs {reference}"
+            );
+            if i % 97 == 0 {
+                hint = i % 20; // a wrong hint must not change the value
+            }
+        }
     }
 
     #[test]

@@ -83,6 +83,8 @@ pub struct Hints {
     pub aero: usize,
     /// Interval of the mass-properties table.
     pub mass: usize,
+    /// Band of the atmosphere model.
+    pub atmosphere: usize,
 }
 
 /// Everything the equations need at one instant.
@@ -222,12 +224,11 @@ impl Model {
         stage: Stage,
         hints: &mut Hints,
     ) -> Result<Conditions, GuidanceError> {
-        let (h, air) = self.air(t, x, v)?;
-        let mach = v / air.a;
+        let (h, air) = self.air(t, x, v, hints)?;
+        let (mach, qd) = self.mach_qd(&air, v);
         let (aero, clamp) = self.aero.coeffs_hinted(mach, &mut hints.aero);
         let veh = self.vehicle.at_hinted(t, stage, &mut hints.mass);
         let p = self.vehicle.params();
-        let qd = 0.5 * air.rho * v * v * p.area;
         let cd_zero = cd_zero(stage, aero.cd0, aero.cdfd);
         Ok(Conditions {
             t,
@@ -254,16 +255,32 @@ impl Model {
     /// The altitude and the air at (x, V), after checking V > 0 (the checks
     /// of every look-up).
     #[inline]
-    fn air(&self, t: f64, x: f64, v: f64) -> Result<(f64, AirState), GuidanceError> {
+    fn air(
+        &self,
+        t: f64,
+        x: f64,
+        v: f64,
+        hints: &mut Hints,
+    ) -> Result<(f64, AirState), GuidanceError> {
         if v.is_nan() || v <= 0.0 {
             return Err(GuidanceError::NonPositiveSpeed { t, v });
         }
         let h = self.altitude(x);
         let air = self
             .atmosphere
-            .at(h)
+            .at_hinted(h, &mut hints.atmosphere)
             .map_err(|source| GuidanceError::Altitude { t, source })?;
         Ok((h, air))
+    }
+
+    /// The Mach number V/a and qd = ½ρV²S, grouped so that V enters last:
+    /// 1/a and ½ρS depend on the altitude only and are ready before V in a
+    /// Runge-Kutta stage, which leaves one product each on the path from V
+    /// (the values differ from `V/a` and `½ρVVS` by rounding).
+    #[inline]
+    fn mach_qd(&self, air: &AirState, v: f64) -> (f64, f64) {
+        let area = self.vehicle.params().area;
+        (v * (1.0 / air.a), (0.5 * air.rho * area) * (v * v))
     }
 
     /// V̇ (13.b) at (t, x, V) under `stage`, for incidence α with cosine
@@ -285,10 +302,10 @@ impl Model {
         cos_alpha: f64,
         hints: &mut Hints,
     ) -> Result<f64, GuidanceError> {
-        let (_, air) = self.air(t, x, v)?;
-        let ([cd0, kd, cdfd], _) = self.aero.drag_hinted(v / air.a, &mut hints.aero);
+        let (_, air) = self.air(t, x, v, hints)?;
+        let (mach, qd) = self.mach_qd(&air, v);
+        let ([cd0, kd, cdfd], _) = self.aero.drag_hinted(mach, &mut hints.aero);
         let (mass, thrust) = self.vehicle.mass_thrust(t, stage);
-        let qd = 0.5 * air.rho * v * v * self.vehicle.params().area;
         Ok(self.accel(
             thrust,
             mass,
@@ -336,7 +353,10 @@ impl Model {
         alpha: f64,
         cos_alpha: f64,
     ) -> f64 {
-        (thrust * cos_alpha - qd * (cd_zero + kd * alpha * alpha)) / mass - self.g * self.sin_theta
+        // 1/m by itself: the mass depends on t only, so the reciprocal is
+        // ready early and the path from V ends in a product, not a division.
+        (thrust * cos_alpha - qd * (cd_zero + kd * alpha * alpha)) * (1.0 / mass)
+            - self.g * self.sin_theta
     }
 }
 

@@ -122,13 +122,17 @@ impl<const N: usize> Spline<N> {
         (self.piece::<M>(h, x), Clamp::Inside)
     }
 
+    /// The cubic of interval i at x, as `(y + b s) + s² (c + d s)` (Estrin's
+    /// grouping: two short chains instead of Horner's three nested steps,
+    /// same value to rounding).
     #[inline]
     fn piece<const M: usize>(&self, i: usize, x: f64) -> [f64; M] {
         let s = x - self.x[i];
+        let s2 = s * s;
         let p = &self.pieces[i];
         std::array::from_fn(|c| {
             let [a, b, cc, d] = p[c];
-            a + s * (b + s * (cc + s * d))
+            (a + b * s) + s2 * (cc + d * s)
         })
     }
 }
@@ -234,7 +238,11 @@ mod tests {
         for k in -20..300 {
             let xe = k as f64 * 0.07;
             let ([a, _], c) = s.eval(xe);
-            assert_eq!(s.eval_first_hinted::<1>(xe, &mut hint), ([a], c), "x = {xe}");
+            assert_eq!(
+                s.eval_first_hinted::<1>(xe, &mut hint),
+                ([a], c),
+                "x = {xe}"
+            );
         }
     }
 

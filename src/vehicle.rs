@@ -200,7 +200,9 @@ impl Vehicle {
         let [j, xi] = match stage {
             Stage::Coast => self.props_end,
             Stage::Powered | Stage::Transition => {
-                self.props.eval_hinted(t.clamp(0.0, self.params.t_a), hint).0
+                self.props
+                    .eval_hinted(t.clamp(0.0, self.params.t_a), hint)
+                    .0
             }
         };
         VehicleState {
