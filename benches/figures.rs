@@ -216,7 +216,6 @@ fn figure_2(m: &Arc<Model>) {
             "   CLI process: target/release/rocket-guidance not built (cargo build --release)"
         ),
     }
-
 }
 
 fn figure_3() {
@@ -240,7 +239,6 @@ fn figure_3() {
         }
         _ => println!("   modelDescription/ missing: run `cargo xtask fmu` first"),
     }
-
 }
 
 fn figure_4() {
@@ -274,7 +272,6 @@ fn figure_4() {
             "   fmu-test/.venv missing: run scripts/test-all.sh (or fmu-test/setup-venv.sh) first"
         );
     }
-
 }
 
 fn figure_5(m: &Arc<Model>) {

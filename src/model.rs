@@ -215,7 +215,7 @@ impl Model {
 
     /// [`Model::conditions`] with the caller's table-interval hints (a solver
     /// keeps them from one step to the next); the same values.
-    #[inline]
+    #[inline(always)]
     pub fn conditions_hinted(
         &self,
         t: f64,
@@ -230,6 +230,9 @@ impl Model {
         let veh = self.vehicle.at_hinted(t, stage, &mut hints.mass);
         let p = self.vehicle.params();
         let cd_zero = cd_zero(stage, aero.cd0, aero.cdfd);
+        // One division for the three groups over qd (qd is on the path from V;
+        // their numerators are not).
+        let inv_qd = 1.0 / qd;
         Ok(Conditions {
             t,
             x,
@@ -243,9 +246,9 @@ impl Model {
             veh,
             aero,
             clamp: (clamp != Clamp::Inside).then_some(clamp),
-            t_star: veh.thrust / qd,
-            g_star: veh.mass * self.g * self.cos_theta / qd,
-            j_star: veh.j / (qd * p.ref_length),
+            t_star: veh.thrust * inv_qd,
+            g_star: (veh.mass * self.g * self.cos_theta) * inv_qd,
+            j_star: (veh.j / p.ref_length) * inv_qd,
             xi_bar: veh.xi / p.ref_length,
             l_2v: p.ref_length / (2.0 * v),
             cd_zero,
@@ -254,7 +257,7 @@ impl Model {
 
     /// The altitude and the air at (x, V), after checking V > 0 (the checks
     /// of every look-up).
-    #[inline]
+    #[inline(always)]
     fn air(
         &self,
         t: f64,
