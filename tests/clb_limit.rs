@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::{example_model, run};
+use common::{example_model, run, run_to_rounding};
 use rocket_guidance::guidance::{SolverOptions, halving::compare, naive};
 
 #[test]
@@ -37,9 +37,11 @@ fn paper_method_converges_for_every_clb_scale() {
 #[test]
 fn at_zero_clb_alpha_converges_and_beta_impulses_grow_like_one_over_dt() {
     let model = example_model(23_000.0, 0.0);
+    // α's discretization changes here are ~1e-13 rad, below the default
+    // iteration tolerance (1e-12 rad): iterate to rounding to see them.
     let runs: Vec<_> = [2e-3, 1e-3, 0.5e-3, 0.25e-3]
         .iter()
-        .map(|&dt| run(&model, dt, 25.0))
+        .map(|&dt| run_to_rounding(&model, dt, 25.0))
         .collect();
     let changes: Vec<[f64; 3]> = runs.windows(2).map(|w| compare(&w[0], &w[1])).collect();
     for w in changes.windows(2) {

@@ -28,10 +28,29 @@ fn every_point_satisfies_eq_12_and_the_force_balance() {
     let tr = run(&model, 1e-3, 25.0);
     assert!(tr.error.is_none());
     let (_, cos_t) = model.sin_cos_theta();
+    let tol = IterationOptions::default().tolerance;
+    let dt = 1e-3;
     for s in tr.samples.iter().step_by(97) {
         let k = model.conditions(s.t, s.x, s.v, s.stage).unwrap();
         let r = eq12(&k, s.alpha, s.q, s.eps);
-        assert!(r.abs() < 1e-11, "eq. (12) residual {r} at t = {}", s.t);
+        // α is within the iteration's tolerance of the root, and q, ε move
+        // with it (b1 = 3/(2Δt), c1 = 2/Δt², eq. 15): the residual may be
+        // |dr/dα| · tol along that line (dominated by C_L^β J* c1), plus rounding.
+        let line = |d: f64| {
+            eq12(
+                &k,
+                s.alpha + d,
+                s.q + 1.5 / dt * d,
+                s.eps + 2.0 / (dt * dt) * d,
+            )
+        };
+        let slope = (line(1e-9) - line(-1e-9)) / 2e-9;
+        assert!(
+            r.abs() < slope.abs() * tol + 1e-11,
+            "eq. (12) residual {r} at t = {} (allowed {})",
+            s.t,
+            slope.abs() * tol
+        );
         // (1.b): T sin α + L − m g cos θ = 0, with L from α and β.
         let lift = k.qd * (s.alpha * k.aero.cla + s.beta * k.aero.clb);
         let normal = s.thrust * s.alpha.sin() + lift - s.mass * model.g * cos_t;
@@ -402,4 +421,69 @@ fn a_bad_state_is_refused_and_the_solver_is_unchanged() {
         assert_eq!(*g.state(), good);
     }
     g.step_to(0.6, |_| {}).unwrap();
+}
+
+/// The one-evaluation stop (λ from the slope |f'(α_0)|): the slope agrees with
+/// a central difference of f; where it stops after one iterate, the iterate is
+/// within the tolerance of the root found by iterating to rounding; a map that
+/// contracts only moderately still takes the ratio path.
+#[test]
+fn one_evaluation_stop_honours_the_bound() {
+    let model = example_model(23_000.0, 1.0);
+    let k = model.conditions(1.0, 900.0, 880.0, Stage::Powered).unwrap();
+    // Differences of a 1-ms uniform grid around α ≈ 0.0106 rad (eq. 15).
+    let (dt, a1, a2, a3) = (1e-3, 0.010_591_4, 0.010_592_3, 0.010_593_2);
+    let diff = Differences {
+        b1: 1.5 / dt,
+        b2: (-4.0 * a1 + a2) / (2.0 * dt),
+        c1: 2.0 / (dt * dt),
+        c2: (-5.0 * a1 + 4.0 * a2 - a3) / (dt * dt),
+    };
+    let fp = FixedPoint::new(&k, &diff);
+    // The slope against a central difference of f (step 1e-5 rad: truncation
+    // ~f''' h², rounding ~1e-16/1e-5; the slope is ~5e-8).
+    let sc = rocket_guidance::guidance::sincos::SinCos::new(a1);
+    let (f0, slope) = fp.f_slope_sc(&sc);
+    assert_eq!(f0, fp.f(a1));
+    let h = 1e-5;
+    let fd = (fp.f(a1 + h) - fp.f(a1 - h)) / (2.0 * h);
+    assert!((slope - fd).abs() < 1e-9, "{slope} vs {fd}");
+    assert!(slope.abs() < 1e-6, "strongly contracting: {slope}");
+    // The root by iterating to a fixed point to rounding (no stopping rule).
+    let mut root = a1;
+    for _ in 0..20 {
+        root = fp.f(root);
+    }
+    let opts = IterationOptions::default();
+    let sol = solve(&fp, a1, 1.0, &opts).unwrap();
+    assert_eq!(sol.iterations, 1);
+    assert!(sol.bound <= opts.tolerance);
+    assert!(
+        (sol.alpha - root).abs() <= opts.tolerance,
+        "{} vs {root}",
+        sol.alpha
+    );
+    // A tighter tolerance than the one-iterate bound takes the ratio path.
+    let tight = IterationOptions {
+        tolerance: sol.bound / 10.0,
+        ..opts
+    };
+    let sol2 = solve(&fp, a1, 1.0, &tight).unwrap();
+    assert!(sol2.iterations >= 2 && (sol2.alpha - root).abs() <= tight.tolerance.max(4e-18));
+    // f(α) = E + 1.5 cos α (D = 1, F = −1.5) with its root at 0.1 rad:
+    // |f'| = 1.5 sin 0.1 ≈ 0.15 > SLOPE_TRUSTED, so even a small first change
+    // goes on to the ratio of changes.
+    let e = 0.1 - 1.5 * 0.1f64.cos();
+    let fp = FixedPoint::from_coefficients([0.0, 0.0, 0.0, 1.0, e, -1.5]);
+    let mid = solve(&fp, 0.1 + 1e-6, 1.0, &opts).unwrap();
+    assert!(
+        mid.iterations >= 3 && (mid.alpha - 0.1).abs() < 1e-12,
+        "{mid:?}"
+    );
+    assert!((mid.lambda - 1.5 * 0.1f64.sin()).abs() < 1e-3, "{mid:?}");
+    // f constant (f' = 0): a first change above CHANGE_TRUSTED (a start far
+    // from the root) does not stop after one iterate either.
+    let fp = FixedPoint::from_coefficients([0.0, 0.0, 0.0, 1.0, 0.01, 0.0]);
+    let far = solve(&fp, 0.01 + 2e-3, 1.0, &opts).unwrap();
+    assert!(far.iterations >= 2 && far.alpha == 0.01, "{far:?}");
 }

@@ -102,6 +102,22 @@ impl FixedPoint {
         (self.e - self.f * cos + w * (alpha - sin)) / (self.d + w)
     }
 
+    /// f(α) and its slope f'(α), with sin α and cos α given. With
+    /// `W = A − B cos α + C α²`, `N = E − F cos α + W (α − sin α)`, `f = N/(D + W)`:
+    /// `f' = (N' − f W')/(D + W)`, `W' = B sin α + 2 C α`,
+    /// `N' = F sin α + W' (α − sin α) + W (1 − cos α)`. f is the value
+    /// [`FixedPoint::f_sc`] gives, to the bit.
+    #[inline]
+    pub fn f_slope_sc(&self, sc: &SinCos) -> (f64, f64) {
+        let (alpha, sin, cos) = (sc.angle, sc.sin, sc.cos);
+        let w = self.a - self.b * cos + self.c * alpha * alpha;
+        let q = self.d + w;
+        let f = (self.e - self.f * cos + w * (alpha - sin)) / q;
+        let dw = self.b * sin + 2.0 * self.c * alpha;
+        let dn = self.f * sin + dw * (alpha - sin) + w * (1.0 - cos);
+        (f, (dn - f * dw) / q)
+    }
+
     /// The residual of (17) divided by the denominator of f: `α − f(α)`.
     pub fn residual(&self, alpha: f64) -> f64 {
         alpha - self.f(alpha)
@@ -139,12 +155,18 @@ pub struct Solution {
     /// Iterations n done (each one evaluation of f).
     pub iterations: u32,
     /// Estimated contraction constant λ: the last ratio of successive changes
-    /// `|α_n − α_{n−1}| / |α_{n−1} − α_{n−2}|` (0 when the start was already the
-    /// fixed point to rounding).
+    /// `|α_n − α_{n−1}| / |α_{n−1} − α_{n−2}|`, or `|f'|` at the start when
+    /// one iteration sufficed (0 when the start was already the fixed point to
+    /// rounding).
     pub lambda: f64,
     /// The a-posteriori bound (22) at the stop, rad.
     pub bound: f64,
 }
+
+/// Largest slope |f'(α_0)| taken as λ after the first iterate (see [`solve`]).
+pub const SLOPE_TRUSTED: f64 = 1e-3;
+/// Largest first change |α_1 − α_0| for which the slope is taken as λ, rad.
+pub const CHANGE_TRUSTED: f64 = 1e-3;
 
 /// Iterates α_n = f(α_{n−1}) (21) from `start` (23) until the bound (22)
 /// `λ/(1−λ) |α_n − α_{n−1}|` is below the tolerance.
@@ -154,6 +176,16 @@ pub struct Solution {
 /// (on changes above rounding) means f is not contracting there: an error.
 /// A change at the level of rounding (≤ 4 ulp of α) stops the iteration, since
 /// no further digit can be gained.
+///
+/// After the first iterate there is no ratio yet; λ is then estimated by the
+/// slope |f'(α_0)| at the start ([`FixedPoint::f_slope_sc`]: the ratio is
+/// f' at a point between the iterates, so this is the same estimate taken at
+/// one end). It is trusted only when f is strongly contracting there
+/// (|f'| ≤ [`SLOPE_TRUSTED`]) and the first change is small (≤
+/// [`CHANGE_TRUSTED`]), where f' cannot vary much across the interval; then
+/// the bound (22) may stop the iteration after one evaluation of f. On the
+/// example, where λ ≈ 5e-8 and α moves ~1e-6 rad per step, this is the usual
+/// case: one evaluation instead of the two the ratio needs.
 pub fn solve(
     fp: &FixedPoint,
     start: f64,
@@ -177,7 +209,11 @@ pub fn solve_from(
     let mut lambda = 0.0;
     let mut bound = f64::INFINITY;
     for n in 1..=opts.max_iterations {
-        let next = fp.f_sc(&sc);
+        let (next, slope) = if n == 1 {
+            fp.f_slope_sc(&sc)
+        } else {
+            (fp.f_sc(&sc), f64::NAN)
+        };
         if !next.is_finite() {
             return Err(GuidanceError::Singular {
                 t,
@@ -194,6 +230,13 @@ pub fn solve_from(
         sc = sc.at(next);
         if change <= rounding {
             return finish(next, n, lambda, change, t, opts).map(|s| (s, sc));
+        }
+        if n == 1 && slope.abs() <= SLOPE_TRUSTED && change <= CHANGE_TRUSTED {
+            let l = slope.abs();
+            let b = l / (1.0 - l) * change;
+            if b <= opts.tolerance {
+                return finish(next, 1, l, b, t, opts).map(|s| (s, sc));
+            }
         }
         if n >= 2 {
             if lambda >= 1.0 {

@@ -28,3 +28,15 @@ pub fn run(model: &Arc<Model>, dt: f64, t_final: f64) -> Trajectory {
     };
     Guidance::new(model.clone(), opts).unwrap().run(t_final)
 }
+
+/// [`run`] with the fixed-point iteration taken to rounding (tolerance
+/// 1e-16 rad): for measurements of the discretization error that reach below
+/// the default tolerance of 1e-12 rad.
+pub fn run_to_rounding(model: &Arc<Model>, dt: f64, t_final: f64) -> Trajectory {
+    let mut opts = SolverOptions {
+        dt,
+        ..Default::default()
+    };
+    opts.iteration.tolerance = 1e-16;
+    Guidance::new(model.clone(), opts).unwrap().run(t_final)
+}
