@@ -150,13 +150,15 @@ pub struct InstanceLog<'a> {
 
 impl Log for InstanceLog<'_> {
     fn enabled(&self, category: &str) -> bool {
-        let i = self
-            .info
-            .log_categories
-            .iter()
-            .position(|(c, _)| *c == category);
-        // Errors always reach the importer: it must be able to say why a call failed.
-        i == Some(0) || (self.logger.logging_on && i.is_some_and(|i| self.logger.enabled[i]))
+        let categories = &self.info.log_categories;
+        // Errors (the first category) always reach the importer: it must be
+        // able to say why a call failed. With logging off that is the only
+        // one, and the answer needs no search (a unit asks at every step).
+        if !self.logger.logging_on {
+            return categories.first().is_some_and(|(c, _)| *c == category);
+        }
+        let i = categories.iter().position(|(c, _)| *c == category);
+        i == Some(0) || i.is_some_and(|i| self.logger.enabled[i])
     }
 
     fn log(&self, status: fmi2Status, category: &str, message: &str) {

@@ -145,10 +145,9 @@ impl Model for RocketGuidance {
             return v;
         }
         let p = &self.rocket.params;
-        let s = self.run.as_ref().map(|r| *r.solver.current());
-        let out = |f: fn(&rocket_guidance::guidance::Sample) -> f64, before: f64| {
-            s.as_ref().map_or(before, f)
-        };
+        let s = self.run.as_ref().map(|r| r.solver.current());
+        let out =
+            |f: fn(&rocket_guidance::guidance::Sample) -> f64, before: f64| s.map_or(before, f);
         match r {
             vr::ALPHA_TOLERANCE => self.alpha_tolerance,
             vr::X_IN => self.x_in,
