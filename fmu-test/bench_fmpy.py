@@ -36,9 +36,12 @@ def raw_loop(path, outputs, steps=25000, h=1e-3):
 
 
 def main():
-    reps = int(sys.argv[1]) if len(sys.argv) > 1 else 5
-    guidance = [raw_loop(FMU_DIR / "RocketGuidance.fmu", ["alpha", "beta", "V"]) for _ in range(reps)]
-    null = [raw_loop(FMU_DIR / "NullUnit.fmu", ["y", "y", "y"]) for _ in range(reps)]
+    reps = int(sys.argv[1]) if len(sys.argv) > 1 else 7
+    # Interleaved, so that a change in the machine's load falls on both alike.
+    guidance, null = [], []
+    for _ in range(reps):
+        guidance.append(raw_loop(FMU_DIR / "RocketGuidance.fmu", ["alpha", "beta", "V"]))
+        null.append(raw_loop(FMU_DIR / "NullUnit.fmu", ["y", "y", "y"]))
     sims = []
     for _ in range(reps):
         t0 = time.perf_counter()
