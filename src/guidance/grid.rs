@@ -43,6 +43,16 @@ impl Stretch {
     }
 }
 
+/// ⌈q⌉ as a step count, at least 1 (`q.ceil().max(1.0) as u64`, without the
+/// libm call that `ceil` is on baseline x86-64: truncate, then round up when
+/// something was cut off; exact for the counts a grid can have).
+#[inline]
+fn ceil_count(q: f64) -> u64 {
+    let n = q as u64; // saturating: NaN and negatives give 0
+    let n = if (n as f64) < q { n + 1 } else { n };
+    n.max(1)
+}
+
 /// The next stretch from `t` toward `target`, or `None` when `t` is already at
 /// the target (within [`TIME_SLACK`]).
 pub fn next_stretch(
@@ -63,11 +73,25 @@ pub fn next_stretch(
         }
     }
     let len = end - t;
-    let base = ((len / dt) - 1e-9).ceil().max(1.0) as u64;
+    let base = ceil_count((len / dt) - 1e-9);
     Some(Stretch {
         start: t,
         end,
         steps: base << refinement,
         stage: vehicle.stage_at(0.5 * (t + end)),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ceil_count;
+
+    #[test]
+    fn ceil_count_is_ceil_at_least_one() {
+        for q in [-3.0, -0.5, 0.0, 1e-12, 0.999_999, 1.0, 1.0 + 1e-15, 2.5, 1000.0, 999.999_999_999, 4.0e9 + 0.5] {
+            let want = (q as f64).ceil().max(1.0) as u64;
+            assert_eq!(ceil_count(q), want, "q = {q}");
+        }
+        assert_eq!(ceil_count(f64::NAN), 1);
+    }
 }

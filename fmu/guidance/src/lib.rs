@@ -121,6 +121,26 @@ impl RocketGuidance {
     }
 }
 
+/// The Real outputs in value-reference order, `alpha` (vr::ALPHA) to `mass`
+/// (vr::MASS).
+fn outputs(s: &rocket_guidance::guidance::Sample) -> [f64; 9] {
+    const {
+        assert!(
+            vr::BETA == vr::ALPHA + 1
+                && vr::V == vr::ALPHA + 2
+                && vr::X == vr::ALPHA + 3
+                && vr::H == vr::ALPHA + 4
+                && vr::MACH == vr::ALPHA + 5
+                && vr::Q == vr::ALPHA + 6
+                && vr::THRUST == vr::ALPHA + 7
+                && vr::MASS == vr::ALPHA + 8
+        )
+    };
+    [
+        s.alpha, s.beta, s.v, s.x, s.h, s.mach, s.q, s.thrust, s.mass,
+    ]
+}
+
 impl Model for RocketGuidance {
     fn info() -> &'static fmi2_slave::ModelInfo {
         &INFO
@@ -141,6 +161,13 @@ impl Model for RocketGuidance {
     }
 
     fn get_real(&self, r: u32) -> f64 {
+        // The outputs first (what an importer reads at every step): one
+        // indexed load, no jump table.
+        if let (Some(run), Some(i)) = (self.run.as_ref(), r.checked_sub(vr::ALPHA))
+            && let Some(v) = outputs(run.solver.current()).get(i as usize)
+        {
+            return *v;
+        }
         if let Some(v) = self.rocket.get_real(r) {
             return v;
         }
@@ -239,8 +266,8 @@ impl Model for RocketGuidance {
         }
         let target = t + h - run.start_time;
         let result = run.solver.step_to(target, |_| {});
-        let s = *run.solver.current();
-        let d = run.solver.state().diagnostics;
+        let s = run.solver.current();
+        let d = &run.solver.state().diagnostics;
         let clamps = d.mach_below + d.mach_above;
         if clamps > run.clamps_reported {
             if run.clamps_reported == 0 && log.enabled("logStatusWarning") {
