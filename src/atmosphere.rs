@@ -150,6 +150,35 @@ impl Atmosphere {
         }
     }
 
+    /// The air at `h` from that of a nearby reference altitude (`reference`:
+    /// its altitude and density, computed by this model), when the shortcut
+    /// applies, else `None` (then use [`Atmosphere::at_hinted`]): the
+    /// Runge-Kutta stages of one step lie within a metre of its start. In the
+    /// paper's model, when both altitudes lie in the hinted band, the density
+    /// is `ρ_ref exp(ΔE)` with the exponent's difference
+    /// `ΔE = E(h) − E(h_ref) = (h − h_ref)(p + q (h + h_ref))` (exact
+    /// regrouping of the band's quadratic) and exp by its series to ΔE⁴/24
+    /// when |ΔE| ≤ 1e-3 (the next term is below 1e-17, under rounding): the
+    /// same density to rounding, without a libm `exp`. The 1976 standard has
+    /// no shortcut.
+    #[inline]
+    pub fn near(self, h: f64, reference: (f64, f64), hint: usize) -> Option<AirState> {
+        if self != Atmosphere::Paper || !(h <= PAPER_H_MAX) {
+            return None;
+        }
+        let b = &paper_bands()[hint.min(19)];
+        let (h_ref, rho_ref) = reference;
+        let inside = |z: f64| z >= b.lo && z < b.hi;
+        let de = (h - h_ref) * (b.p + b.q * (h + h_ref));
+        (inside(h) && inside(h_ref) && de.abs() <= NEAR_EXPONENT).then(|| {
+            let series = 1.0 + de * (1.0 + de * 0.5 * (1.0 + de * INV_3 * (1.0 + de * 0.25)));
+            AirState {
+                rho: rho_ref * series,
+                a: paper_sound_speed(h),
+            }
+        })
+    }
+
     /// The range of geometric altitude the model accepts, m.
     pub fn range(self) -> (f64, f64) {
         match self {
@@ -316,13 +345,25 @@ fn paper(h: f64, hint: &mut usize) -> Result<AirState, AltitudeOutOfRange> {
     }
     let b = &bands[j];
     let rho = PAPER_RHO0 * (h * (b.p + b.q * h)).exp();
-    let a = if h <= PAPER_H_ISOTHERMAL {
+    Ok(AirState {
+        rho,
+        a: paper_sound_speed(h),
+    })
+}
+
+/// The paper's sound speed (29), m/s.
+#[inline]
+fn paper_sound_speed(h: f64) -> f64 {
+    if h <= PAPER_H_ISOTHERMAL {
         PAPER_A0 - PAPER_KS * h
     } else {
         PAPER_A_UPPER
-    };
-    Ok(AirState { rho, a })
+    }
 }
+
+/// Largest exponent difference [`Atmosphere::near`] takes by the series.
+const NEAR_EXPONENT: f64 = 1e-3;
+const INV_3: f64 = 1.0 / 3.0;
 
 #[cfg(test)]
 mod tests {
@@ -434,6 +475,33 @@ mod tests {
                 hint = i % 20; // a wrong hint must not change the value
             }
         }
+    }
+
+    /// Near a reference point the series gives the density of the direct
+    /// form to rounding; across a band boundary, far away, or in the 1976
+    /// standard it is the direct form itself.
+    #[test]
+    fn density_near_a_reference_equals_the_direct_form() {
+        for model in [Atmosphere::Paper, Atmosphere::Isa76] {
+            let mut hint = 0;
+            for k in 0..1900 {
+                let h_ref = -300.0 + 10.37 * k as f64; // up to 19.4 km
+                let rho_ref = model.at_hinted(h_ref, &mut hint).unwrap().rho;
+                for dh in [-7.0, -0.3, -1e-6, 0.0, 2e-4, 0.9, 6.5, 40.0] {
+                    let h = h_ref + dh;
+                    let near = model
+                        .near(h, (h_ref, rho_ref), hint)
+                        .unwrap_or_else(|| model.at_hinted(h, &mut hint.clone()).unwrap());
+                    let direct = model.at(h).unwrap();
+                    // ρ_ref and the series each round: a few ulp.
+                    let rel = ((near.rho - direct.rho) / direct.rho).abs();
+                    assert!(rel < 8.0 * f64::EPSILON, "{model} h = {h} (ref {h_ref}): {rel:e}");
+                    assert_eq!(near.a, direct.a);
+                }
+            }
+        }
+        assert!(Atmosphere::Paper.near(20_000.5, (19_999.5, 0.09), 19).is_none());
+        assert!(Atmosphere::Isa76.near(1000.5, (1000.0, 1.1), 0).is_none());
     }
 
     #[test]

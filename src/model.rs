@@ -224,7 +224,7 @@ impl Model {
         stage: Stage,
         hints: &mut Hints,
     ) -> Result<Conditions, GuidanceError> {
-        let (h, air) = self.air(t, x, v, hints)?;
+        let (h, air) = self.air(t, x, v, None, hints)?;
         let (mach, qd) = self.mach_qd(&air, v);
         let (aero, clamp) = self.aero.coeffs_hinted(mach, &mut hints.aero);
         let veh = self.vehicle.at_hinted(t, stage, &mut hints.mass);
@@ -256,23 +256,29 @@ impl Model {
     }
 
     /// The altitude and the air at (x, V), after checking V > 0 (the checks
-    /// of every look-up).
+    /// of every look-up); near `reference` (altitude, density) when given
+    /// (see [`Atmosphere::near`]).
     #[inline(always)]
     fn air(
         &self,
         t: f64,
         x: f64,
         v: f64,
+        reference: Option<(f64, f64)>,
         hints: &mut Hints,
     ) -> Result<(f64, AirState), GuidanceError> {
         if v.is_nan() || v <= 0.0 {
             return Err(GuidanceError::NonPositiveSpeed { t, v });
         }
         let h = self.altitude(x);
-        let air = self
-            .atmosphere
-            .at_hinted(h, &mut hints.atmosphere)
-            .map_err(|source| GuidanceError::Altitude { t, source })?;
+        let near = reference.and_then(|r| self.atmosphere.near(h, r, hints.atmosphere));
+        let air = match near {
+            Some(air) => air,
+            None => self
+                .atmosphere
+                .at_hinted(h, &mut hints.atmosphere)
+                .map_err(|source| GuidanceError::Altitude { t, source })?,
+        };
         Ok((h, air))
     }
 
@@ -290,9 +296,12 @@ impl Model {
     /// `cos_alpha`, from only the look-ups V̇ needs: the atmosphere, the drag
     /// columns (C_D0, k_D, C_Dfd), mass and thrust; not the moment
     /// coefficients, J, ξ or the groups of the α equation. The inner
-    /// Runge-Kutta stages of a step use it. Same checks as
-    /// [`Model::conditions_hinted`], and the same value, to the bit, as
-    /// [`Model::v_dot_cos`] on those conditions.
+    /// Runge-Kutta stages of a step use it, with the step's start as the
+    /// atmosphere's `reference` (altitude, density; see
+    /// [`Atmosphere::near`]). Same checks as [`Model::conditions_hinted`],
+    /// and, without a reference, the same value, to the bit, as
+    /// [`Model::v_dot_cos`] on those conditions (with one, the same to
+    /// rounding).
     #[inline]
     #[allow(clippy::too_many_arguments)]
     pub fn v_dot_at(
@@ -303,9 +312,10 @@ impl Model {
         stage: Stage,
         alpha: f64,
         cos_alpha: f64,
+        reference: Option<(f64, f64)>,
         hints: &mut Hints,
     ) -> Result<f64, GuidanceError> {
-        let (_, air) = self.air(t, x, v, hints)?;
+        let (_, air) = self.air(t, x, v, reference, hints)?;
         let (mach, qd) = self.mach_qd(&air, v);
         let ([cd0, kd, cdfd], _) = self.aero.drag_hinted(mach, &mut hints.aero);
         let (mass, thrust) = self.vehicle.mass_thrust(t, stage);

@@ -311,6 +311,10 @@ pub fn rk_gill_step(
         (a_mid, sc0.at(a_mid).cos),
         (a1, sc0.at(a1).cos),
     );
+    // The start's conditions, when given for this very point, serve as the
+    // first stage and as the atmosphere's reference for the others.
+    let start = start.filter(|k| k.t == t && k.x == x && k.v == v && k.stage == stage);
+    let reference = start.map(|k| (k.h, k.rho));
     // The inner stages need V̇ only: its look-ups alone (see [`Model::v_dot_at`]).
     let mut rate = |tt: f64,
                     xx: f64,
@@ -319,15 +323,13 @@ pub fn rk_gill_step(
      -> Result<(f64, f64), GuidanceError> {
         Ok((
             h * vv,
-            h * model.v_dot_at(tt, xx, vv, stage, alpha, cos, hints)?,
+            h * model.v_dot_at(tt, xx, vv, stage, alpha, cos, reference, hints)?,
         ))
     };
     let r = std::f64::consts::FRAC_1_SQRT_2;
     let (k1x, k1v) = match start {
-        Some(k) if k.t == t && k.x == x && k.v == v && k.stage == stage => {
-            (h * v, h * model.v_dot_cos(k, a0.0, a0.1))
-        }
-        _ => rate(t, x, v, a0)?,
+        Some(k) => (h * v, h * model.v_dot_cos(k, a0.0, a0.1)),
+        None => rate(t, x, v, a0)?,
     };
     let (k2x, k2v) = rate(t + 0.5 * h, x + 0.5 * k1x, v + 0.5 * k1v, a_mid)?;
     let (k3x, k3v) = rate(
