@@ -163,7 +163,8 @@ impl Atmosphere {
     /// no shortcut.
     #[inline]
     pub fn near(self, h: f64, reference: (f64, f64), hint: usize) -> Option<AirState> {
-        if self != Atmosphere::Paper || !(h <= PAPER_H_MAX) {
+        // (NaN fails the range test, as in the direct form)
+        if self != Atmosphere::Paper || h.is_nan() || h > PAPER_H_MAX {
             return None;
         }
         let b = &paper_bands()[hint.min(19)];
@@ -495,12 +496,19 @@ mod tests {
                     let direct = model.at(h).unwrap();
                     // ρ_ref and the series each round: a few ulp.
                     let rel = ((near.rho - direct.rho) / direct.rho).abs();
-                    assert!(rel < 8.0 * f64::EPSILON, "{model} h = {h} (ref {h_ref}): {rel:e}");
+                    assert!(
+                        rel < 8.0 * f64::EPSILON,
+                        "{model} h = {h} (ref {h_ref}): {rel:e}"
+                    );
                     assert_eq!(near.a, direct.a);
                 }
             }
         }
-        assert!(Atmosphere::Paper.near(20_000.5, (19_999.5, 0.09), 19).is_none());
+        assert!(
+            Atmosphere::Paper
+                .near(20_000.5, (19_999.5, 0.09), 19)
+                .is_none()
+        );
         assert!(Atmosphere::Isa76.near(1000.5, (1000.0, 1.1), 0).is_none());
     }
 

@@ -487,3 +487,33 @@ fn one_evaluation_stop_honours_the_bound() {
     let far = solve(&fp, 0.01 + 2e-3, 1.0, &opts).unwrap();
     assert!(far.iterations >= 2 && far.alpha == 0.01, "{far:?}");
 }
+
+/// The sine and cosine of α carried from step to step by the angle addition
+/// stay within a few ulp of libm's (re-anchored every REANCHOR_STEPS
+/// steps), over the whole example.
+#[test]
+fn carried_sine_and_cosine_stay_at_rounding() {
+    let model = example_model(23_000.0, 1.0);
+    let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
+    let mut worst: f64 = 0.0;
+    let mut steps = 0;
+    while g.state().t < 25.0 - 1e-9 {
+        let t = g.state().t + 1e-3;
+        g.step_to(t, |_| {}).unwrap();
+        let st = g.state();
+        let (s, c) = st.hist_alpha[0].sin_cos();
+        worst = worst
+            .max(((st.sin_cos[0] - s) / s).abs())
+            .max((st.sin_cos[1] - c).abs());
+        steps += 1;
+    }
+    assert!(steps > 20_000);
+    println!(
+        "worst drift of the carried sin, cos: {:.1} ulp",
+        worst / f64::EPSILON
+    );
+    // Measured 17.5 ulp with re-anchoring every 64 steps (about a quarter
+    // ulp per step); 32 leaves room for other platforms' libm.
+    assert!(worst < 32.0 * f64::EPSILON, "drift {worst:e}");
+    assert!(g.state().check().is_ok());
+}

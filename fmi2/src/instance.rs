@@ -524,8 +524,9 @@ pub enum Out<'a> {
 // ------------------------------------------------------------------ snapshots
 
 const MAGIC: &[u8; 8] = b"FMI2SNAP";
-/// Version of the serialized snapshot format.
-pub const SNAPSHOT_VERSION: u32 = 1;
+/// Version of the serialized snapshot format (2: the guidance solver's state
+/// carries sin α and cos α).
+pub const SNAPSHOT_VERSION: u32 = 2;
 
 /// Serializes a snapshot: a self-describing envelope (magic, format version,
 /// model identifier, GUID, machine state, times), the model's bytes, and a

@@ -88,8 +88,20 @@ mod tests {
 
     #[test]
     fn ceil_count_is_ceil_at_least_one() {
-        for q in [-3.0, -0.5, 0.0, 1e-12, 0.999_999, 1.0, 1.0 + 1e-15, 2.5, 1000.0, 999.999_999_999, 4.0e9 + 0.5] {
-            let want = (q as f64).ceil().max(1.0) as u64;
+        for q in [
+            -3.0,
+            -0.5,
+            0.0,
+            1e-12,
+            0.999_999,
+            1.0,
+            1.0 + 1e-15,
+            2.5,
+            1000.0,
+            999.999_999_999,
+            4.0e9 + 0.5,
+        ] {
+            let want = q.ceil().max(1.0) as u64;
             assert_eq!(ceil_count(q), want, "q = {q}");
         }
         assert_eq!(ceil_count(f64::NAN), 1);

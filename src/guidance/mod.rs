@@ -214,6 +214,9 @@ pub struct State {
     pub hist_t: [f64; 3],
     /// α at those points, newest first.
     pub hist_alpha: [f64; 3],
+    /// sin α and cos α at the last point: carried from step to step by the
+    /// angle addition ([`sincos`]), from libm every [`REANCHOR_STEPS`] steps.
+    pub sin_cos: [f64; 2],
     /// Number of α values computed so far (1 after initialisation).
     pub count: u64,
     /// Start time t0, s.
@@ -253,9 +256,26 @@ impl State {
         if self.count <= 2 && self.hist_t[k - 1] != self.t0 {
             return Err("the startup history does not begin at t0".into());
         }
+        // The carried sine and cosine: those of the last α, to well within
+        // what the angle addition drifts between re-anchorings (~1e-14).
+        let (sin, cos) = self.hist_alpha[0].sin_cos();
+        let [s, c] = self.sin_cos;
+        if !((s - sin).abs() <= 1e-12 && (c - cos).abs() <= 1e-12) {
+            return Err(format!(
+                "sin α, cos α = {s}, {c} are not those of α = {}",
+                self.hist_alpha[0]
+            ));
+        }
         Ok(())
     }
 }
+
+/// Every this many steps the sine and cosine of α are taken from libm
+/// instead of carried by the angle addition, which bounds the drift of the
+/// carried values (measured: about a quarter ulp per step, 17.5 ulp at most
+/// over the example) to rounding level. Part of the method's arithmetic: a
+/// state restored anywhere continues bit for bit.
+pub const REANCHOR_STEPS: u64 = 64;
 
 /// The solver: a shared model and its own state.
 #[derive(Debug, Clone)]
@@ -425,6 +445,10 @@ impl Guidance {
                 v: l.v0,
                 hist_t: [t0; 3],
                 hist_alpha: [sol.alpha; 3],
+                sin_cos: {
+                    let (s, c) = sol.alpha.sin_cos();
+                    [s, c]
+                },
                 count: 1,
                 t0,
                 sample: s,
@@ -650,7 +674,16 @@ impl Guidance {
         let diff = self.differences(t_new);
         let it = &self.options.iteration;
 
-        let sc_prev = SinCos::new(alpha_prev);
+        let sc_prev = if self.state.count.is_multiple_of(REANCHOR_STEPS) {
+            SinCos::new(alpha_prev)
+        } else {
+            let [sin, cos] = self.state.sin_cos;
+            SinCos {
+                angle: alpha_prev,
+                sin,
+                cos,
+            }
+        };
         let alphas = (sc_prev, self.predict(t_mid), self.predict(t_new));
         let start = self.last.as_ref();
         let mut hints = self.hints;
@@ -670,6 +703,7 @@ impl Guidance {
             iterations += sol.iterations;
         }
         let alpha = sol.alpha;
+        debug_assert_eq!(sc.angle, alpha);
         let (q, eps) = (diff.rate(alpha), diff.accel(alpha));
         let beta = law::beta_sc(&k, &sc, q, eps)?;
 
@@ -679,6 +713,7 @@ impl Guidance {
         st.v = k.v;
         st.hist_t = [t_new, hist_t[0], hist_t[1]];
         st.hist_alpha = [alpha, hist_alpha[0], hist_alpha[1]];
+        st.sin_cos = [sc.sin, sc.cos];
         st.count += 1;
         st.sample = sample(&k, alpha, beta, q, eps, iterations, sol.lambda);
         st.diagnostics.steps += 1;
