@@ -89,7 +89,7 @@ mod tests {
     #[test]
     fn ceil_count_is_ceil_at_least_one() {
         for q in [
-            -3.0,
+            -3.0_f64,
             -0.5,
             0.0,
             1e-12,
