@@ -59,9 +59,9 @@ pub trait Model: Clone + Send + 'static {
     fn set_string(&mut self, vr: u32, value: &str);
     /// Leaves initialization mode at `start_time`: validate, load, compute the
     /// initial outputs. An error message names the variable or file at fault.
-    fn exit_initialization(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String>;
+    fn exit_initialization(&mut self, start_time: f64, log: &impl Log) -> Result<(), String>;
     /// Advances from `t` (the instance's current time) by `h`.
-    fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> StepOutcome;
+    fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome;
     /// The model's part of a serialized snapshot.
     fn to_bytes(&self) -> Vec<u8>;
     /// The inverse of [`Model::to_bytes`]; refuses what it did not write.

@@ -121,6 +121,53 @@ impl RocketGuidance {
     }
 }
 
+// The rare paths of a step, out of line (`#[cold]`): the common one stays
+// short, which matters when an importer runs much other code between steps.
+
+/// Warns, once, that Mach left the table.
+#[cold]
+#[inline(never)]
+fn report_clamps(run: &mut Run, clamps: u64, log: &impl Log) {
+    if run.clamps_reported == 0 && log.enabled("logStatusWarning") {
+        let d = &run.solver.state().diagnostics;
+        for w in d.warnings(run.solver.model()) {
+            log.log(fmi2Status::fmi2Warning, "logStatusWarning", &w);
+        }
+    }
+    run.clamps_reported = clamps;
+}
+
+/// The `logSolver` line of a step.
+#[cold]
+#[inline(never)]
+fn log_step(run: &Run, log: &impl Log) {
+    let s = run.solver.current();
+    log.log(
+        fmi2Status::fmi2OK,
+        "logSolver",
+        &format!(
+            "t = {} s: alpha = {} rad, beta = {} rad, V = {} m/s, {} iterations, lambda = {:e}, stage {}",
+            s.t + run.start_time,
+            s.alpha,
+            s.beta,
+            s.v,
+            s.iterations,
+            s.lambda,
+            s.stage.name()
+        ),
+    );
+}
+
+/// A step the solver refused: where it stopped, and why.
+#[cold]
+#[inline(never)]
+fn discarded(run: &Run, e: rocket_guidance::GuidanceError) -> StepOutcome {
+    StepOutcome::Discard {
+        reached: run.solver.current().t + run.start_time,
+        reason: e.to_string(),
+    }
+}
+
 /// The Real outputs in value-reference order, `alpha` (vr::ALPHA) to `mass`
 /// (vr::MASS).
 fn outputs(s: &rocket_guidance::guidance::Sample) -> [f64; 9] {
@@ -233,7 +280,7 @@ impl Model for RocketGuidance {
         self.rocket.set_string(r, v);
     }
 
-    fn exit_initialization(&mut self, start_time: f64, log: &dyn Log) -> Result<(), String> {
+    fn exit_initialization(&mut self, start_time: f64, log: &impl Log) -> Result<(), String> {
         let run = self.build(start_time)?;
         if log.enabled("logSolver") {
             let s = run.solver.current();
@@ -250,7 +297,7 @@ impl Model for RocketGuidance {
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> StepOutcome {
+    fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome {
         let measured = self.measured();
         let (x_in, v_in) = (self.x_in, self.v_in);
         let Some(run) = self.run.as_mut() else {
@@ -266,33 +313,17 @@ impl Model for RocketGuidance {
         }
         let target = t + h - run.start_time;
         let result = run.solver.step_to(target, |_| {});
-        let s = run.solver.current();
         let d = &run.solver.state().diagnostics;
         let clamps = d.mach_below + d.mach_above;
         if clamps > run.clamps_reported {
-            if run.clamps_reported == 0 && log.enabled("logStatusWarning") {
-                for w in d.warnings(run.solver.model()) {
-                    log.log(fmi2Status::fmi2Warning, "logStatusWarning", &w);
-                }
-            }
-            run.clamps_reported = clamps;
+            report_clamps(run, clamps, log);
         }
         if log.enabled("logSolver") {
-            log.log(
-                fmi2Status::fmi2OK,
-                "logSolver",
-                &format!(
-                    "t = {} s: alpha = {} rad, beta = {} rad, V = {} m/s, {} iterations, lambda = {:e}, stage {}",
-                    s.t + run.start_time, s.alpha, s.beta, s.v, s.iterations, s.lambda, s.stage.name()
-                ),
-            );
+            log_step(run, log);
         }
         match result {
             Ok(()) => StepOutcome::Done,
-            Err(e) => StepOutcome::Discard {
-                reached: s.t + run.start_time,
-                reason: e.to_string(),
-            },
+            Err(e) => discarded(run, e),
         }
     }
 

@@ -79,10 +79,10 @@ impl Model for NullUnit {
     }
     fn set_integer(&mut self, _: u32, _: i32) {}
     fn set_string(&mut self, _: u32, _: &str) {}
-    fn exit_initialization(&mut self, _: f64, _: &dyn Log) -> Result<(), String> {
+    fn exit_initialization(&mut self, _: f64, _: &impl Log) -> Result<(), String> {
         Ok(())
     }
-    fn do_step(&mut self, _: f64, _: f64, _: &dyn Log) -> StepOutcome {
+    fn do_step(&mut self, _: f64, _: f64, _: &impl Log) -> StepOutcome {
         self.y = self.u;
         StepOutcome::Done
     }

@@ -250,13 +250,13 @@ impl Model for RocketPlant {
         self.rocket.set_string(r, v);
     }
 
-    fn exit_initialization(&mut self, start_time: f64, _log: &dyn Log) -> Result<(), String> {
+    fn exit_initialization(&mut self, start_time: f64, _log: &impl Log) -> Result<(), String> {
         let (aero, mass) = self.rocket.load_tables(self.resources.as_deref())?;
         self.run = Some(self.build(aero, mass, start_time)?);
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64, log: &dyn Log) -> StepOutcome {
+    fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome {
         let beta = self.beta;
         let Some(run) = self.run.as_mut() else {
             return StepOutcome::Error(
