@@ -266,6 +266,17 @@ fn figure_4() {
             "   raw FMU2Slave loop, RocketGuidance {rg:>6.2} µs/step; NullUnit (fmpy's floor) {nu:>6.2} µs/step; ratio {:.3}",
             rg / nu
         );
+        // Our share of a step, after fmpy's own work (cold caches) and right
+        // after another doStep (warm): from the loop with two half steps.
+        let (rg2, nu2) = (
+            field("guidance_split_us_per_step"),
+            field("null_split_us_per_step"),
+        );
+        let first = (rg - nu) * 1e3;
+        let second = ((rg2 - nu2) - (rg - nu)) * 1e3;
+        println!(
+            "   RocketGuidance's share of a step beyond NullUnit: {first:.0} ns after fmpy's own work, {second:.0} ns right after another doStep"
+        );
         println!("   simulate_fmu, the whole example   {:>6.0} ms", sim * 1e3);
     } else {
         println!(

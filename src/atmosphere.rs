@@ -254,8 +254,8 @@ fn paper_k_nodes() -> &'static [f64; 20] {
 }
 
 /// The paper's k_ρ(h), 1/m: linear between the 1-km nodes, k_1 below 1 km.
-/// (The reference form; [`Atmosphere::at`] evaluates the same law per band,
-/// see [`paper_bands`].)
+/// (The reference form; [`Atmosphere::at`] evaluates the same law per 1-km
+/// band as `exp(h (p + q h))`, equal to rounding.)
 pub fn paper_k_rho(h: f64) -> f64 {
     let k = paper_k_nodes();
     if h <= 1000.0 {

@@ -11,11 +11,16 @@
 //!    `V̇ = (T cos α − D)/m − g sin θ` (13.a, 13.b). Gill's variant is the
 //!    paper's; it has the stage times and the order of the classical RK4 and
 //!    differs only in the weights (chosen by Gill to curb round-off with little
-//!    storage), so either gives the same 4th order here.
+//!    storage), so either gives the same 4th order here. The first stage
+//!    reuses the previous step's end conditions; the three inner stages look
+//!    up only what V̇ needs, with the density from the step's start by a series
+//!    ([`Model::v_dot_at`], [`crate::atmosphere::Atmosphere::near`]).
 //! 3. **Solve for α_i**: with `α̇_i = b1 α_i + b2`, `α̈_i = c1 α_i + c2` (14, 16,
 //!    [`differences`]) eq. (12) becomes the fixed point `α = f(α)` (17)-(19),
 //!    iterated from `α_{i−1}` (23) until the bound (22) is below the tolerance
-//!    ([`law::solve`]).
+//!    ([`law::solve`]; λ from the slope of f after the first iterate, from the
+//!    ratio of changes after that). sin α and cos α come from the state,
+//!    carried by the angle addition ([`sincos`], [`REANCHOR_STEPS`]).
 //! 4. Optionally (**corrector**), redo 2 and 3 once with α at the stage times
 //!    interpolated through the new α_i instead of extrapolated.
 //! 5. **β_i** from (10) with α̇_i, α̈_i from (14) ([`law::beta`]).
