@@ -517,3 +517,19 @@ fn carried_sine_and_cosine_stay_at_rounding() {
     assert!(worst < 32.0 * f64::EPSILON, "drift {worst:e}");
     assert!(g.state().check().is_ok());
 }
+
+/// A solver restored from its own state before every step (no cached
+/// conditions, the look-ups of the start evaluated afresh) gives the
+/// uninterrupted run bit for bit, through the breakpoints.
+#[test]
+fn restoring_before_every_step_changes_nothing() {
+    let model = example_model(50_000.0, 1.0);
+    let whole = run(&model, 1e-3, 3.5);
+    let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
+    for s in &whole.samples[1..] {
+        let state = *g.state();
+        g.restore(state).unwrap();
+        g.step_to(s.t, |_| {}).unwrap();
+        assert_eq!(g.current(), s, "at t = {}", s.t);
+    }
+}

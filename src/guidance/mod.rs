@@ -317,9 +317,10 @@ impl Trajectory {
 }
 
 /// One Runge-Kutta-Gill step of (x, V) over `[t, t+h]`, with α given at the
-/// stage times t (with its sine and cosine), t+h/2 and t+h. Returns (x, V) at t+h. `start`, when given,
-/// are the conditions at (t, x, V) in `stage` already evaluated (the end of the
-/// previous step): they are used instead of evaluating them again.
+/// stage times t (with its sine and cosine), t+h/2 and t+h. Returns (x, V) at
+/// t+h. `start`, when given for (t, x, V) in `stage`, are the conditions there
+/// already evaluated (the end of the previous step): they are used instead of
+/// evaluating them again.
 pub fn rk_gill_step(
     model: &Model,
     stage: Stage,
@@ -336,10 +337,19 @@ pub fn rk_gill_step(
         (a_mid, sc0.at(a_mid).cos),
         (a1, sc0.at(a1).cos),
     );
-    // The start's conditions, when given for this very point, serve as the
-    // first stage and as the atmosphere's reference for the others.
-    let start = start.filter(|k| k.t == t && k.x == x && k.v == v && k.stage == stage);
-    let reference = start.map(|k| (k.h, k.rho));
+    // The conditions at the start, the previous step's end when given for this
+    // very point, else evaluated here (the same values: a function of
+    // (t, x, V, stage) alone, so a restored solver continues bit for bit):
+    // the first stage, and the atmosphere's reference for the others.
+    let evaluated;
+    let start = match start.filter(|k| k.t == t && k.x == x && k.v == v && k.stage == stage) {
+        Some(k) => k,
+        None => {
+            evaluated = model.conditions_hinted(t, x, v, stage, hints)?;
+            &evaluated
+        }
+    };
+    let reference = Some((start.h, start.rho));
     // The inner stages need V̇ only: its look-ups alone (see [`Model::v_dot_at`]).
     let mut rate = |tt: f64,
                     xx: f64,
@@ -352,10 +362,7 @@ pub fn rk_gill_step(
         ))
     };
     let r = std::f64::consts::FRAC_1_SQRT_2;
-    let (k1x, k1v) = match start {
-        Some(k) => (h * v, h * model.v_dot_cos(k, a0.0, a0.1)),
-        None => rate(t, x, v, a0)?,
-    };
+    let (k1x, k1v) = (h * v, h * model.v_dot_cos(start, a0.0, a0.1));
     let (k2x, k2v) = rate(t + 0.5 * h, x + 0.5 * k1x, v + 0.5 * k1v, a_mid)?;
     let (k3x, k3v) = rate(
         t + 0.5 * h,
