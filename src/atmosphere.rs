@@ -331,6 +331,7 @@ fn paper_band_of(h: f64, bands: &[PaperBand; 20]) -> usize {
 #[inline]
 fn paper(h: f64, hint: &mut usize) -> Result<AirState, AltitudeOutOfRange> {
     if h.is_nan() || h > PAPER_H_MAX {
+        crate::error::rare();
         return Err(AltitudeOutOfRange {
             h,
             model: Atmosphere::Paper,
@@ -341,6 +342,7 @@ fn paper(h: f64, hint: &mut usize) -> Result<AirState, AltitudeOutOfRange> {
     let bands = paper_bands();
     let mut j = (*hint).min(19);
     if !(h >= bands[j].lo && h < bands[j].hi) {
+        crate::error::rare();
         j = paper_band_of(h, bands);
         *hint = j;
     }

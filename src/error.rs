@@ -32,6 +32,13 @@ pub(crate) fn require(
     }
 }
 
+/// Marks the branch it is called in as rare (an error, a table-search miss):
+/// the compiler lays such branches out of the hot path, which keeps the
+/// code a step runs through short and contiguous.
+#[cold]
+#[inline(never)]
+pub(crate) fn rare() {}
+
 /// Why the solver could not produce the next point.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GuidanceError {

@@ -268,6 +268,7 @@ impl Model {
         hints: &mut Hints,
     ) -> Result<(f64, AirState), GuidanceError> {
         if v.is_nan() || v <= 0.0 {
+            crate::error::rare();
             return Err(GuidanceError::NonPositiveSpeed { t, v });
         }
         let h = self.altitude(x);

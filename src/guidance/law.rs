@@ -215,6 +215,7 @@ pub fn solve_from(
             (fp.f_sc(&sc), f64::NAN)
         };
         if !next.is_finite() {
+            crate::error::rare();
             return Err(GuidanceError::Singular {
                 t,
                 quantity: "the fixed-point iterate alpha",
@@ -240,6 +241,7 @@ pub fn solve_from(
         }
         if n >= 2 {
             if lambda >= 1.0 {
+                crate::error::rare();
                 return Err(GuidanceError::NotContracting {
                     t,
                     lambda,
@@ -272,6 +274,7 @@ fn finish(
     opts: &IterationOptions,
 ) -> Result<Solution, GuidanceError> {
     if alpha.abs() >= opts.alpha_max {
+        crate::error::rare();
         return Err(GuidanceError::AlphaOutOfRange {
             t,
             alpha,
@@ -319,6 +322,7 @@ pub fn beta_sc(
         + k.xi_bar * (alpha * c.cla * cos + k.cd(alpha) * sin);
     let beta = moment / control;
     if !beta.is_finite() || control == 0.0 {
+        crate::error::rare();
         return Err(GuidanceError::Singular {
             t: k.t,
             quantity: "the control power C_m^β − ξ̄ C_L^β cos α",
