@@ -7,6 +7,17 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_rocket-guidance"))
 }
 
+/// Runs the command and asserts that it succeeded (stderr in the message).
+fn run_ok(cmd: &mut Command) -> std::process::Output {
+    let out = cmd.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("rg-cli-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
@@ -22,15 +33,7 @@ fn rows(csv: &str) -> Vec<Vec<f64>> {
 
 #[test]
 fn simulate_writes_the_documented_csv() {
-    let out = bin()
-        .args(["simulate", "--t-final", "1", "--dt", "0.002"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = run_ok(bin().args(["simulate", "--t-final", "1", "--dt", "0.002"]));
     let text = String::from_utf8(out.stdout).unwrap();
     assert_eq!(
         text.lines().next().unwrap(),
@@ -61,51 +64,47 @@ fn simulate_writes_the_documented_csv() {
 fn every_flag_is_accepted() {
     let d = tmp("flags");
     let f = d.join("run.csv");
-    let out = bin()
-        .args([
-            "simulate",
-            "--theta-deg",
-            "20",
-            "--h0",
-            "2000",
-            "--x0",
-            "10",
-            "--v0",
-            "850",
-            "--q0",
-            "0.001",
-        ])
-        .args([
-            "--eps0", "0", "--thrust", "40000", "--t-burn", "2.5", "--t-tail", "0.3", "--m0", "600",
-        ])
-        .args([
-            "--mf",
-            "420",
-            "--area",
-            "1",
-            "--ref-length",
-            "0.7",
-            "--t-final",
-            "4",
-            "--dt",
-            "0.001",
-        ])
-        .args([
-            "--atmosphere",
-            "isa76",
-            "--aero",
-            "data/aero.csv",
-            "--mass",
-            "data/mass.csv",
-        ])
-        .arg("--out")
-        .arg(&f)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    run_ok(
+        bin()
+            .args([
+                "simulate",
+                "--theta-deg",
+                "20",
+                "--h0",
+                "2000",
+                "--x0",
+                "10",
+                "--v0",
+                "850",
+                "--q0",
+                "0.001",
+            ])
+            .args([
+                "--eps0", "0", "--thrust", "40000", "--t-burn", "2.5", "--t-tail", "0.3", "--m0",
+                "600",
+            ])
+            .args([
+                "--mf",
+                "420",
+                "--area",
+                "1",
+                "--ref-length",
+                "0.7",
+                "--t-final",
+                "4",
+                "--dt",
+                "0.001",
+            ])
+            .args([
+                "--atmosphere",
+                "isa76",
+                "--aero",
+                "data/aero.csv",
+                "--mass",
+                "data/mass.csv",
+            ])
+            .arg("--out")
+            .arg(&f),
     );
     let r = rows(&std::fs::read_to_string(&f).unwrap());
     assert_eq!(r.len(), 4001);
@@ -118,19 +117,15 @@ fn every_flag_is_accepted() {
 
 #[test]
 fn step_halving_reports_what_it_reached() {
-    let out = bin()
-        .args([
-            "simulate",
-            "--t-final",
-            "2",
-            "--dt",
-            "0.004",
-            "--tol",
-            "1e-3",
-        ])
-        .output()
-        .unwrap();
-    assert!(out.status.success());
+    let out = run_ok(bin().args([
+        "simulate",
+        "--t-final",
+        "2",
+        "--dt",
+        "0.004",
+        "--tol",
+        "1e-3",
+    ]));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("step halving converged at dt = "), "{err}");
 }
@@ -193,16 +188,7 @@ fn naive_method_refuses_zero_clb() {
 #[test]
 fn example_writes_csvs_figures_and_a_summary() {
     let d = tmp("example");
-    let out = bin()
-        .args(["example", "--dt", "0.004", "--out"])
-        .arg(&d)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = run_ok(bin().args(["example", "--dt", "0.004", "--out"]).arg(&d));
     let summary = String::from_utf8_lossy(&out.stdout);
     assert!(
         summary.contains("23000") && summary.contains("100000"),
@@ -259,17 +245,12 @@ fn sweep_writes_samples_cases_summary_and_plots() {
     let spec = d.join("spec.toml");
     // A wide thrust scatter and low speeds, so that some cases are infeasible.
     std::fs::write(&spec, "seed = 3\n[nominal]\nV0 = 300.0\nh0 = 11000.0\n[quantities.T0]\ndist = \"uniform\"\nlow = 0.0\nhigh = 40000.0\n[quantities.cmbFactor]\ndist = \"normal\"\nsigma = 0.1\n").unwrap();
-    let out = bin()
-        .args(["sweep", "--samples", "24", "--threads", "2", "--spec"])
-        .arg(&spec)
-        .arg("--out")
-        .arg(d.join("o"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = run_ok(
+        bin()
+            .args(["sweep", "--samples", "24", "--threads", "2", "--spec"])
+            .arg(&spec)
+            .arg("--out")
+            .arg(d.join("o")),
     );
     let summary = String::from_utf8_lossy(&out.stdout);
     assert!(
