@@ -1,3 +1,4 @@
+//! Builds the C logger the importer hands to the units.
 fn main() {
     println!("cargo:rerun-if-changed=c/logger.c");
     cc::Build::new()

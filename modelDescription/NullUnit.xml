@@ -1,9 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NullUnit" guid="{59a4d52f-797e-c5d8-a704-0930b6e945a1}" description="Does no work: y = u (a benchmark floor)" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NullUnit" guid="{19ea091e-2e66-2c38-572f-892e447127f1}" description="Does no work: y = u (a benchmark floor)" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NullUnit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <LogCategories>
     <Category name="logStatusError" description="Errors"/>
     <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusDiscard" description="Discarded steps and unavailable statuses"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="25" stepSize="0.001"/>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{b3c0829a-be60-b65e-57ac-4289945aef02}" description="Command law of a canard rocket on a straight line through the atmosphere (A. Codoban&apos;s method): the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{3528b582-d46f-3b04-e056-bad41244d3df}" description="Command law of a canard rocket on a straight line through the atmosphere (A. Codoban&apos;s method): the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -66,7 +66,7 @@
   <DefaultExperiment startTime="0" stopTime="25" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="theta" valueReference="1" description="Angle of the commanded line above the horizontal (-90 to 90 deg)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="theta" valueReference="1" description="Angle of the commanded line above the horizontal (-90 deg &lt; theta &lt; 90 deg)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.2617993877991494"/>
     </ScalarVariable>
     <!-- index 2 -->
@@ -78,31 +78,31 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="V0" valueReference="4" description="Initial speed (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="V0" valueReference="4" description="Initial speed (V0 &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="900.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="q0" valueReference="5" description="Initial pitch rate at t = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0" valueReference="5" description="Initial pitch rate d(alpha)/dt at t = 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="eps0" valueReference="6" description="Initial pitch acceleration at t = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eps0" valueReference="6" description="Initial pitch acceleration d2(alpha)/dt2 at t = 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="T0" valueReference="7" description="Full thrust (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T0" valueReference="7" description="Full thrust (T0 &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="23000.0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="t_a" valueReference="8" description="Burn time, tail-off included (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_a" valueReference="8" description="Burn time, tail-off included (t_a &gt; 0); the mass table must cover [0, t_a]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="3.0"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="t_tr" valueReference="9" description="Duration of the linear thrust tail-off (0 to t_a)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_tr" valueReference="9" description="Duration of the linear thrust tail-off (0 &lt;= t_tr &lt;= t_a)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.4"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="m0" valueReference="10" description="Initial mass (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m0" valueReference="10" description="Initial mass (m0 &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="600.0"/>
     </ScalarVariable>
     <!-- index 11 -->
@@ -110,68 +110,68 @@
       <Real unit="kg" start="400.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="S" valueReference="12" description="Reference area of the aerodynamic coefficients (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S" valueReference="12" description="Reference area of the aerodynamic coefficients (S &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="1.0"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="l" valueReference="13" description="Reference length of the moment coefficients (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l" valueReference="13" description="Reference length of the moment coefficients (l &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.7"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="g" valueReference="14" description="Gravity (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g" valueReference="14" description="Gravity (g &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.80665"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="dt" valueReference="15" description="Largest internal step (&gt; 0); each fmi2DoStep is split into steps no larger than this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dt" valueReference="15" description="Largest internal step (dt &gt; 0); each communication step is split into steps no larger than this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.001"/>
     </ScalarVariable>
     <!-- index 16 -->
+    <ScalarVariable name="alphaTolerance" valueReference="16" description="Stopping tolerance of the fixed-point iteration for alpha, the error bound of eq. (22) (alphaTolerance &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1e-12"/>
+    </ScalarVariable>
+    <!-- index 17 -->
     <ScalarVariable name="cd0Factor" valueReference="40" description="Factor on the CD0 column of the aerodynamic table (dispersion, model error)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 18 -->
     <ScalarVariable name="claFactor" valueReference="41" description="Factor on the CLa column of the aerodynamic table" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 19 -->
     <ScalarVariable name="clbFactor" valueReference="42" description="Factor on the CLb column of the aerodynamic table" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 20 -->
     <ScalarVariable name="cmaFactor" valueReference="43" description="Factor on the Cma column of the aerodynamic table" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 21 -->
     <ScalarVariable name="cmbFactor" valueReference="44" description="Factor on the Cmb column of the aerodynamic table" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 22 -->
     <ScalarVariable name="cmqFactor" valueReference="45" description="Factor on the Cmq column of the aerodynamic table" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- index 22 -->
-    <ScalarVariable name="JFactor" valueReference="46" description="Factor on the J column of the mass table (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
-    </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="xiFactor" valueReference="47" description="Factor on the xi column of the mass table" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="JFactor" valueReference="46" description="Factor on the J column of the mass table (JFactor &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 24 -->
+    <ScalarVariable name="xiFactor" valueReference="47" description="Factor on the xi column of the mass table" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
     <ScalarVariable name="atmosphere" valueReference="1" description="Atmosphere model: paper (eqs. 28-29) or isa76 (U.S. Standard Atmosphere 1976)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Atmosphere" start="1"/>
     </ScalarVariable>
-    <!-- index 25 -->
-    <ScalarVariable name="aeroTable" valueReference="1" description="Aerodynamic table CSV (mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq): absolute path, or relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 26 -->
+    <ScalarVariable name="aeroTable" valueReference="1" description="Aerodynamic table CSV (header mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq; Mach strictly increasing, at least 4 rows; outside its Mach range the end values are held): a path, absolute or relative to the resources folder (the working directory for the command line)" causality="parameter" variability="fixed" initial="exact">
       <String start="aero.csv"/>
     </ScalarVariable>
-    <!-- index 26 -->
-    <ScalarVariable name="massTable" valueReference="2" description="Mass-properties table CSV (t,J,xi): absolute path, or relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start="mass.csv"/>
-    </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="alphaTolerance" valueReference="16" description="Stopping tolerance of the fixed-point iteration for alpha (error bound of eq. 22, &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1e-12"/>
+    <ScalarVariable name="massTable" valueReference="2" description="Mass-properties table CSV (header t,J,xi; t strictly increasing, at least 4 rows, covering [0, t_a]): a path, absolute or relative to the resources folder (the working directory for the command line)" causality="parameter" variability="fixed" initial="exact">
+      <String start="mass.csv"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="stateSource" valueReference="2" description="internal: the solver&apos;s own x and V; measured: x and V reset to x_in and V_in at the start of each step" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketPlant" guid="{9d0ce970-7719-80ed-0ef6-32ee2e631771}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketPlant" guid="{4211fe09-640b-6adf-79af-e2c184a9c1d8}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -53,7 +53,7 @@
   <DefaultExperiment startTime="0" stopTime="25" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="theta" valueReference="1" description="Angle of the commanded line above the horizontal (-90 to 90 deg)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="theta" valueReference="1" description="Angle of the commanded line above the horizontal (-90 deg &lt; theta &lt; 90 deg)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.2617993877991494"/>
     </ScalarVariable>
     <!-- index 2 -->
@@ -65,31 +65,31 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="V0" valueReference="4" description="Initial speed (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="V0" valueReference="4" description="Initial speed (V0 &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="900.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="q0" valueReference="5" description="Initial pitch rate at t = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0" valueReference="5" description="Initial pitch rate d(alpha)/dt at t = 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="eps0" valueReference="6" description="Initial pitch acceleration at t = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eps0" valueReference="6" description="Initial pitch acceleration d2(alpha)/dt2 at t = 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="T0" valueReference="7" description="Full thrust (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T0" valueReference="7" description="Full thrust (T0 &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" start="23000.0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="t_a" valueReference="8" description="Burn time, tail-off included (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_a" valueReference="8" description="Burn time, tail-off included (t_a &gt; 0); the mass table must cover [0, t_a]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="3.0"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="t_tr" valueReference="9" description="Duration of the linear thrust tail-off (0 to t_a)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_tr" valueReference="9" description="Duration of the linear thrust tail-off (0 &lt;= t_tr &lt;= t_a)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.4"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="m0" valueReference="10" description="Initial mass (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m0" valueReference="10" description="Initial mass (m0 &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" start="600.0"/>
     </ScalarVariable>
     <!-- index 11 -->
@@ -97,19 +97,19 @@
       <Real unit="kg" start="400.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="S" valueReference="12" description="Reference area of the aerodynamic coefficients (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="S" valueReference="12" description="Reference area of the aerodynamic coefficients (S &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m2" start="1.0"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="l" valueReference="13" description="Reference length of the moment coefficients (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="l" valueReference="13" description="Reference length of the moment coefficients (l &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.7"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="g" valueReference="14" description="Gravity (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="g" valueReference="14" description="Gravity (g &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.80665"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="dt" valueReference="15" description="Largest internal step (&gt; 0); each fmi2DoStep is split into steps no larger than this" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dt" valueReference="15" description="Largest internal step (dt &gt; 0); each communication step is split into steps no larger than this" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.001"/>
     </ScalarVariable>
     <!-- index 16 -->
@@ -137,7 +137,7 @@
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="JFactor" valueReference="46" description="Factor on the J column of the mass table (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="JFactor" valueReference="46" description="Factor on the J column of the mass table (JFactor &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 23 -->
@@ -149,11 +149,11 @@
       <Enumeration declaredType="Atmosphere" start="1"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="aeroTable" valueReference="1" description="Aerodynamic table CSV (mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq): absolute path, or relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aeroTable" valueReference="1" description="Aerodynamic table CSV (header mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq; Mach strictly increasing, at least 4 rows; outside its Mach range the end values are held): a path, absolute or relative to the resources folder (the working directory for the command line)" causality="parameter" variability="fixed" initial="exact">
       <String start="aero.csv"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="massTable" valueReference="2" description="Mass-properties table CSV (t,J,xi): absolute path, or relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="massTable" valueReference="2" description="Mass-properties table CSV (header t,J,xi; t strictly increasing, at least 4 rows, covering [0, t_a]): a path, absolute or relative to the resources folder (the working directory for the command line)" causality="parameter" variability="fixed" initial="exact">
       <String start="mass.csv"/>
     </ScalarVariable>
     <!-- index 27 -->

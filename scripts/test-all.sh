@@ -19,7 +19,7 @@ bash scripts/valgrind.sh 2000
 
 echo "== package the FMU and build the release CLI"
 cargo xtask fmu
-cargo build --release --package rocket-guidance
+cargo build --release --bin rocket-guidance
 
 echo "== fmu-test: the FMU through fmpy (Python venv with pinned packages)"
 venv="$(bash fmu-test/setup-venv.sh)"

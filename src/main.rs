@@ -8,15 +8,18 @@
 //! up to the last good one, and the reason is printed); 2 bad input (flags or
 //! tables).
 
+#![forbid(unsafe_code)]
+
 mod cli;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use cli::params::ParamArgs;
 use cli::{csv_out, plot};
-use rocket_guidance::atmosphere::Atmosphere;
+use rocket_guidance::InvalidParameter;
 use rocket_guidance::guidance::{Guidance, SolverOptions, Trajectory, halving, naive};
-use rocket_guidance::model::{self, Launch, Parameters};
+use rocket_guidance::model;
+use rocket_guidance::params::Parameters;
 use rocket_guidance::tables::{self, AeroTable, MassTable};
-use rocket_guidance::vehicle::VehicleParams;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -46,7 +49,7 @@ enum Command {
         #[arg(long, default_value = "results")]
         out: PathBuf,
         /// Largest internal step, s.
-        #[arg(long, default_value_t = 1e-3)]
+        #[arg(long, default_value_t = rocket_guidance::params::DT.default, allow_negative_numbers = true)]
         dt: f64,
     },
     /// One run, every parameter a flag (defaults: the paper's example with T0 = 23 000 N).
@@ -75,14 +78,6 @@ enum Command {
 }
 
 #[derive(Clone, Copy, ValueEnum)]
-enum AtmosphereArg {
-    /// The paper's exponential density and linear sound speed, eqs. (28)-(29).
-    Paper,
-    /// The U.S. Standard Atmosphere 1976.
-    Isa76,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
 enum Method {
     /// The paper's method (backward differences and fixed point for alpha).
     Paper,
@@ -92,78 +87,21 @@ enum Method {
 
 #[derive(Args)]
 struct SimulateArgs {
-    /// Line angle above the horizontal theta, degrees.
-    #[arg(long, default_value_t = 15.0)]
-    theta_deg: f64,
-    /// Altitude at x = 0, m.
-    #[arg(long, default_value_t = 1000.0)]
-    h0: f64,
-    /// Initial distance along the line, m.
-    #[arg(long, default_value_t = 0.0)]
-    x0: f64,
-    /// Initial speed V0, m/s.
-    #[arg(long, default_value_t = 900.0)]
-    v0: f64,
-    /// Initial pitch rate q0, rad/s.
-    #[arg(long, default_value_t = 0.0)]
-    q0: f64,
-    /// Initial pitch acceleration eps0, rad/s^2.
-    #[arg(long, default_value_t = 0.0)]
-    eps0: f64,
-    /// Full thrust T0, N.
-    #[arg(long, default_value_t = 23_000.0)]
-    thrust: f64,
-    /// Burn time t_a, including the tail-off, s.
-    #[arg(long, default_value_t = 3.0)]
-    t_burn: f64,
-    /// Thrust tail-off duration t_tr, s.
-    #[arg(long, default_value_t = 0.4)]
-    t_tail: f64,
-    /// Initial mass m0, kg.
-    #[arg(long, default_value_t = 600.0)]
-    m0: f64,
-    /// Mass after burn-out m_f, kg.
-    #[arg(long, default_value_t = 400.0)]
-    mf: f64,
-    /// Reference area S, m^2.
-    #[arg(long, default_value_t = 1.0)]
-    area: f64,
-    /// Reference length l of the moment coefficients, m.
-    #[arg(long, default_value_t = 0.7)]
-    ref_length: f64,
-    /// Gravity, m/s^2.
-    #[arg(long, default_value_t = rocket_guidance::atmosphere::G0)]
-    g: f64,
+    /// The parameters of the run: every registry parameter, the atmosphere and the tables.
+    #[command(flatten)]
+    run: ParamArgs,
     /// End time t_f, s.
-    #[arg(long, default_value_t = 25.0)]
+    #[arg(long, default_value_t = 25.0, allow_negative_numbers = true)]
     t_final: f64,
-    /// Largest internal step, s.
-    #[arg(long, default_value_t = 1e-3)]
-    dt: f64,
     /// Step halving: repeat with dt halved until two runs agree within this relative tolerance (alpha, beta, V).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     tol: Option<f64>,
     /// Most halvings with --tol.
     #[arg(long, default_value_t = 8)]
     max_halvings: u32,
-    /// Fixed-point stopping tolerance on alpha (bound of eq. 22), rad.
-    #[arg(long, default_value_t = 1e-12)]
-    alpha_tol: f64,
     /// Redo each step once with alpha interpolated through the new point (corrector pass).
     #[arg(long)]
     corrector: bool,
-    /// Aerodynamic table CSV (header mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq); default: the bundled one.
-    #[arg(long, value_name = "FILE")]
-    aero: Option<PathBuf>,
-    /// Scale the CL_beta column of the aerodynamic table by this factor.
-    #[arg(long, default_value_t = 1.0)]
-    clb_scale: f64,
-    /// Mass-properties table CSV (header t,J,xi); default: the bundled one.
-    #[arg(long, value_name = "FILE")]
-    mass: Option<PathBuf>,
-    /// Atmosphere model.
-    #[arg(long, value_enum, default_value = "paper")]
-    atmosphere: AtmosphereArg,
     /// Solution method.
     #[arg(long, value_enum, default_value = "paper")]
     method: Method,
@@ -182,6 +120,14 @@ fn input_error(message: impl ToString) -> Failure {
     Failure {
         code: 2,
         message: message.to_string(),
+    }
+}
+
+/// A refused parameter, with the flag that sets it.
+fn parameter_error(e: InvalidParameter) -> Failure {
+    match cli::params::flag_of(e.name) {
+        Some(flag) => input_error(format!("{e} (flag --{flag})")),
+        None => input_error(e),
     }
 }
 
@@ -232,53 +178,23 @@ fn load_tables(
 }
 
 fn run_simulate(a: &SimulateArgs) -> Result<(), Failure> {
-    let (mut aero, mass) = load_tables(a.aero.as_deref(), a.mass.as_deref())?;
-    if a.clb_scale != 1.0 {
-        for row in &mut aero.rows {
-            row[5] *= a.clb_scale;
-        }
-    }
-    let params = Parameters {
-        launch: Launch {
-            theta: a.theta_deg.to_radians(),
-            h0: a.h0,
-            x0: a.x0,
-            v0: a.v0,
-            q0: a.q0,
-            eps0: a.eps0,
-        },
-        vehicle: VehicleParams {
-            m0: a.m0,
-            m_f: a.mf,
-            thrust: a.thrust,
-            t_a: a.t_burn,
-            t_tr: a.t_tail,
-            area: a.area,
-            ref_length: a.ref_length,
-        },
-        g: a.g,
-        atmosphere: match a.atmosphere {
-            AtmosphereArg::Paper => Atmosphere::Paper,
-            AtmosphereArg::Isa76 => Atmosphere::Isa76,
-        },
-        solver: SolverOptions {
-            dt: a.dt,
-            corrector: a.corrector,
-            iteration: rocket_guidance::guidance::law::IterationOptions {
-                tolerance: a.alpha_tol,
-                ..Default::default()
-            },
-            ..Default::default()
-        },
-        factors: Default::default(),
-    };
+    let (aero, mass) = load_tables(a.run.aero.as_deref(), a.run.mass.as_deref())?;
+    let mut params = a.run.params;
+    params.solver.corrector = a.corrector;
     if !(a.t_final.is_finite() && a.t_final > 0.0) {
         return Err(input_error(format!(
             "--t-final {} must be a finite time > 0 s",
             a.t_final
         )));
     }
-    let model = Arc::new(params.build(&aero, &mass).map_err(input_error)?);
+    if let Some(tol) = a.tol
+        && !(tol.is_finite() && tol > 0.0)
+    {
+        return Err(input_error(format!(
+            "--tol {tol} must be a finite relative tolerance > 0"
+        )));
+    }
+    let model = Arc::new(params.build(&aero, &mass).map_err(parameter_error)?);
     let trajectory = match (a.method, a.tol) {
         (Method::Naive, _) => naive::run(&model, &params.solver, a.t_final),
         (Method::Paper, None) => solve(&model, params.solver, a.t_final)?,
@@ -348,7 +264,7 @@ fn run_sweep(
         ),
         None => (DEFAULT_SPEC.to_string(), "data/dispersion.toml".to_string()),
     };
-    let spec = rocket_guidance::dispersion::Spec::parse(&text, &source).map_err(input_error)?;
+    let spec = rocket_guidance_dispersion::Spec::parse(&text, &source).map_err(input_error)?;
     let (aero, mass) = load_tables(aero, mass)?;
     let summary = cli::sweep::run(&spec, &aero, &mass, n, threads, out).map_err(input_error)?;
     println!("{summary}");
@@ -374,7 +290,7 @@ fn run_example(out: &Path, dt: f64) -> Result<(), Failure> {
     for thrust in [23_000.0, 50_000.0, 100_000.0] {
         let mut params = Parameters::paper_example(thrust);
         params.solver.dt = dt;
-        let model = Arc::new(params.build(&aero, &mass).map_err(input_error)?);
+        let model = Arc::new(params.build(&aero, &mass).map_err(parameter_error)?);
         let started = std::time::Instant::now();
         let tr = solve(&model, params.solver, 25.0)?;
         let elapsed = started.elapsed();

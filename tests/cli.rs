@@ -306,3 +306,61 @@ fn sweep_writes_samples_cases_summary_and_plots() {
     );
     std::fs::remove_dir_all(d).unwrap();
 }
+
+/// Every numeric flag takes a negative value the usual way (`--flag -0.5`,
+/// not only `--flag=-0.5`): the run either goes (a descending line, a launch
+/// below sea level, a negative factor) or refuses the value by the
+/// parameter's name and flag, never with a parse error.
+#[test]
+fn every_numeric_flag_takes_a_negative_value() {
+    let d = tmp("negative");
+    let out_csv = d.join("out.csv");
+    for p in &rocket_guidance::params::REAL {
+        let flag = format!("--{}", p.flag);
+        let out = bin()
+            .args(["simulate", "--t-final", "0.01", &flag, "-0.5", "--out"])
+            .arg(&out_csv)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("unexpected argument"), "{flag}: {err}");
+        let bounded = !matches!(p.range, rocket_guidance::params::Range::Finite)
+            && p.flag_unit == rocket_guidance::params::FlagUnit::Si;
+        match out.status.code() {
+            Some(0) | Some(1) => assert!(!bounded, "{flag} -0.5 accepted: {err}"),
+            Some(2) => {
+                assert!(bounded, "{flag} -0.5 refused: {err}");
+                assert!(
+                    err.contains(&format!("parameter {} = -0.5", p.name)) && err.contains(&flag),
+                    "{flag}: {err}"
+                );
+            }
+            c => panic!("{flag}: exit {c:?}: {err}"),
+        }
+    }
+    // A descending line, the example.
+    let out = run_ok(bin().args(["simulate", "--t-final", "0.5", "--theta-deg", "-30"]));
+    let r = rows(&String::from_utf8(out.stdout).unwrap());
+    assert!(
+        r.last().unwrap()[2] < 1000.0,
+        "h falls on a descending line"
+    );
+    let dir = d.to_str().unwrap();
+    for (args, what) in [
+        (&["simulate", "--t-final", "-1"][..], "--t-final -1"),
+        (
+            &["simulate", "--t-final", "1", "--tol", "-1"][..],
+            "--tol -1",
+        ),
+        (
+            &["example", "--dt", "-1", "--out", dir][..],
+            "parameter dt = -1",
+        ),
+    ] {
+        let out = bin().args(args).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("unexpected argument"), "{args:?}: {err}");
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(what), "{args:?}: {err}");
+    }
+}

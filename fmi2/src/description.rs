@@ -7,6 +7,16 @@
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use sha2::{Digest, Sha256};
+use std::sync::OnceLock;
+
+/// The log category of errors; every unit declares it, and its messages
+/// always reach the importer.
+pub const LOG_ERROR: &str = "logStatusError";
+/// The log category of warnings; every unit declares it.
+pub const LOG_WARNING: &str = "logStatusWarning";
+/// The log category of discarded steps and unavailable statuses; every unit
+/// declares it.
+pub const LOG_DISCARD: &str = "logStatusDiscard";
 
 /// FMI 2.0 causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -144,8 +154,34 @@ pub struct Enumeration {
     pub items: &'static [(&'static str, i32, &'static str)],
 }
 
+/// The GUID of a description, computed on first use and kept (38 ASCII
+/// bytes in place: no allocation that outlives the call).
+#[derive(Debug, Default)]
+pub struct GuidCache(OnceLock<[u8; 38]>);
+
+impl GuidCache {
+    /// Empty: the GUID is computed on first use.
+    pub const fn new() -> Self {
+        GuidCache(OnceLock::new())
+    }
+}
+
+impl Clone for GuidCache {
+    /// An empty cache: a cloned description may be changed before use.
+    fn clone(&self) -> Self {
+        GuidCache::new()
+    }
+}
+
+impl PartialEq for GuidCache {
+    /// Caches compare equal: they hold what the descriptions determine.
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
 /// Everything `modelDescription.xml` says.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ModelInfo {
     /// modelName and modelIdentifier.
     pub model_identifier: &'static str,
@@ -153,7 +189,8 @@ pub struct ModelInfo {
     pub description: &'static str,
     /// Version of the unit.
     pub version: &'static str,
-    /// Log categories and their descriptions; the first is errors, the second warnings.
+    /// Log categories and their descriptions; [`LOG_ERROR`], [`LOG_WARNING`]
+    /// and [`LOG_DISCARD`] among them ([`ModelInfo::check`]).
     pub log_categories: &'static [(&'static str, &'static str)],
     /// Default experiment (start, stop, step), s.
     pub default_experiment: (f64, f64, f64),
@@ -166,6 +203,8 @@ pub struct ModelInfo {
     /// HTML paragraphs for `documentation/index.html`: the method, the
     /// conventions, what the inputs do.
     pub about_html: &'static str,
+    /// The GUID, once computed: write `GuidCache::new()`.
+    pub guid_cache: GuidCache,
 }
 
 impl ModelInfo {
@@ -182,24 +221,82 @@ impl ModelInfo {
     }
 
     /// The GUID: derived from the description itself (SHA-256 of the XML
-    /// written with a placeholder GUID), so it changes whenever the variables do.
-    pub fn guid(&self) -> String {
-        let xml = self.xml_with_guid("{00000000-0000-0000-0000-000000000000}");
-        let h = Sha256::digest(xml.as_bytes());
-        let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
-        format!(
-            "{{{}-{}-{}-{}-{}}}",
-            &hex[0..8],
-            &hex[8..12],
-            &hex[12..16],
-            &hex[16..20],
-            &hex[20..32]
-        )
+    /// written with a placeholder GUID), so it changes whenever the variables
+    /// do. Computed once per description.
+    pub fn guid(&self) -> &str {
+        let bytes = self.guid_cache.0.get_or_init(|| {
+            let xml = self.xml_with_guid("{00000000-0000-0000-0000-000000000000}");
+            let h = Sha256::digest(xml.as_bytes());
+            let hex: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
+            let g = format!(
+                "{{{}-{}-{}-{}-{}}}",
+                &hex[0..8],
+                &hex[8..12],
+                &hex[12..16],
+                &hex[16..20],
+                &hex[20..32]
+            );
+            g.as_bytes().try_into().expect("a GUID is 38 ASCII bytes")
+        });
+        std::str::from_utf8(bytes).expect("a GUID is ASCII")
+    }
+
+    /// Whether the description is consistent: the three standard log
+    /// categories declared, value references unique per base type, every
+    /// unit and enumeration a variable uses declared, and every start value
+    /// of an enumeration one of its items. The packager refuses a unit that
+    /// fails this.
+    pub fn check(&self) -> Result<(), String> {
+        let id = self.model_identifier;
+        for c in [LOG_ERROR, LOG_WARNING, LOG_DISCARD] {
+            if !self.log_categories.iter().any(|(n, _)| *n == c) {
+                return Err(format!("{id}: the log category {c} is not declared"));
+            }
+        }
+        for (i, a) in self.variables.iter().enumerate() {
+            for b in &self.variables[i + 1..] {
+                if a.name == b.name {
+                    return Err(format!("{id}: two variables are called {}", a.name));
+                }
+                if a.vr == b.vr && a.base_type() == b.base_type() {
+                    return Err(format!(
+                        "{id}: {} and {} share the {} value reference {}",
+                        a.name,
+                        b.name,
+                        a.base_type().name(),
+                        a.vr
+                    ));
+                }
+            }
+            match a.kind {
+                Kind::Real { unit: Some(u), .. } if !self.units.iter().any(|x| x.name == u) => {
+                    return Err(format!("{id}: {} has the undeclared unit {u}", a.name));
+                }
+                Kind::Enumeration {
+                    declared_type,
+                    start,
+                } => {
+                    let Some(e) = self.enumerations.iter().find(|e| e.name == declared_type) else {
+                        return Err(format!(
+                            "{id}: {} has the undeclared type {declared_type}",
+                            a.name
+                        ));
+                    };
+                    if let Some(s) = start
+                        && !e.items.iter().any(|(_, v, _)| *v == s)
+                    {
+                        return Err(format!("{id}: {} starts at {s}, not an item", a.name));
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(())
     }
 
     /// `modelDescription.xml`.
     pub fn model_description(&self) -> String {
-        self.xml_with_guid(&self.guid())
+        self.xml_with_guid(self.guid())
     }
 
     fn xml_with_guid(&self, guid: &str) -> String {

@@ -1,34 +1,31 @@
-//! The 34 FMI 2.0 Co-Simulation entry points, generic over the [`Model`]. All
-//! the unsafe code of the workspace is here: every function opens the same way
-//! (check the instance pointer and its cookie, check the state machine, catch
-//! any panic, check the argument pointers) and then calls safe code.
+//! The 34 FMI 2.0 Co-Simulation entry points, generic over the [`Model`], and
+//! the only unsafe code of the layer. Every function opens the same way (check
+//! the instance pointer and its cookie, check the state machine, catch any
+//! panic, turn the C arguments into Rust values, refusing NULL arrays with a
+//! logged reason) and then calls the safe rules of [`crate::cosim`] and
+//! [`crate::instance`].
 //!
-//! A unit exports them with [`export_fmi2!`](crate::export_fmi2), which expands
-//! to the 34 `extern "C"` symbols, each a one-line call into this module.
+//! A unit exports them with [`export_fmi2!`](crate::export_fmi2), which
+//! generates the 34 `extern "C"` symbols from the one list of their
+//! prototypes, [`fmi2_functions!`](crate::fmi2_functions) (the importer in
+//! `host/` builds its function table from the same list).
 //!
 //! Ownership: the instance is a `Box<Instance>` handed to the importer as
 //! `fmi2Component` and freed by `fmi2FreeInstance`; snapshots are boxes handed
 //! out by `fmi2GetFMUstate`/`fmi2DeSerializeFMUstate` and freed by
 //! `fmi2FreeFMUstate`. Strings returned by `fmi2GetString` live until the next
 //! call on the same instance. NULL instance pointers are refused with
-//! `fmi2Error` (nothing can be logged without an instance); NULL arrays with
-//! `nvr > 0` are refused with a logged reason.
-//!
-//! Policy on refusals: a call refused for its arguments or its place in the
-//! call sequence changes nothing and leaves the machine state as it was, so the
-//! instance stays usable; a failure of the model itself (bad parameters at
-//! initialization, a failed step) moves it to the `error` state, from which the
-//! standard allows fmi2Reset, fmi2SetFMUstate and fmi2FreeInstance. A panic is
-//! caught, reported as `fmi2Fatal`, and leaves only fmi2FreeInstance.
-#![allow(non_snake_case, clippy::missing_safety_doc)]
+//! `fmi2Error` (nothing can be logged without an instance). A panic is caught,
+//! reported as `fmi2Fatal`, and leaves only fmi2FreeInstance.
+#![allow(non_snake_case, clippy::missing_safety_doc, missing_docs)]
 
-use crate::description::BaseType;
+use crate::description::{BaseType, LOG_ERROR};
 use crate::instance::{
-    Data, Instance, Logger, Model, Out, StepOutcome, Values, c_str, deserialize, serialize,
+    Data, Instance, Log, Logger, Model, Out, Values, c_str, deserialize, serialize,
 };
 use crate::state::{self, MachineState};
 use crate::types::*;
-use std::ffi::{CStr, c_char};
+use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 const COOKIE: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
@@ -48,8 +45,32 @@ pub struct Snapshot<M: Model> {
     bytes: Option<Vec<u8>>,
 }
 
-/// Relative slack when comparing communication times, s per s.
-const TIME_SLACK: f64 = 1e-9;
+/// Calls the importer's logger, if it gave one, with `message` as the one
+/// argument of the format `"%s"` (so a '%' in it is printed, not interpreted).
+pub(crate) fn call_logger(
+    callbacks: &fmi2CallbackFunctions,
+    instance_name: &CStr,
+    status: fmi2Status,
+    category: &CStr,
+    message: &CStr,
+) {
+    let Some(f) = callbacks.logger else {
+        return;
+    };
+    // SAFETY: the logger is the importer's fmi2CallbackLogger, a C variadic
+    // function, called with the format "%s" and one C string; every string
+    // outlives the call.
+    unsafe {
+        f(
+            callbacks.componentEnvironment,
+            instance_name.as_ptr(),
+            status,
+            category.as_ptr(),
+            c"%s".as_ptr(),
+            message.as_ptr(),
+        )
+    }
+}
 
 unsafe fn get<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
     if c.is_null() {
@@ -76,8 +97,8 @@ fn guard<M: Model>(
     mask: u16,
     body: impl FnOnce(&mut Instance<M>) -> fmi2Status,
 ) -> fmi2Status {
-    let ptr = c;
-    let Some(inst) = (unsafe { get::<M>(ptr) }) else {
+    // SAFETY: see `get`.
+    let Some(inst) = (unsafe { get::<M>(c) }) else {
         return fmi2Status::fmi2Error;
     };
     let s = inst.data.state;
@@ -103,13 +124,11 @@ fn guard<M: Model>(
         Err(p) => {
             // SAFETY: the same pointer, valid as above; the borrow inside the
             // closure ended with the unwind.
-            if let Some(inst) = unsafe { get::<M>(ptr) } {
+            if let Some(inst) = unsafe { get::<M>(c) } {
                 inst.data.state = MachineState::Fatal;
-                let cat = M::info().log_categories[0].0;
-                crate::instance::Log::log(
-                    &inst.log(),
+                inst.log().log(
                     fmi2Status::fmi2Fatal,
-                    cat,
+                    LOG_ERROR,
                     &format!(
                         "{func}: internal error (panic: {}); the instance is unusable",
                         panic_message(&*p)
@@ -119,6 +138,13 @@ fn guard<M: Model>(
             fmi2Status::fmi2Fatal
         }
     }
+}
+
+/// [`guard`] with the function's mask from the state table, at compile time.
+macro_rules! guarded {
+    ($c:expr, $func:literal, |$inst:ident| $body:expr) => {
+        guard::<M>($c, $func, const { state::mask_of($func) }, |$inst| $body)
+    };
 }
 
 /// A slice from a C array, or a logged refusal for NULL with n > 0.
@@ -156,6 +182,38 @@ unsafe fn slice_mut<'a, T>(
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
 }
 
+/// C strings as UTF-8, or a logged refusal naming the bad element.
+unsafe fn strings<'a>(
+    inst: &Instance<impl Model>,
+    func: &str,
+    what: &str,
+    ptrs: &[fmi2String],
+) -> Result<Vec<&'a str>, fmi2Status> {
+    let mut out = Vec::with_capacity(ptrs.len());
+    for (i, p) in ptrs.iter().enumerate() {
+        if p.is_null() {
+            return Err(inst.error(func, &format!("{what}[{i}] is NULL")));
+        }
+        // SAFETY: a non-null fmi2String is a NUL-terminated C string that
+        // outlives the call.
+        match c_str(unsafe { CStr::from_ptr(*p) }, &format!("{what}[{i}]")) {
+            Ok(s) => out.push(s),
+            Err(e) => return Err(inst.error(func, &e)),
+        }
+    }
+    Ok(out)
+}
+
+/// Writes `v` through the importer's pointer, or refuses NULL.
+unsafe fn write<T>(inst: &Instance<impl Model>, func: &str, p: *mut T, v: T) -> fmi2Status {
+    if p.is_null() {
+        return inst.error(func, "value is NULL");
+    }
+    // SAFETY: p points to the importer's variable of type T.
+    unsafe { *p = v };
+    fmi2Status::fmi2OK
+}
+
 macro_rules! tri {
     ($e:expr) => {
         match $e {
@@ -171,22 +229,22 @@ macro_rules! tri {
 /// the standard's).
 pub fn text<M: Model>(documentation: bool) -> *const c_char {
     use std::sync::OnceLock;
-    static XML: OnceLock<std::ffi::CString> = OnceLock::new();
-    static DOC: OnceLock<std::ffi::CString> = OnceLock::new();
+    static XML: OnceLock<CString> = OnceLock::new();
+    static DOC: OnceLock<CString> = OnceLock::new();
     let (cell, make): (_, fn(&crate::ModelInfo) -> String) = if documentation {
         (&DOC, crate::ModelInfo::documentation)
     } else {
         (&XML, crate::ModelInfo::model_description)
     };
-    cell.get_or_init(|| std::ffi::CString::new(make(M::info())).unwrap_or_default())
+    cell.get_or_init(|| CString::new(make(M::info())).unwrap_or_default())
         .as_ptr()
 }
 
-pub fn fmi2GetTypesPlatform() -> *const c_char {
+pub unsafe fn fmi2GetTypesPlatform<M: Model>() -> *const c_char {
     TYPES_PLATFORM.as_ptr()
 }
 
-pub fn fmi2GetVersion() -> *const c_char {
+pub unsafe fn fmi2GetVersion<M: Model>() -> *const c_char {
     VERSION.as_ptr()
 }
 
@@ -196,27 +254,14 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2SetDebugLogging",
-        const { state::mask_of("fmi2SetDebugLogging") },
-        |inst| {
-            let cats =
-                tri!(unsafe { slice(inst, "fmi2SetDebugLogging", "categories[]", categories, n) });
-            let mut names = Vec::with_capacity(n);
-            for (i, p) in cats.iter().enumerate() {
-                if p.is_null() {
-                    return inst.error("fmi2SetDebugLogging", &format!("categories[{i}] is NULL"));
-                }
-                // SAFETY: a non-null fmi2String is a NUL-terminated C string.
-                match c_str(unsafe { CStr::from_ptr(*p) }, "a category") {
-                    Ok(s) => names.push(s),
-                    Err(e) => return inst.error("fmi2SetDebugLogging", &e),
-                }
-            }
-            inst.set_debug_logging(logging_on != FMI2_FALSE, &names)
-        },
-    )
+    const F: &str = "fmi2SetDebugLogging";
+    guarded!(c, "fmi2SetDebugLogging", |inst| {
+        // SAFETY: the importer's array of n C strings.
+        let cats = tri!(unsafe { slice(inst, F, "categories[]", categories, n) });
+        // SAFETY: as above.
+        let names = tri!(unsafe { strings(inst, F, "categories", cats) });
+        inst.set_debug_logging(logging_on != FMI2_FALSE, &names)
+    })
 }
 
 pub unsafe fn fmi2Instantiate<M: Model>(
@@ -238,66 +283,38 @@ pub unsafe fn fmi2Instantiate<M: Model>(
             // SAFETY: a non-null fmi2String is a NUL-terminated C string.
             (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
         };
-        let info = M::info();
         let name = read(instance_name).unwrap_or_default();
-        let logger = Logger::new(
-            callbacks,
-            &name,
-            logging_on != FMI2_FALSE,
-            info.log_categories.len(),
+        let logger = |on| Logger::new(callbacks, &name, on, M::info().log_categories.len());
+        let checked = crate::cosim::check_instantiation::<M>(
+            instance_name.is_null(),
+            fmu_type,
+            read(guid).as_deref(),
+            read(resource_location).as_deref(),
         );
-        let resources = read(resource_location).map(|u| crate::uri::resource_dir(&u));
-        let probe: Instance<M> = Instance::new(logger, None);
-        let fail = |msg: String| -> fmi2Component {
-            probe.error("fmi2Instantiate", &msg);
-            std::ptr::null_mut()
-        };
-        if instance_name.is_null() {
-            return fail("instanceName is NULL".into());
-        }
-        if fmu_type != FMI2_COSIMULATION {
-            return fail(format!(
-                "fmuType = {fmu_type}: {} is a Co-Simulation unit only (fmi2CoSimulation = 1)",
-                info.model_identifier
-            ));
-        }
-        let expected = info.guid();
-        match read(guid) {
-            Some(g) if g == expected => {}
-            Some(g) => {
-                return fail(format!(
-                    "GUID {g} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds"
-                ));
+        match checked {
+            Ok((resources, warnings)) => {
+                let inst = Instance::<M>::new(logger(logging_on != FMI2_FALSE), resources);
+                for w in warnings {
+                    inst.warning("fmi2Instantiate", &w);
+                }
+                let b = Box::new(Boxed {
+                    cookie: COOKIE,
+                    inst,
+                });
+                Box::into_raw(b) as fmi2Component
             }
-            None => return fail("fmuGUID is NULL".into()),
-        }
-        let resources = match resources {
-            None => {
-                probe.warning(
-                    "fmi2Instantiate",
-                    "fmuResourceLocation is NULL: table paths must be absolute",
-                );
-                None
+            Err(message) => {
+                // Errors reach the importer whatever loggingOn says.
+                Instance::<M>::new(logger(false), None).error("fmi2Instantiate", &message);
+                std::ptr::null_mut()
             }
-            Some(Ok(p)) => Some(p),
-            Some(Err(e)) => return fail(e),
-        };
-        let logger = Logger::new(
-            callbacks,
-            &name,
-            logging_on != FMI2_FALSE,
-            info.log_categories.len(),
-        );
-        let b = Box::new(Boxed {
-            cookie: COOKIE,
-            inst: Instance::<M>::new(logger, resources),
-        });
-        Box::into_raw(b) as fmi2Component
+        }
     });
     r.unwrap_or(std::ptr::null_mut())
 }
 
 pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
+    // SAFETY: see `get`.
     if unsafe { get::<M>(c) }.is_none() {
         return;
     }
@@ -306,9 +323,6 @@ pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
         // so that a second free of the same pointer is refused.
         let mut b = unsafe { Box::from_raw(c as *mut Boxed<M>) };
         b.cookie = 0;
-        if b.inst.data.state == MachineState::StepInProgress {
-            b.inst.warning("fmi2FreeInstance", "freed during a step");
-        }
         drop(b);
     });
 }
@@ -321,95 +335,33 @@ pub unsafe fn fmi2SetupExperiment<M: Model>(
     stop_time_defined: fmi2Boolean,
     stop_time: fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2SetupExperiment",
-        const { state::mask_of("fmi2SetupExperiment") },
-        |inst| {
-            if !start_time.is_finite() {
-                return inst.error(
-                    "fmi2SetupExperiment",
-                    &format!("startTime = {start_time} is not finite"),
-                );
-            }
-            let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
-            if let Some(s) = stop
-                && (s.is_nan() || s < start_time)
-            {
-                return inst.error(
-                    "fmi2SetupExperiment",
-                    &format!("stopTime = {s} is before startTime = {start_time}"),
-                );
-            }
-            let d = &mut inst.data;
-            d.start_time = start_time;
-            d.time = start_time;
-            d.last_successful_time = start_time;
-            d.stop_time = stop;
-            fmi2Status::fmi2OK
-        },
-    )
+    guarded!(c, "fmi2SetupExperiment", |inst| {
+        inst.setup_experiment(
+            start_time,
+            (stop_time_defined != FMI2_FALSE).then_some(stop_time),
+        )
+    })
 }
 
 pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2EnterInitializationMode",
-        const { state::mask_of("fmi2EnterInitializationMode") },
-        |inst| {
-            inst.data.state = MachineState::InitializationMode;
-            fmi2Status::fmi2OK
-        },
-    )
+    guarded!(c, "fmi2EnterInitializationMode", |inst| inst
+        .enter_initialization())
 }
 
 pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2ExitInitializationMode",
-        const { state::mask_of("fmi2ExitInitializationMode") },
-        |inst| {
-            let start = inst.data.start_time;
-            let mut model = inst.data.model.clone();
-            match model.exit_initialization(start, &inst.log()) {
-                Ok(()) => {
-                    inst.data.model = model;
-                    inst.data.state = MachineState::StepComplete;
-                    fmi2Status::fmi2OK
-                }
-                Err(e) => {
-                    inst.data.state = MachineState::Error;
-                    inst.error("fmi2ExitInitializationMode", &e)
-                }
-            }
-        },
-    )
+    guarded!(c, "fmi2ExitInitializationMode", |inst| inst
+        .exit_initialization())
 }
 
 pub unsafe fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2Terminate",
-        const { state::mask_of("fmi2Terminate") },
-        |inst| {
-            inst.data.state = MachineState::Terminated;
-            fmi2Status::fmi2OK
-        },
-    )
+    guarded!(c, "fmi2Terminate", |inst| inst.terminate())
 }
 
 pub unsafe fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2Reset",
-        const { state::mask_of("fmi2Reset") },
-        |inst| {
-            inst.reset();
-            fmi2Status::fmi2OK
-        },
-    )
+    guarded!(c, "fmi2Reset", |inst| inst.reset())
 }
 
+/// fmi2GetReal/Integer/Boolean: the arrays, then the safe get.
 unsafe fn get_numbers<M: Model, T>(
     c: fmi2Component,
     (func, mask): (&'static str, u16),
@@ -420,7 +372,9 @@ unsafe fn get_numbers<M: Model, T>(
     wrap: impl FnOnce(&mut [T]) -> Out<'_>,
 ) -> fmi2Status {
     guard::<M>(c, func, mask, |inst| {
+        // SAFETY: the importer's arrays of n elements.
         let vrs = tri!(unsafe { slice(inst, func, "vr[]", vr, n) });
+        // SAFETY: as above, writable.
         let out = tri!(unsafe { slice_mut(inst, func, "value[]", value, n) });
         inst.get_numbers(func, ty, vrs, wrap(out))
     })
@@ -432,10 +386,12 @@ pub unsafe fn fmi2GetReal<M: Model>(
     n: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
+    const F: &str = "fmi2GetReal";
+    // SAFETY: the importer's arguments, checked inside.
     unsafe {
         get_numbers::<M, f64>(
             c,
-            ("fmi2GetReal", const { state::mask_of("fmi2GetReal") }),
+            (F, const { state::mask_of(F) }),
             BaseType::Real,
             vr,
             n,
@@ -451,10 +407,12 @@ pub unsafe fn fmi2GetInteger<M: Model>(
     n: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
+    const F: &str = "fmi2GetInteger";
+    // SAFETY: the importer's arguments, checked inside.
     unsafe {
         get_numbers::<M, i32>(
             c,
-            ("fmi2GetInteger", const { state::mask_of("fmi2GetInteger") }),
+            (F, const { state::mask_of(F) }),
             BaseType::Integer,
             vr,
             n,
@@ -470,10 +428,12 @@ pub unsafe fn fmi2GetBoolean<M: Model>(
     n: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
+    const F: &str = "fmi2GetBoolean";
+    // SAFETY: the importer's arguments, checked inside.
     unsafe {
         get_numbers::<M, i32>(
             c,
-            ("fmi2GetBoolean", const { state::mask_of("fmi2GetBoolean") }),
+            (F, const { state::mask_of(F) }),
             BaseType::Boolean,
             vr,
             n,
@@ -489,20 +449,19 @@ pub unsafe fn fmi2GetString<M: Model>(
     n: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2GetString",
-        const { state::mask_of("fmi2GetString") },
-        |inst| {
-            let vrs = tri!(unsafe { slice(inst, "fmi2GetString", "vr[]", vr, n) }).to_vec();
-            let out = tri!(unsafe { slice_mut(inst, "fmi2GetString", "value[]", value, n) });
-            let ptrs = tri!(inst.get_strings("fmi2GetString", &vrs));
-            out.copy_from_slice(&ptrs);
-            fmi2Status::fmi2OK
-        },
-    )
+    const F: &str = "fmi2GetString";
+    guarded!(c, "fmi2GetString", |inst| {
+        // SAFETY: the importer's arrays of n elements.
+        let vrs = tri!(unsafe { slice(inst, F, "vr[]", vr, n) }).to_vec();
+        // SAFETY: as above, writable.
+        let out = tri!(unsafe { slice_mut(inst, F, "value[]", value, n) });
+        let ptrs = tri!(inst.get_strings(F, &vrs));
+        out.copy_from_slice(&ptrs);
+        fmi2Status::fmi2OK
+    })
 }
 
+/// fmi2SetReal/Integer/Boolean: the arrays, then the safe set.
 unsafe fn set_numbers<M: Model, T>(
     c: fmi2Component,
     (func, mask): (&'static str, u16),
@@ -513,7 +472,9 @@ unsafe fn set_numbers<M: Model, T>(
     wrap: impl FnOnce(&[T]) -> Values<'_>,
 ) -> fmi2Status {
     guard::<M>(c, func, mask, |inst| {
+        // SAFETY: the importer's arrays of n elements.
         let vrs = tri!(unsafe { slice(inst, func, "vr[]", vr, n) });
+        // SAFETY: as above.
         let vals = tri!(unsafe { slice(inst, func, "value[]", value, n) });
         inst.set(func, ty, vrs, wrap(vals))
     })
@@ -525,10 +486,12 @@ pub unsafe fn fmi2SetReal<M: Model>(
     n: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
+    const F: &str = "fmi2SetReal";
+    // SAFETY: the importer's arguments, checked inside.
     unsafe {
         set_numbers::<M, f64>(
             c,
-            ("fmi2SetReal", const { state::mask_of("fmi2SetReal") }),
+            (F, const { state::mask_of(F) }),
             BaseType::Real,
             vr,
             n,
@@ -544,10 +507,12 @@ pub unsafe fn fmi2SetInteger<M: Model>(
     n: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
+    const F: &str = "fmi2SetInteger";
+    // SAFETY: the importer's arguments, checked inside.
     unsafe {
         set_numbers::<M, i32>(
             c,
-            ("fmi2SetInteger", const { state::mask_of("fmi2SetInteger") }),
+            (F, const { state::mask_of(F) }),
             BaseType::Integer,
             vr,
             n,
@@ -563,10 +528,12 @@ pub unsafe fn fmi2SetBoolean<M: Model>(
     n: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
+    const F: &str = "fmi2SetBoolean";
+    // SAFETY: the importer's arguments, checked inside.
     unsafe {
         set_numbers::<M, i32>(
             c,
-            ("fmi2SetBoolean", const { state::mask_of("fmi2SetBoolean") }),
+            (F, const { state::mask_of(F) }),
             BaseType::Boolean,
             vr,
             n,
@@ -582,32 +549,16 @@ pub unsafe fn fmi2SetString<M: Model>(
     n: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2SetString",
-        const { state::mask_of("fmi2SetString") },
-        |inst| {
-            let vrs = tri!(unsafe { slice(inst, "fmi2SetString", "vr[]", vr, n) });
-            let ptrs = tri!(unsafe { slice(inst, "fmi2SetString", "value[]", value, n) });
-            let mut strs = Vec::with_capacity(n);
-            for (i, p) in ptrs.iter().enumerate() {
-                if p.is_null() {
-                    return inst.error("fmi2SetString", &format!("value[{i}] is NULL"));
-                }
-                // SAFETY: a non-null fmi2String is a NUL-terminated C string.
-                match c_str(unsafe { CStr::from_ptr(*p) }, &format!("value[{i}]")) {
-                    Ok(s) => strs.push(s),
-                    Err(e) => return inst.error("fmi2SetString", &e),
-                }
-            }
-            inst.set(
-                "fmi2SetString",
-                BaseType::String,
-                vrs,
-                Values::String(&strs),
-            )
-        },
-    )
+    const F: &str = "fmi2SetString";
+    guarded!(c, "fmi2SetString", |inst| {
+        // SAFETY: the importer's arrays of n elements.
+        let vrs = tri!(unsafe { slice(inst, F, "vr[]", vr, n) });
+        // SAFETY: as above.
+        let ptrs = tri!(unsafe { slice(inst, F, "value[]", value, n) });
+        // SAFETY: as above.
+        let strs = tri!(unsafe { strings(inst, F, "value", ptrs) });
+        inst.set(F, BaseType::String, vrs, Values::String(&strs))
+    })
 }
 
 unsafe fn snapshot<'a, M: Model>(
@@ -627,69 +578,69 @@ unsafe fn snapshot<'a, M: Model>(
     Ok(snap)
 }
 
+/// Stores `data` in the importer's slot: a new box if it is NULL, else the
+/// snapshot it holds, replaced.
+unsafe fn store<M: Model>(
+    inst: &Instance<M>,
+    func: &str,
+    slot: *mut fmi2FMUstate,
+    data: Data<M>,
+    bytes: Option<Vec<u8>>,
+) -> fmi2Status {
+    if slot.is_null() {
+        return inst.error(func, "FMUstate is NULL");
+    }
+    // SAFETY: slot points to the importer's fmi2FMUstate variable.
+    let slot = unsafe { &mut *slot };
+    if slot.is_null() {
+        *slot = Box::into_raw(Box::new(Snapshot {
+            cookie: SNAP_COOKIE,
+            data,
+            bytes,
+        })) as fmi2FMUstate;
+    } else {
+        // SAFETY: a state the importer got from this unit.
+        let snap = tri!(unsafe { snapshot::<M>(inst, func, *slot) });
+        snap.data = data;
+        snap.bytes = bytes;
+    }
+    fmi2Status::fmi2OK
+}
+
 pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2GetFMUstate",
-        const { state::mask_of("fmi2GetFMUstate") },
-        |inst| {
-            if s.is_null() {
-                return inst.error("fmi2GetFMUstate", "FMUstate is NULL");
-            }
-            // SAFETY: s points to the importer's fmi2FMUstate variable.
-            let slot = unsafe { &mut *s };
-            if slot.is_null() {
-                let b = Box::new(Snapshot {
-                    cookie: SNAP_COOKIE,
-                    data: inst.data.clone(),
-                    bytes: None,
-                });
-                *slot = Box::into_raw(b) as fmi2FMUstate;
-            } else {
-                let snap = tri!(unsafe { snapshot::<M>(inst, "fmi2GetFMUstate", *slot) });
-                snap.data = inst.data.clone();
-                snap.bytes = None;
-            }
-            fmi2Status::fmi2OK
-        },
-    )
+    guarded!(c, "fmi2GetFMUstate", |inst| {
+        // SAFETY: the importer's slot, checked inside.
+        unsafe { store(inst, "fmi2GetFMUstate", s, inst.snapshot(), None) }
+    })
 }
 
 pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2SetFMUstate",
-        const { state::mask_of("fmi2SetFMUstate") },
-        |inst| {
-            let snap = tri!(unsafe { snapshot::<M>(inst, "fmi2SetFMUstate", s) });
-            inst.data = snap.data.clone();
-            fmi2Status::fmi2OK
-        },
-    )
+    guarded!(c, "fmi2SetFMUstate", |inst| {
+        // SAFETY: a state the importer got from this unit, checked inside.
+        let snap = tri!(unsafe { snapshot::<M>(inst, "fmi2SetFMUstate", s) });
+        inst.restore(&snap.data)
+    })
 }
 
 pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2FreeFMUstate",
-        const { state::mask_of("fmi2FreeFMUstate") },
-        |inst| {
-            if s.is_null() {
-                return inst.error("fmi2FreeFMUstate", "FMUstate is NULL");
-            }
-            // SAFETY: s points to the importer's fmi2FMUstate variable.
-            let slot = unsafe { &mut *s };
-            if slot.is_null() {
-                return fmi2Status::fmi2OK;
-            }
-            let snap = tri!(unsafe { snapshot::<M>(inst, "fmi2FreeFMUstate", *slot) });
-            snap.cookie = 0;
-            // SAFETY: our box, checked above, freed once: the slot is cleared.
-            drop(unsafe { Box::from_raw(*slot as *mut Snapshot<M>) });
-            *slot = std::ptr::null_mut();
-            fmi2Status::fmi2OK
-        },
-    )
+    const F: &str = "fmi2FreeFMUstate";
+    guarded!(c, "fmi2FreeFMUstate", |inst| {
+        if s.is_null() {
+            return inst.error(F, "FMUstate is NULL");
+        }
+        // SAFETY: s points to the importer's fmi2FMUstate variable.
+        let slot = unsafe { &mut *s };
+        if slot.is_null() {
+            return fmi2Status::fmi2OK;
+        }
+        // SAFETY: a state the importer got from this unit, checked inside.
+        let snap = tri!(unsafe { snapshot::<M>(inst, F, *slot) });
+        snap.cookie = 0;
+        // SAFETY: our box, checked above, freed once: the slot is cleared.
+        drop(unsafe { Box::from_raw(*slot as *mut Snapshot<M>) });
+        *slot = std::ptr::null_mut();
+        fmi2Status::fmi2OK
+    })
 }
 
 pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
@@ -697,21 +648,17 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
     s: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2SerializedFMUstateSize",
-        const { state::mask_of("fmi2SerializedFMUstateSize") },
-        |inst| {
-            let snap = tri!(unsafe { snapshot::<M>(inst, "fmi2SerializedFMUstateSize", s) });
-            if size.is_null() {
-                return inst.error("fmi2SerializedFMUstateSize", "size is NULL");
-            }
-            let bytes = snap.bytes.get_or_insert_with(|| serialize(&snap.data));
-            // SAFETY: size points to the importer's size_t.
-            unsafe { *size = bytes.len() };
-            fmi2Status::fmi2OK
-        },
-    )
+    const F: &str = "fmi2SerializedFMUstateSize";
+    guarded!(c, "fmi2SerializedFMUstateSize", |inst| {
+        // SAFETY: a state the importer got from this unit, checked inside.
+        let snap = tri!(unsafe { snapshot::<M>(inst, F, s) });
+        let n = snap
+            .bytes
+            .get_or_insert_with(|| serialize(&snap.data))
+            .len();
+        // SAFETY: size points to the importer's size_t, checked inside.
+        unsafe { write(inst, F, size, n) }
+    })
 }
 
 pub unsafe fn fmi2SerializeFMUstate<M: Model>(
@@ -720,35 +667,25 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(
     out: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2SerializeFMUstate",
-        const { state::mask_of("fmi2SerializeFMUstate") },
-        |inst| {
-            let snap = tri!(unsafe { snapshot::<M>(inst, "fmi2SerializeFMUstate", s) });
-            let bytes = snap.bytes.get_or_insert_with(|| serialize(&snap.data));
-            if size != bytes.len() {
-                let n = bytes.len();
-                return inst.error(
-                "fmi2SerializeFMUstate",
+    const F: &str = "fmi2SerializeFMUstate";
+    guarded!(c, "fmi2SerializeFMUstate", |inst| {
+        // SAFETY: a state the importer got from this unit, checked inside.
+        let snap = tri!(unsafe { snapshot::<M>(inst, F, s) });
+        let bytes = snap.bytes.get_or_insert_with(|| serialize(&snap.data));
+        if size != bytes.len() {
+            let n = bytes.len();
+            return inst.error(
+                F,
                 &format!(
                     "size = {size}, but the state takes {n} bytes (see fmi2SerializedFMUstateSize)"
                 ),
             );
-            }
-            let dst = tri!(unsafe {
-                slice_mut(
-                    inst,
-                    "fmi2SerializeFMUstate",
-                    "serializedState[]",
-                    out as *mut u8,
-                    size,
-                )
-            });
-            dst.copy_from_slice(bytes);
-            fmi2Status::fmi2OK
-        },
-    )
+        }
+        // SAFETY: the importer's buffer of `size` bytes.
+        let dst = tri!(unsafe { slice_mut(inst, F, "serializedState[]", out as *mut u8, size) });
+        dst.copy_from_slice(bytes);
+        fmi2Status::fmi2OK
+    })
 }
 
 pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
@@ -757,39 +694,23 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     size: usize,
     s: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2DeSerializeFMUstate",
-        const { state::mask_of("fmi2DeSerializeFMUstate") },
-        |inst| {
-            if s.is_null() {
-                return inst.error("fmi2DeSerializeFMUstate", "FMUstate is NULL");
-            }
-            if bytes.is_null() {
-                return inst.error("fmi2DeSerializeFMUstate", "serializedState is NULL");
-            }
-            // SAFETY: the importer passes `size` readable bytes.
-            let b = unsafe { std::slice::from_raw_parts(bytes as *const u8, size) };
-            let data = match deserialize::<M>(b, inst.resources()) {
-                Ok(d) => d,
-                Err(e) => return inst.error("fmi2DeSerializeFMUstate", &format!("refused: {e}")),
-            };
-            // SAFETY: s points to the importer's fmi2FMUstate variable.
-            let slot = unsafe { &mut *s };
-            if slot.is_null() {
-                *slot = Box::into_raw(Box::new(Snapshot {
-                    cookie: SNAP_COOKIE,
-                    data,
-                    bytes: Some(b.to_vec()),
-                })) as fmi2FMUstate;
-            } else {
-                let snap = tri!(unsafe { snapshot::<M>(inst, "fmi2DeSerializeFMUstate", *slot) });
-                snap.data = data;
-                snap.bytes = Some(b.to_vec());
-            }
-            fmi2Status::fmi2OK
-        },
-    )
+    const F: &str = "fmi2DeSerializeFMUstate";
+    guarded!(c, "fmi2DeSerializeFMUstate", |inst| {
+        if s.is_null() {
+            return inst.error(F, "FMUstate is NULL");
+        }
+        if bytes.is_null() {
+            return inst.error(F, "serializedState is NULL");
+        }
+        // SAFETY: the importer passes `size` readable bytes.
+        let b = unsafe { std::slice::from_raw_parts(bytes as *const u8, size) };
+        let data = match deserialize::<M>(b) {
+            Ok(d) => d,
+            Err(e) => return inst.error(F, &format!("refused: {e}")),
+        };
+        // SAFETY: the importer's slot, checked inside.
+        unsafe { store(inst, F, s, data, Some(b.to_vec())) }
+    })
 }
 
 pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
@@ -801,17 +722,10 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
     _dv_known: *const fmi2Real,
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
+    guarded!(c, "fmi2GetDirectionalDerivative", |inst| inst.not_provided(
         "fmi2GetDirectionalDerivative",
-        const { state::mask_of("fmi2GetDirectionalDerivative") },
-        |inst| {
-            inst.error(
-                "fmi2GetDirectionalDerivative",
-                "not provided (providesDirectionalDerivative=\"false\")",
-            )
-        },
-    )
+        "providesDirectionalDerivative=\"false\""
+    ))
 }
 
 pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
@@ -821,17 +735,10 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
+    guarded!(c, "fmi2SetRealInputDerivatives", |inst| inst.not_provided(
         "fmi2SetRealInputDerivatives",
-        const { state::mask_of("fmi2SetRealInputDerivatives") },
-        |inst| {
-            inst.error(
-                "fmi2SetRealInputDerivatives",
-                "inputs are held constant over a step (canInterpolateInputs=\"false\")",
-            )
-        },
-    )
+        "inputs are held constant over a step: canInterpolateInputs=\"false\""
+    ))
 }
 
 pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
@@ -841,17 +748,10 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
+    guarded!(c, "fmi2GetRealOutputDerivatives", |inst| inst.not_provided(
         "fmi2GetRealOutputDerivatives",
-        const { state::mask_of("fmi2GetRealOutputDerivatives") },
-        |inst| {
-            inst.error(
-                "fmi2GetRealOutputDerivatives",
-                "not provided (maxOutputDerivativeOrder=\"0\")",
-            )
-        },
-    )
+        "maxOutputDerivativeOrder=\"0\""
+    ))
 }
 
 pub unsafe fn fmi2DoStep<M: Model>(
@@ -860,77 +760,14 @@ pub unsafe fn fmi2DoStep<M: Model>(
     h: fmi2Real,
     _no_prior: fmi2Boolean,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2DoStep",
-        const { state::mask_of("fmi2DoStep") },
-        |inst| {
-            let now = inst.data.time;
-            let slack = TIME_SLACK * now.abs().max(1.0);
-            if !(h.is_finite() && h > 0.0) {
-                return inst.error(
-                    "fmi2DoStep",
-                    &format!("communicationStepSize = {h} must be finite and > 0"),
-                );
-            }
-            if !t.is_finite() || (t - now).abs() > slack {
-                return inst.error(
-                    "fmi2DoStep",
-                    &format!("expected currentCommunicationPoint = {now} but was {t}"),
-                );
-            }
-            let end = t + h;
-            if let Some(stop) = inst.data.stop_time
-                && end > stop + TIME_SLACK * stop.abs().max(1.0)
-            {
-                return inst.error(
-                    "fmi2DoStep",
-                    &format!(
-                        "the step to {end} passes the stop time {stop} set by fmi2SetupExperiment"
-                    ),
-                );
-            }
-            let outcome = inst.step(now, end - now);
-            match outcome {
-                StepOutcome::Done => {
-                    inst.data.time = end;
-                    inst.data.last_successful_time = end;
-                    fmi2Status::fmi2OK
-                }
-                StepOutcome::Discard { reached, reason } => {
-                    inst.data.time = reached;
-                    inst.data.last_successful_time = reached;
-                    inst.data.state = MachineState::StepFailed;
-                    let cat = M::info()
-                        .log_categories
-                        .get(2)
-                        .map_or(M::info().log_categories[0].0, |c| c.0);
-                    crate::instance::Log::log(
-                        &inst.log(),
-                        fmi2Status::fmi2Discard,
-                        cat,
-                        &format!(
-                            "fmi2DoStep: step from {t} to {end} discarded at t = {reached}: {reason}"
-                        ),
-                    );
-                    fmi2Status::fmi2Discard
-                }
-                StepOutcome::Error(e) => {
-                    inst.data.state = MachineState::Error;
-                    inst.error("fmi2DoStep", &e)
-                }
-            }
-        },
-    )
+    guarded!(c, "fmi2DoStep", |inst| inst.do_step(t, h))
 }
 
 pub unsafe fn fmi2CancelStep<M: Model>(c: fmi2Component) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2CancelStep",
-        const { state::mask_of("fmi2CancelStep") },
-        |inst| inst.error("fmi2CancelStep", "no asynchronous step to cancel"),
-    )
+    // Allowed only in stepInProgress, which a synchronous unit never enters:
+    // the state machine refuses every call.
+    guarded!(c, "fmi2CancelStep", |inst| inst
+        .error("fmi2CancelStep", "no asynchronous step to cancel"))
 }
 
 pub unsafe fn fmi2GetStatus<M: Model>(
@@ -938,17 +775,12 @@ pub unsafe fn fmi2GetStatus<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2GetStatus",
-        const { state::mask_of("fmi2GetStatus") },
-        |inst| {
-            if value.is_null() {
-                return inst.error("fmi2GetStatus", "value is NULL");
-            }
-            inst.error("fmi2GetStatus", &format!("status kind {kind} is not available: fmi2DoStep is synchronous and never returns fmi2Pending"))
-        },
-    )
+    guarded!(c, "fmi2GetStatus", |inst| {
+        if value.is_null() {
+            return inst.error("fmi2GetStatus", "value is NULL");
+        }
+        inst.status(kind)
+    })
 }
 
 pub unsafe fn fmi2GetRealStatus<M: Model>(
@@ -956,27 +788,15 @@ pub unsafe fn fmi2GetRealStatus<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2GetRealStatus",
-        const { state::mask_of("fmi2GetRealStatus") },
-        |inst| {
-            if value.is_null() {
-                return inst.error("fmi2GetRealStatus", "value is NULL");
-            }
-            if kind != FMI2_LAST_SUCCESSFUL_TIME {
-                return inst.error(
-                    "fmi2GetRealStatus",
-                    &format!(
-                        "status kind {kind} is not a Real status (fmi2LastSuccessfulTime = 2)"
-                    ),
-                );
-            }
-            // SAFETY: value points to the importer's fmi2Real.
-            unsafe { *value = inst.data.last_successful_time };
-            fmi2Status::fmi2OK
-        },
-    )
+    const F: &str = "fmi2GetRealStatus";
+    guarded!(c, "fmi2GetRealStatus", |inst| {
+        if value.is_null() {
+            return inst.error(F, "value is NULL");
+        }
+        let v = tri!(inst.real_status(kind));
+        // SAFETY: value points to the importer's fmi2Real.
+        unsafe { write(inst, F, value, v) }
+    })
 }
 
 pub unsafe fn fmi2GetIntegerStatus<M: Model>(
@@ -984,18 +804,12 @@ pub unsafe fn fmi2GetIntegerStatus<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2GetIntegerStatus",
-        const { state::mask_of("fmi2GetIntegerStatus") },
-        |inst| {
-            let _ = value;
-            inst.error(
-                "fmi2GetIntegerStatus",
-                &format!("status kind {kind}: FMI 2.0 defines no Integer status"),
-            )
-        },
-    )
+    guarded!(c, "fmi2GetIntegerStatus", |inst| {
+        if value.is_null() {
+            return inst.error("fmi2GetIntegerStatus", "value is NULL");
+        }
+        inst.integer_status(kind)
+    })
 }
 
 pub unsafe fn fmi2GetBooleanStatus<M: Model>(
@@ -1003,26 +817,15 @@ pub unsafe fn fmi2GetBooleanStatus<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2GetBooleanStatus",
-        const { state::mask_of("fmi2GetBooleanStatus") },
-        |inst| {
-            if value.is_null() {
-                return inst.error("fmi2GetBooleanStatus", "value is NULL");
-            }
-            if kind != FMI2_TERMINATED {
-                return inst.error(
-                    "fmi2GetBooleanStatus",
-                    &format!("status kind {kind} is not a Boolean status (fmi2Terminated = 3)"),
-                );
-            }
-            // The unit never asks the master to end the simulation.
-            // SAFETY: value points to the importer's fmi2Boolean.
-            unsafe { *value = FMI2_FALSE };
-            fmi2Status::fmi2OK
-        },
-    )
+    const F: &str = "fmi2GetBooleanStatus";
+    guarded!(c, "fmi2GetBooleanStatus", |inst| {
+        if value.is_null() {
+            return inst.error(F, "value is NULL");
+        }
+        let v = tri!(inst.boolean_status(kind));
+        // SAFETY: value points to the importer's fmi2Boolean.
+        unsafe { write(inst, F, value, if v { FMI2_TRUE } else { FMI2_FALSE }) }
+    })
 }
 
 pub unsafe fn fmi2GetStringStatus<M: Model>(
@@ -1030,306 +833,103 @@ pub unsafe fn fmi2GetStringStatus<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    guard::<M>(
-        c,
-        "fmi2GetStringStatus",
-        const { state::mask_of("fmi2GetStringStatus") },
-        |inst| {
-            let _ = value;
-            inst.error(
-                "fmi2GetStringStatus",
-                &format!("status kind {kind}: no step is pending, so there is no pending status"),
-            )
-        },
-    )
+    guarded!(c, "fmi2GetStringStatus", |inst| {
+        if value.is_null() {
+            return inst.error("fmi2GetStringStatus", "value is NULL");
+        }
+        inst.string_status(kind)
+    })
 }
 
-/// Exports the 34 FMI 2.0 Co-Simulation functions for the model type `$m`.
-/// Use it once, in the unit's cdylib crate.
+/// The one list of the 34 FMI 2.0 Co-Simulation functions, with their C
+/// prototypes: `fmi2_functions!(callback, extra…)` expands to
+/// `callback! { [extra…] name(arg: Type, …) -> Return; … }`. The exports
+/// ([`export_fmi2!`](crate::export_fmi2)) and the importer's function table
+/// (`fmi2-host`) are generated from it.
+#[macro_export]
+macro_rules! fmi2_functions {
+    ($callback:path $(, $($extra:tt)*)?) => {
+        $callback! {
+            [$($($extra)*)?]
+            fmi2GetTypesPlatform() -> *const ::std::ffi::c_char;
+            fmi2GetVersion() -> *const ::std::ffi::c_char;
+            fmi2SetDebugLogging(c: $crate::types::fmi2Component, on: $crate::types::fmi2Boolean, n: usize, categories: *const $crate::types::fmi2String) -> $crate::types::fmi2Status;
+            fmi2Instantiate(name: $crate::types::fmi2String, ty: $crate::types::fmi2Type, guid: $crate::types::fmi2String, resources: $crate::types::fmi2String, callbacks: *const $crate::types::fmi2CallbackFunctions, visible: $crate::types::fmi2Boolean, logging_on: $crate::types::fmi2Boolean) -> $crate::types::fmi2Component;
+            fmi2FreeInstance(c: $crate::types::fmi2Component) -> ();
+            fmi2SetupExperiment(c: $crate::types::fmi2Component, tolerance_defined: $crate::types::fmi2Boolean, tolerance: f64, start: f64, stop_defined: $crate::types::fmi2Boolean, stop: f64) -> $crate::types::fmi2Status;
+            fmi2EnterInitializationMode(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status;
+            fmi2ExitInitializationMode(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status;
+            fmi2Terminate(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status;
+            fmi2Reset(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status;
+            fmi2GetReal(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, n: usize, value: *mut f64) -> $crate::types::fmi2Status;
+            fmi2GetInteger(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, n: usize, value: *mut i32) -> $crate::types::fmi2Status;
+            fmi2GetBoolean(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, n: usize, value: *mut i32) -> $crate::types::fmi2Status;
+            fmi2GetString(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, n: usize, value: *mut $crate::types::fmi2String) -> $crate::types::fmi2Status;
+            fmi2SetReal(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, n: usize, value: *const f64) -> $crate::types::fmi2Status;
+            fmi2SetInteger(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, n: usize, value: *const i32) -> $crate::types::fmi2Status;
+            fmi2SetBoolean(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, n: usize, value: *const i32) -> $crate::types::fmi2Status;
+            fmi2SetString(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, n: usize, value: *const $crate::types::fmi2String) -> $crate::types::fmi2Status;
+            fmi2GetFMUstate(c: $crate::types::fmi2Component, state: *mut $crate::types::fmi2FMUstate) -> $crate::types::fmi2Status;
+            fmi2SetFMUstate(c: $crate::types::fmi2Component, state: $crate::types::fmi2FMUstate) -> $crate::types::fmi2Status;
+            fmi2FreeFMUstate(c: $crate::types::fmi2Component, state: *mut $crate::types::fmi2FMUstate) -> $crate::types::fmi2Status;
+            fmi2SerializedFMUstateSize(c: $crate::types::fmi2Component, state: $crate::types::fmi2FMUstate, size: *mut usize) -> $crate::types::fmi2Status;
+            fmi2SerializeFMUstate(c: $crate::types::fmi2Component, state: $crate::types::fmi2FMUstate, bytes: *mut $crate::types::fmi2Byte, size: usize) -> $crate::types::fmi2Status;
+            fmi2DeSerializeFMUstate(c: $crate::types::fmi2Component, bytes: *const $crate::types::fmi2Byte, size: usize, state: *mut $crate::types::fmi2FMUstate) -> $crate::types::fmi2Status;
+            fmi2GetDirectionalDerivative(c: $crate::types::fmi2Component, unknowns: *const $crate::types::fmi2ValueReference, n_unknowns: usize, knowns: *const $crate::types::fmi2ValueReference, n_knowns: usize, dv_known: *const f64, dv_unknown: *mut f64) -> $crate::types::fmi2Status;
+            fmi2SetRealInputDerivatives(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, n: usize, order: *const i32, value: *const f64) -> $crate::types::fmi2Status;
+            fmi2GetRealOutputDerivatives(c: $crate::types::fmi2Component, vr: *const $crate::types::fmi2ValueReference, n: usize, order: *const i32, value: *mut f64) -> $crate::types::fmi2Status;
+            fmi2DoStep(c: $crate::types::fmi2Component, t: f64, h: f64, no_set_prior: $crate::types::fmi2Boolean) -> $crate::types::fmi2Status;
+            fmi2CancelStep(c: $crate::types::fmi2Component) -> $crate::types::fmi2Status;
+            fmi2GetStatus(c: $crate::types::fmi2Component, kind: $crate::types::fmi2StatusKind, value: *mut $crate::types::fmi2Status) -> $crate::types::fmi2Status;
+            fmi2GetRealStatus(c: $crate::types::fmi2Component, kind: $crate::types::fmi2StatusKind, value: *mut f64) -> $crate::types::fmi2Status;
+            fmi2GetIntegerStatus(c: $crate::types::fmi2Component, kind: $crate::types::fmi2StatusKind, value: *mut i32) -> $crate::types::fmi2Status;
+            fmi2GetBooleanStatus(c: $crate::types::fmi2Component, kind: $crate::types::fmi2StatusKind, value: *mut $crate::types::fmi2Boolean) -> $crate::types::fmi2Status;
+            fmi2GetStringStatus(c: $crate::types::fmi2Component, kind: $crate::types::fmi2StatusKind, value: *mut $crate::types::fmi2String) -> $crate::types::fmi2Status;
+        }
+    };
+}
+
+/// The exports of one model type, from [`fmi2_functions!`](crate::fmi2_functions)
+/// (used by [`export_fmi2!`](crate::export_fmi2)).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_exports {
+    ([$m:ty] $($name:ident($($arg:ident: $ty:ty),*) -> $ret:ty;)*) => {
+        $(
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn $name($($arg: $ty),*) -> $ret {
+                // SAFETY: the importer's arguments, as the standard defines
+                // them; the layer checks what can be checked.
+                unsafe { $crate::ffi::$name::<$m>($($arg),*) }
+            }
+        )*
+    };
+}
+
+/// Exports the 34 FMI 2.0 Co-Simulation functions for the model type `$m`
+/// (each a one-line call into this module, generated from
+/// [`fmi2_functions!`](crate::fmi2_functions)), and two functions outside
+/// the standard that give the packager the unit's `modelDescription.xml` and
+/// documentation. Use it once, in the unit's cdylib crate: the exported
+/// symbols are the only unsafe code of a unit.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($m:ty) => {
+        #[allow(unsafe_code, non_snake_case, clippy::missing_safety_doc, missing_docs)]
         mod __fmi2_exports {
-            #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
-            use $crate::ffi as f;
-            use $crate::types::*;
-            type M = $m;
+            $crate::fmi2_functions!($crate::__fmi2_exports, $m);
 
             /// Not part of FMI: the unit's modelDescription.xml, as the
             /// packager writes it (so that XML and binary cannot disagree).
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2slaveModelDescription() -> *const std::ffi::c_char {
-                f::text::<M>(false)
+            pub extern "C" fn fmi2slaveModelDescription() -> *const ::std::ffi::c_char {
+                $crate::ffi::text::<$m>(false)
             }
             /// Not part of FMI: the unit's documentation/index.html.
             #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2slaveDocumentation() -> *const std::ffi::c_char {
-                f::text::<M>(true)
-            }
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const std::ffi::c_char {
-                f::fmi2GetTypesPlatform()
-            }
-            #[unsafe(no_mangle)]
-            pub extern "C" fn fmi2GetVersion() -> *const std::ffi::c_char {
-                f::fmi2GetVersion()
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component,
-                on: fmi2Boolean,
-                n: usize,
-                cats: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe { f::fmi2SetDebugLogging::<M>(c, on, n, cats) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                name: fmi2String,
-                ty: fmi2Type,
-                guid: fmi2String,
-                res: fmi2String,
-                cb: *const fmi2CallbackFunctions,
-                visible: fmi2Boolean,
-                on: fmi2Boolean,
-            ) -> fmi2Component {
-                unsafe { f::fmi2Instantiate::<M>(name, ty, guid, res, cb, visible, on) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { f::fmi2FreeInstance::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component,
-                td: fmi2Boolean,
-                tol: fmi2Real,
-                start: fmi2Real,
-                sd: fmi2Boolean,
-                stop: fmi2Real,
-            ) -> fmi2Status {
-                unsafe { f::fmi2SetupExperiment::<M>(c, td, tol, start, sd, stop) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { f::fmi2EnterInitializationMode::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { f::fmi2ExitInitializationMode::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { f::fmi2Terminate::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { f::fmi2Reset::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetReal::<M>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetInteger::<M>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetBoolean::<M>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetString::<M>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe { f::fmi2SetReal::<M>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { f::fmi2SetInteger::<M>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { f::fmi2SetBoolean::<M>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe { f::fmi2SetString::<M>(c, vr, n, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetFMUstate::<M>(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { f::fmi2SetFMUstate::<M>(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { f::fmi2FreeFMUstate::<M>(c, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                size: *mut usize,
-            ) -> fmi2Status {
-                unsafe { f::fmi2SerializedFMUstateSize::<M>(c, s, size) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                b: *mut fmi2Byte,
-                size: usize,
-            ) -> fmi2Status {
-                unsafe { f::fmi2SerializeFMUstate::<M>(c, s, b, size) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                b: *const fmi2Byte,
-                size: usize,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { f::fmi2DeSerializeFMUstate::<M>(c, b, size, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                u: *const fmi2ValueReference,
-                nu: usize,
-                k: *const fmi2ValueReference,
-                nk: usize,
-                dk: *const fmi2Real,
-                du: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetDirectionalDerivative::<M>(c, u, nu, k, nk, dk, du) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                o: *const fmi2Integer,
-                v: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe { f::fmi2SetRealInputDerivatives::<M>(c, vr, n, o, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                o: *const fmi2Integer,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetRealOutputDerivatives::<M>(c, vr, n, o, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component,
-                t: fmi2Real,
-                h: fmi2Real,
-                np: fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { f::fmi2DoStep::<M>(c, t, h, np) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe { f::fmi2CancelStep::<M>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2Status,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetStatus::<M>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetRealStatus::<M>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetIntegerStatus::<M>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetBooleanStatus::<M>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe { f::fmi2GetStringStatus::<M>(c, k, v) }
+            pub extern "C" fn fmi2slaveDocumentation() -> *const ::std::ffi::c_char {
+                $crate::ffi::text::<$m>(true)
             }
         }
         pub use __fmi2_exports::*;

@@ -1,7 +1,11 @@
 //! The instance: the model's safe contract ([`Model`]), logging, value access
-//! with the standard's rules, and state snapshots. No unsafe code here.
+//! with the standard's rules, and state snapshots. No unsafe code here (the
+//! importer's logger is called through [`crate::ffi::call_logger`]); the
+//! Co-Simulation rules of the functions are in [`crate::cosim`].
 
-use crate::description::{BaseType, Causality, Kind, ModelInfo, Variability, Variable};
+use crate::description::{
+    BaseType, Causality, Kind, LOG_ERROR, LOG_WARNING, ModelInfo, Variability, Variable,
+};
 use crate::state::MachineState;
 use crate::types::*;
 use std::ffi::{CStr, CString};
@@ -40,9 +44,11 @@ pub enum StepOutcome {
 pub trait Model: Clone + Send + 'static {
     /// The unit's description (variables, units, log categories).
     fn info() -> &'static ModelInfo;
-    /// A fresh instance with the start values; `resources` is the unpacked
-    /// `resources/` directory, if the importer gave one.
-    fn new(resources: Option<&Path>) -> Self;
+    /// A fresh instance with the start values. (The resources folder belongs
+    /// to the instance, not to the model's state: it is passed to
+    /// [`Model::exit_initialization`], so that a state restored from another
+    /// instance reads this instance's files.)
+    fn new() -> Self;
     /// A Real variable (called only with a valid Real value reference).
     fn get_real(&self, vr: u32) -> f64;
     /// An Integer or Enumeration variable.
@@ -57,15 +63,22 @@ pub trait Model: Clone + Send + 'static {
     fn set_integer(&mut self, vr: u32, value: i32);
     /// Sets a String parameter.
     fn set_string(&mut self, vr: u32, value: &str);
-    /// Leaves initialization mode at `start_time`: validate, load, compute the
-    /// initial outputs. An error message names the variable or file at fault.
-    fn exit_initialization(&mut self, start_time: f64, log: &impl Log) -> Result<(), String>;
+    /// Leaves initialization mode at `start_time`: validate, load (relative
+    /// file names against `resources`, the instance's unpacked `resources/`
+    /// folder, if the importer gave one), compute the initial outputs. An
+    /// error message names the variable or file at fault.
+    fn exit_initialization(
+        &mut self,
+        start_time: f64,
+        resources: Option<&Path>,
+        log: &impl Log,
+    ) -> Result<(), String>;
     /// Advances from `t` (the instance's current time) by `h`.
     fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome;
     /// The model's part of a serialized snapshot.
     fn to_bytes(&self) -> Vec<u8>;
     /// The inverse of [`Model::to_bytes`]; refuses what it did not write.
-    fn from_bytes(bytes: &[u8], resources: Option<&Path>) -> Result<Self, String>;
+    fn from_bytes(bytes: &[u8]) -> Result<Self, String>;
 }
 
 /// What a snapshot captures: everything but the importer's callbacks.
@@ -107,11 +120,6 @@ pub struct Logger {
     enabled: Vec<bool>,
 }
 
-// The callbacks are plain C function pointers and an opaque pointer the
-// importer owns; the standard lets an instance be used from any one thread at a
-// time, which is what `Send` asserts.
-unsafe impl Send for Logger {}
-
 impl Logger {
     /// A logger for `name` with the importer's callbacks.
     pub fn new(
@@ -150,39 +158,36 @@ pub struct InstanceLog<'a> {
 
 impl Log for InstanceLog<'_> {
     fn enabled(&self, category: &str) -> bool {
-        let categories = &self.info.log_categories;
-        // Errors (the first category) always reach the importer: it must be
-        // able to say why a call failed. With logging off that is the only
-        // one, and the answer needs no search (a unit asks at every step).
-        if !self.logger.logging_on {
-            return categories.first().is_some_and(|(c, _)| *c == category);
+        // Errors always reach the importer: it must be able to say why a call
+        // failed. With logging off that is the only category, and the answer
+        // needs no search (a unit asks at every step).
+        if category == LOG_ERROR {
+            return true;
         }
-        let i = categories.iter().position(|(c, _)| *c == category);
-        i == Some(0) || i.is_some_and(|i| self.logger.enabled[i])
+        if !self.logger.logging_on {
+            return false;
+        }
+        let i = self
+            .info
+            .log_categories
+            .iter()
+            .position(|(c, _)| *c == category);
+        i.is_some_and(|i| self.logger.enabled[i])
     }
 
     fn log(&self, status: fmi2Status, category: &str, message: &str) {
         if !self.enabled(category) {
             return;
         }
-        let Some(f) = self.logger.callbacks.logger else {
-            return;
-        };
         let cat = CString::new(category).unwrap_or_default();
         let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
-        // SAFETY: the logger is the importer's fmi2CallbackLogger; it is called
-        // with the format "%s" and one C string argument, so a '%' in the
-        // message is printed, not interpreted. All strings outlive the call.
-        unsafe {
-            f(
-                self.logger.callbacks.componentEnvironment,
-                self.logger.name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                c"%s".as_ptr(),
-                msg.as_ptr(),
-            )
-        }
+        crate::ffi::call_logger(
+            &self.logger.callbacks,
+            &self.logger.name,
+            status,
+            &cat,
+            &msg,
+        );
     }
 }
 
@@ -239,7 +244,7 @@ impl<M: Model> Instance<M> {
     /// defaults, e.g. the cross-check cases); a line that names no parameter or
     /// holds no valid value is reported as a warning and ignored.
     pub fn new(logger: Logger, resources: Option<PathBuf>) -> Self {
-        let model = M::new(resources.as_deref());
+        let model = M::new();
         let mut inst = Instance {
             data: Data::new(model),
             logger,
@@ -318,19 +323,23 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Logs an error of function `func`.
+    /// Logs an error of function `func` (category `logStatusError`).
     pub fn error(&self, func: &str, message: &str) -> fmi2Status {
-        let cat = M::info().log_categories[0].0;
-        self.log()
-            .log(fmi2Status::fmi2Error, cat, &format!("{func}: {message}"));
+        self.log().log(
+            fmi2Status::fmi2Error,
+            LOG_ERROR,
+            &format!("{func}: {message}"),
+        );
         fmi2Status::fmi2Error
     }
 
-    /// Logs a warning of function `func`.
+    /// Logs a warning of function `func` (category `logStatusWarning`).
     pub fn warning(&self, func: &str, message: &str) {
-        let cat = M::info().log_categories[1].0;
-        self.log()
-            .log(fmi2Status::fmi2Warning, cat, &format!("{func}: {message}"));
+        self.log().log(
+            fmi2Status::fmi2Warning,
+            LOG_WARNING,
+            &format!("{func}: {message}"),
+        );
     }
 
     /// The resources directory.
@@ -505,9 +514,12 @@ impl<M: Model> Instance<M> {
         self.data.model.do_step(t, h, &log)
     }
 
-    /// Resets to the start values (fmi2Reset).
-    pub fn reset(&mut self) {
-        self.data = Data::new(M::new(self.resources.as_deref()));
+    /// fmi2Reset: back to the start values, as after fmi2Instantiate
+    /// (`startValues.txt` applied again).
+    pub fn reset(&mut self) -> fmi2Status {
+        self.data = Data::new(M::new());
+        self.apply_start_values();
+        fmi2Status::fmi2OK
     }
 }
 
@@ -525,8 +537,9 @@ pub enum Out<'a> {
 
 const MAGIC: &[u8; 8] = b"FMI2SNAP";
 /// Version of the serialized snapshot format (2: the guidance solver's state
-/// carries sin α and cos α).
-pub const SNAPSHOT_VERSION: u32 = 2;
+/// carries sin α and cos α; 3: the models' part in postcard's encoding, the
+/// atmosphere as its enumeration, no resources folder).
+pub const SNAPSHOT_VERSION: u32 = 3;
 
 /// Serializes a snapshot: a self-describing envelope (magic, format version,
 /// model identifier, GUID, machine state, times), the model's bytes, and a
@@ -539,7 +552,7 @@ pub fn serialize<M: Model>(data: &Data<M>) -> Vec<u8> {
     b.extend_from_slice(MAGIC);
     b.extend_from_slice(&SNAPSHOT_VERSION.to_le_bytes());
     b.extend_from_slice(&0u32.to_le_bytes()); // total length, filled in below
-    for s in [info.model_identifier, guid.as_str()] {
+    for s in [info.model_identifier, guid] {
         b.extend_from_slice(&(s.len() as u16).to_le_bytes());
         b.extend_from_slice(s.as_bytes());
     }
@@ -607,7 +620,7 @@ impl<'a> Reader<'a> {
 
 /// Reads what [`serialize`] wrote; refuses truncated, corrupted, other-version
 /// and other-unit byte strings with a message that says which.
-pub fn deserialize<M: Model>(bytes: &[u8], resources: Option<&Path>) -> Result<Data<M>, String> {
+pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Data<M>, String> {
     let info = M::info();
     if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
         return Err("not a serialized FMU state of this layer (bad magic bytes)".into());
@@ -669,7 +682,7 @@ pub fn deserialize<M: Model>(bytes: &[u8], resources: Option<&Path>) -> Result<D
     }
     Ok(Data {
         state,
-        model: M::from_bytes(model_bytes, resources)?,
+        model: M::from_bytes(model_bytes)?,
         time,
         start_time,
         stop_time: has_stop.then_some(stop),

@@ -7,6 +7,6 @@ use libfuzzer_sys::fuzz_target;
 use rocket_guidance_fmu::RocketGuidance;
 
 fuzz_target!(|data: &[u8]| {
-    let _ = fmi2_slave::instance::deserialize::<RocketGuidance>(data, None);
-    let _ = RocketGuidance::from_bytes(data, None);
+    let _ = fmi2_slave::instance::deserialize::<RocketGuidance>(data);
+    let _ = RocketGuidance::from_bytes(data);
 });

@@ -12,17 +12,17 @@ use std::path::Path;
 use std::sync::{Arc, Mutex};
 
 macro_rules! api {
-    ($($name:ident : $ty:ty;)*) => {
+    ([] $($name:ident($($arg:ident: $ty:ty),*) -> $ret:ty;)*) => {
         /// The unit's functions, resolved once.
         #[allow(missing_docs)]
-        pub struct Api { $(pub $name: $ty,)* pub _lib: Option<Library> }
+        pub struct Api { $(pub $name: unsafe extern "C" fn($($ty),*) -> $ret,)* pub _lib: Option<Library> }
         impl Api {
             fn load(lib: Library) -> Result<Self, String> {
                 // SAFETY: each symbol is looked up by its standard name and
                 // given the standard's prototype.
                 unsafe {
                     Ok(Api {
-                        $($name: *lib.get::<$ty>(concat!(stringify!($name), "\0").as_bytes())
+                        $($name: *lib.get::<unsafe extern "C" fn($($ty),*) -> $ret>(concat!(stringify!($name), "\0").as_bytes())
                             .map_err(|e| format!("missing symbol {}: {e}", stringify!($name)))?,)*
                         _lib: Some(lib),
                     })
@@ -34,87 +34,31 @@ macro_rules! api {
     };
 }
 
-type C = fmi2Component;
-type Vr = *const fmi2ValueReference;
-api! {
-    fmi2GetTypesPlatform: unsafe extern "C" fn() -> *const c_char;
-    fmi2GetVersion: unsafe extern "C" fn() -> *const c_char;
-    fmi2SetDebugLogging: unsafe extern "C" fn(C, fmi2Boolean, usize, *const fmi2String) -> fmi2Status;
-    fmi2Instantiate: unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> C;
-    fmi2FreeInstance: unsafe extern "C" fn(C);
-    fmi2SetupExperiment: unsafe extern "C" fn(C, fmi2Boolean, f64, f64, fmi2Boolean, f64) -> fmi2Status;
-    fmi2EnterInitializationMode: unsafe extern "C" fn(C) -> fmi2Status;
-    fmi2ExitInitializationMode: unsafe extern "C" fn(C) -> fmi2Status;
-    fmi2Terminate: unsafe extern "C" fn(C) -> fmi2Status;
-    fmi2Reset: unsafe extern "C" fn(C) -> fmi2Status;
-    fmi2GetReal: unsafe extern "C" fn(C, Vr, usize, *mut f64) -> fmi2Status;
-    fmi2GetInteger: unsafe extern "C" fn(C, Vr, usize, *mut i32) -> fmi2Status;
-    fmi2GetBoolean: unsafe extern "C" fn(C, Vr, usize, *mut i32) -> fmi2Status;
-    fmi2GetString: unsafe extern "C" fn(C, Vr, usize, *mut fmi2String) -> fmi2Status;
-    fmi2SetReal: unsafe extern "C" fn(C, Vr, usize, *const f64) -> fmi2Status;
-    fmi2SetInteger: unsafe extern "C" fn(C, Vr, usize, *const i32) -> fmi2Status;
-    fmi2SetBoolean: unsafe extern "C" fn(C, Vr, usize, *const i32) -> fmi2Status;
-    fmi2SetString: unsafe extern "C" fn(C, Vr, usize, *const fmi2String) -> fmi2Status;
-    fmi2GetFMUstate: unsafe extern "C" fn(C, *mut fmi2FMUstate) -> fmi2Status;
-    fmi2SetFMUstate: unsafe extern "C" fn(C, fmi2FMUstate) -> fmi2Status;
-    fmi2FreeFMUstate: unsafe extern "C" fn(C, *mut fmi2FMUstate) -> fmi2Status;
-    fmi2SerializedFMUstateSize: unsafe extern "C" fn(C, fmi2FMUstate, *mut usize) -> fmi2Status;
-    fmi2SerializeFMUstate: unsafe extern "C" fn(C, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status;
-    fmi2DeSerializeFMUstate: unsafe extern "C" fn(C, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status;
-    fmi2GetDirectionalDerivative: unsafe extern "C" fn(C, Vr, usize, Vr, usize, *const f64, *mut f64) -> fmi2Status;
-    fmi2SetRealInputDerivatives: unsafe extern "C" fn(C, Vr, usize, *const i32, *const f64) -> fmi2Status;
-    fmi2GetRealOutputDerivatives: unsafe extern "C" fn(C, Vr, usize, *const i32, *mut f64) -> fmi2Status;
-    fmi2DoStep: unsafe extern "C" fn(C, f64, f64, fmi2Boolean) -> fmi2Status;
-    fmi2CancelStep: unsafe extern "C" fn(C) -> fmi2Status;
-    fmi2GetStatus: unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2Status) -> fmi2Status;
-    fmi2GetRealStatus: unsafe extern "C" fn(C, fmi2StatusKind, *mut f64) -> fmi2Status;
-    fmi2GetIntegerStatus: unsafe extern "C" fn(C, fmi2StatusKind, *mut i32) -> fmi2Status;
-    fmi2GetBooleanStatus: unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;
-    fmi2GetStringStatus: unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2String) -> fmi2Status;
-}
+// The table of the 34 functions, from the layer's one list of prototypes.
+fmi2_slave::fmi2_functions!(api);
+
+#[doc(hidden)]
+pub use fmi2_slave::fmi2_functions;
 
 /// The [`Api`] of a unit crate linked into this process (its rlib), by path:
 /// `fmi2_host::in_process!(rocket_guidance_fmu)`. The field types check the
 /// crate's exports against this importer's prototypes at compile time.
 #[macro_export]
 macro_rules! in_process {
-    ($k:ident) => {
-        $crate::Api {
-            fmi2GetTypesPlatform: $k::fmi2GetTypesPlatform,
-            fmi2GetVersion: $k::fmi2GetVersion,
-            fmi2SetDebugLogging: $k::fmi2SetDebugLogging,
-            fmi2Instantiate: $k::fmi2Instantiate,
-            fmi2FreeInstance: $k::fmi2FreeInstance,
-            fmi2SetupExperiment: $k::fmi2SetupExperiment,
-            fmi2EnterInitializationMode: $k::fmi2EnterInitializationMode,
-            fmi2ExitInitializationMode: $k::fmi2ExitInitializationMode,
-            fmi2Terminate: $k::fmi2Terminate,
-            fmi2Reset: $k::fmi2Reset,
-            fmi2GetReal: $k::fmi2GetReal,
-            fmi2GetInteger: $k::fmi2GetInteger,
-            fmi2GetBoolean: $k::fmi2GetBoolean,
-            fmi2GetString: $k::fmi2GetString,
-            fmi2SetReal: $k::fmi2SetReal,
-            fmi2SetInteger: $k::fmi2SetInteger,
-            fmi2SetBoolean: $k::fmi2SetBoolean,
-            fmi2SetString: $k::fmi2SetString,
-            fmi2GetFMUstate: $k::fmi2GetFMUstate,
-            fmi2SetFMUstate: $k::fmi2SetFMUstate,
-            fmi2FreeFMUstate: $k::fmi2FreeFMUstate,
-            fmi2SerializedFMUstateSize: $k::fmi2SerializedFMUstateSize,
-            fmi2SerializeFMUstate: $k::fmi2SerializeFMUstate,
-            fmi2DeSerializeFMUstate: $k::fmi2DeSerializeFMUstate,
-            fmi2GetDirectionalDerivative: $k::fmi2GetDirectionalDerivative,
-            fmi2SetRealInputDerivatives: $k::fmi2SetRealInputDerivatives,
-            fmi2GetRealOutputDerivatives: $k::fmi2GetRealOutputDerivatives,
-            fmi2DoStep: $k::fmi2DoStep,
-            fmi2CancelStep: $k::fmi2CancelStep,
-            fmi2GetStatus: $k::fmi2GetStatus,
-            fmi2GetRealStatus: $k::fmi2GetRealStatus,
-            fmi2GetIntegerStatus: $k::fmi2GetIntegerStatus,
-            fmi2GetBooleanStatus: $k::fmi2GetBooleanStatus,
-            fmi2GetStringStatus: $k::fmi2GetStringStatus,
-            _lib: None,
+    ($k:ident) => {{
+        mod __in_process {
+            $crate::fmi2_functions!($crate::__in_process, $k);
+        }
+        __in_process::api()
+    }};
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __in_process {
+    ([$k:ident] $($name:ident($($arg:ident: $ty:ty),*) -> $ret:ty;)*) => {
+        pub fn api() -> $crate::Api {
+            $crate::Api { $($name: $k::$name,)* _lib: None }
         }
     };
 }
@@ -125,8 +69,10 @@ pub struct Fmu {
     pub api: Api,
 }
 
-// The unit's functions are reentrant across instances (canBeInstantiatedOnlyOncePerProcess=false).
+// SAFETY: the unit's functions are reentrant across instances
+// (canBeInstantiatedOnlyOncePerProcess="false"); the table is read-only.
 unsafe impl Send for Fmu {}
+// SAFETY: as above.
 unsafe impl Sync for Fmu {}
 
 /// One logged message: (status, category, text).
@@ -201,6 +147,8 @@ pub struct Instance {
     _callbacks: Box<fmi2CallbackFunctions>,
 }
 
+// SAFETY: the standard lets an instance be used from one thread at a time,
+// any thread; `&mut`-free sharing is not offered (no Sync).
 unsafe impl Send for Instance {}
 
 impl Fmu {
@@ -350,6 +298,7 @@ impl Instance {
             return Err(s);
         }
         Ok(v.iter()
+            // SAFETY: the unit returned NUL-terminated strings, valid until its next call.
             .map(|p| unsafe { CStr::from_ptr(*p) }.to_string_lossy().into_owned())
             .collect())
     }

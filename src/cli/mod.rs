@@ -1,5 +1,6 @@
 //! Output of the command line: CSV files and figures. Nothing here computes physics.
 
 pub mod csv_out;
+pub mod params;
 pub mod plot;
 pub mod sweep;

@@ -3,8 +3,8 @@
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
 use rayon::prelude::*;
-use rocket_guidance::dispersion::{Case, CaseResult, Spec, Summary, percentile, summarize};
 use rocket_guidance::tables::{AeroTable, MassTable};
+use rocket_guidance_dispersion::{Case, CaseResult, Spec, Summary, percentile, summarize};
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
@@ -35,7 +35,7 @@ pub fn run(
         cases
             .par_iter()
             .map(|c| {
-                let r = rocket_guidance::dispersion::run_case(spec, aero, mass, c);
+                let r = rocket_guidance_dispersion::run_case(spec, aero, mass, c);
                 bar.inc(1);
                 r
             })

@@ -1,48 +1,52 @@
-//! What the two units share: the rocket and launch parameters as FMI
-//! variables (one definition, one mapping onto [`Parameters`]), the table
-//! parameters and their loading, the units and the Atmosphere enumeration.
+//! What the two rocket units share: the registry's parameters
+//! ([`rocket_guidance::params`]) as FMI variables, generated at compile time
+//! (names, units, descriptions, start values, value references), their values
+//! in one instance ([`Rocket`]), table loading, the SI units and the
+//! Atmosphere enumeration, and the encoding of the models' part of a
+//! serialized state.
+#![forbid(unsafe_code)]
 
 use fmi2_slave::description::{Causality::*, Enumeration, Kind, Unit, Variability::*, Variable};
 use rocket_guidance::atmosphere::Atmosphere;
-use rocket_guidance::model::Parameters;
+use rocket_guidance::params::{self, ATMOSPHERE, Param, Parameters, REAL, Scope, TABLES};
 use rocket_guidance::tables::{self, AeroTable, MassTable, Table};
+use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
-/// Value references of the shared parameters (Real 1-15, Integer 1, String 1-2).
+/// Value references of the registry's parameters (Real: the parameter ids;
+/// Integer 1: atmosphere; String 1-2: the tables), as constants for the units
+/// and their tests.
 pub mod vr {
     #![allow(missing_docs)]
-    pub const THETA: u32 = 1;
-    pub const H0: u32 = 2;
-    pub const X0: u32 = 3;
-    pub const V0: u32 = 4;
-    pub const Q0: u32 = 5;
-    pub const EPS0: u32 = 6;
-    pub const T0: u32 = 7;
-    pub const T_A: u32 = 8;
-    pub const T_TR: u32 = 9;
-    pub const M0: u32 = 10;
-    pub const M_F: u32 = 11;
-    pub const S: u32 = 12;
-    pub const L: u32 = 13;
-    pub const G: u32 = 14;
-    pub const DT: u32 = 15;
-    pub const CD0_FACTOR: u32 = 40;
-    pub const CLA_FACTOR: u32 = 41;
-    pub const CLB_FACTOR: u32 = 42;
-    pub const CMA_FACTOR: u32 = 43;
-    pub const CMB_FACTOR: u32 = 44;
-    pub const CMQ_FACTOR: u32 = 45;
-    pub const J_FACTOR: u32 = 46;
-    pub const XI_FACTOR: u32 = 47;
-    pub const ATMOSPHERE: u32 = 1;
-    pub const AERO_TABLE: u32 = 1;
-    pub const MASS_TABLE: u32 = 2;
+    use rocket_guidance::params as p;
+    pub const THETA: u32 = p::THETA.id;
+    pub const H0: u32 = p::H0.id;
+    pub const X0: u32 = p::X0.id;
+    pub const V0: u32 = p::V0.id;
+    pub const Q0: u32 = p::Q0.id;
+    pub const EPS0: u32 = p::EPS0.id;
+    pub const T0: u32 = p::T0.id;
+    pub const T_A: u32 = p::T_A.id;
+    pub const T_TR: u32 = p::T_TR.id;
+    pub const M0: u32 = p::M0.id;
+    pub const M_F: u32 = p::M_F.id;
+    pub const S: u32 = p::S.id;
+    pub const L: u32 = p::L.id;
+    pub const G: u32 = p::G.id;
+    pub const DT: u32 = p::DT.id;
+    pub const ALPHA_TOLERANCE: u32 = p::ALPHA_TOLERANCE.id;
+    pub const CD0_FACTOR: u32 = p::CD0_FACTOR.id;
+    pub const CLA_FACTOR: u32 = p::CLA_FACTOR.id;
+    pub const CLB_FACTOR: u32 = p::CLB_FACTOR.id;
+    pub const CMA_FACTOR: u32 = p::CMA_FACTOR.id;
+    pub const CMB_FACTOR: u32 = p::CMB_FACTOR.id;
+    pub const CMQ_FACTOR: u32 = p::CMQ_FACTOR.id;
+    pub const J_FACTOR: u32 = p::J_FACTOR.id;
+    pub const XI_FACTOR: u32 = p::XI_FACTOR.id;
+    pub const ATMOSPHERE: u32 = p::ATMOSPHERE.id;
+    pub const AERO_TABLE: u32 = p::AERO_TABLE.id;
+    pub const MASS_TABLE: u32 = p::MASS_TABLE.id;
 }
-
-/// File names of the bundled tables in `resources/`.
-pub const AERO_RESOURCE: &str = "aero.csv";
-/// See [`AERO_RESOURCE`].
-pub const MASS_RESOURCE: &str = "mass.csv";
 
 /// A Real with a unit.
 pub const fn real(start: Option<f64>, unit: &'static str) -> Kind {
@@ -53,12 +57,15 @@ pub const fn real(start: Option<f64>, unit: &'static str) -> Kind {
     }
 }
 
-/// A Real angle (or rate) with its display unit.
-pub const fn angle(start: Option<f64>, unit: &'static str, display: &'static str) -> Kind {
+/// A Real of the registry's unit `u` (its display unit, if it has one).
+pub const fn of_unit(start: Option<f64>, u: params::Unit) -> Kind {
     Kind::Real {
         start,
-        unit: Some(unit),
-        display_unit: Some(display),
+        unit: u.symbol(),
+        display_unit: match u.display() {
+            Some((d, _)) => Some(d),
+            None => None,
+        },
     }
 }
 
@@ -72,20 +79,6 @@ pub const fn param(name: &'static str, vr: u32, kind: Kind, description: &'stati
         variability: Fixed,
         kind,
     }
-}
-
-/// A dimensionless factor parameter, 1 by default.
-pub const fn factor(name: &'static str, vr: u32, description: &'static str) -> Variable {
-    param(
-        name,
-        vr,
-        Kind::Real {
-            start: Some(1.0),
-            unit: None,
-            display_unit: None,
-        },
-        description,
-    )
 }
 
 /// An output (Real continuous, others discrete).
@@ -121,160 +114,75 @@ pub const fn input(name: &'static str, vr: u32, kind: Kind, description: &'stati
     }
 }
 
-/// The shared parameters, with the paper's example (T0 = 23 000 N) as start values.
-pub const PARAMETERS: [Variable; 26] = [
+/// A registry parameter as a fixed FMI parameter.
+pub const fn real_parameter(p: &Param) -> Variable {
     param(
-        "theta",
-        vr::THETA,
-        angle(Some(0.261_799_387_799_149_4), "rad", "deg"),
-        "Angle of the commanded line above the horizontal (-90 to 90 deg)",
-    ),
-    param(
-        "h0",
-        vr::H0,
-        real(Some(1000.0), "m"),
-        "Altitude of the line at x = 0",
-    ),
-    param(
-        "x0",
-        vr::X0,
-        real(Some(0.0), "m"),
-        "Initial distance along the line",
-    ),
-    param(
-        "V0",
-        vr::V0,
-        real(Some(900.0), "m/s"),
-        "Initial speed (> 0)",
-    ),
-    param(
-        "q0",
-        vr::Q0,
-        angle(Some(0.0), "rad/s", "deg/s"),
-        "Initial pitch rate at t = 0",
-    ),
-    param(
-        "eps0",
-        vr::EPS0,
-        angle(Some(0.0), "rad/s2", "deg/s2"),
-        "Initial pitch acceleration at t = 0",
-    ),
-    param(
-        "T0",
-        vr::T0,
-        real(Some(23_000.0), "N"),
-        "Full thrust (>= 0)",
-    ),
-    param(
-        "t_a",
-        vr::T_A,
-        real(Some(3.0), "s"),
-        "Burn time, tail-off included (> 0)",
-    ),
-    param(
-        "t_tr",
-        vr::T_TR,
-        real(Some(0.4), "s"),
-        "Duration of the linear thrust tail-off (0 to t_a)",
-    ),
-    param("m0", vr::M0, real(Some(600.0), "kg"), "Initial mass (> 0)"),
-    param(
-        "m_f",
-        vr::M_F,
-        real(Some(400.0), "kg"),
-        "Mass after burn-out (0 < m_f <= m0)",
-    ),
-    param(
-        "S",
-        vr::S,
-        real(Some(1.0), "m2"),
-        "Reference area of the aerodynamic coefficients (> 0)",
-    ),
-    param(
-        "l",
-        vr::L,
-        real(Some(0.7), "m"),
-        "Reference length of the moment coefficients (> 0)",
-    ),
-    param("g", vr::G, real(Some(9.80665), "m/s2"), "Gravity (> 0)"),
-    param(
-        "dt",
-        vr::DT,
-        real(Some(0.001), "s"),
-        "Largest internal step (> 0); each fmi2DoStep is split into steps no larger than this",
-    ),
-    factor(
-        "cd0Factor",
-        vr::CD0_FACTOR,
-        "Factor on the CD0 column of the aerodynamic table (dispersion, model error)",
-    ),
-    factor(
-        "claFactor",
-        vr::CLA_FACTOR,
-        "Factor on the CLa column of the aerodynamic table",
-    ),
-    factor(
-        "clbFactor",
-        vr::CLB_FACTOR,
-        "Factor on the CLb column of the aerodynamic table",
-    ),
-    factor(
-        "cmaFactor",
-        vr::CMA_FACTOR,
-        "Factor on the Cma column of the aerodynamic table",
-    ),
-    factor(
-        "cmbFactor",
-        vr::CMB_FACTOR,
-        "Factor on the Cmb column of the aerodynamic table",
-    ),
-    factor(
-        "cmqFactor",
-        vr::CMQ_FACTOR,
-        "Factor on the Cmq column of the aerodynamic table",
-    ),
-    factor(
-        "JFactor",
-        vr::J_FACTOR,
-        "Factor on the J column of the mass table (> 0)",
-    ),
-    factor(
-        "xiFactor",
-        vr::XI_FACTOR,
-        "Factor on the xi column of the mass table",
-    ),
-    Variable {
-        name: "atmosphere",
-        vr: vr::ATMOSPHERE,
-        description: "Atmosphere model: paper (eqs. 28-29) or isa76 (U.S. Standard Atmosphere 1976)",
-        causality: Parameter,
-        variability: Fixed,
-        kind: Kind::Enumeration {
-            declared_type: "Atmosphere",
-            start: Some(1),
+        p.name,
+        p.id,
+        of_unit(Some(p.default), p.unit),
+        p.description,
+    )
+}
+
+const fn in_scope(p: &Param, unit: Scope) -> bool {
+    matches!(p.scope, Scope::Both) || matches!(unit, Scope::Guidance)
+}
+
+/// How many parameters a unit of `scope` has: its Real parameters, the
+/// atmosphere and the tables.
+pub const fn parameter_count(scope: Scope) -> usize {
+    let mut n = 1 + TABLES.len();
+    let mut i = 0;
+    while i < REAL.len() {
+        if in_scope(&REAL[i], scope) {
+            n += 1;
+        }
+        i += 1;
+    }
+    n
+}
+
+/// The parameters of a unit of `scope`, from the registry: the Real
+/// parameters in id order, the atmosphere, the tables. `N` is
+/// [`parameter_count`]`(scope)`.
+pub const fn parameters<const N: usize>(scope: Scope) -> [Variable; N] {
+    let mut out = [real_parameter(&REAL[0]); N];
+    let mut n = 0;
+    let mut i = 0;
+    while i < REAL.len() {
+        if in_scope(&REAL[i], scope) {
+            out[n] = real_parameter(&REAL[i]);
+            n += 1;
+        }
+        i += 1;
+    }
+    out[n] = param(
+        ATMOSPHERE.name,
+        ATMOSPHERE.id,
+        Kind::Enumeration {
+            declared_type: ATMOSPHERE.type_name,
+            start: Some(ATMOSPHERE.default.number()),
         },
-    },
-    Variable {
-        name: "aeroTable",
-        vr: vr::AERO_TABLE,
-        description: "Aerodynamic table CSV (mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq): absolute path, or relative to the resources folder",
-        causality: Parameter,
-        variability: Fixed,
-        kind: Kind::String {
-            start: Some(AERO_RESOURCE),
-        },
-    },
-    Variable {
-        name: "massTable",
-        vr: vr::MASS_TABLE,
-        description: "Mass-properties table CSV (t,J,xi): absolute path, or relative to the resources folder",
-        causality: Parameter,
-        variability: Fixed,
-        kind: Kind::String {
-            start: Some(MASS_RESOURCE),
-        },
-    },
-];
+        ATMOSPHERE.description,
+    );
+    n += 1;
+    let mut k = 0;
+    while k < TABLES.len() {
+        let t = &TABLES[k];
+        out[n] = param(
+            t.name,
+            t.id,
+            Kind::String {
+                start: Some(t.resource),
+            },
+            t.description,
+        );
+        n += 1;
+        k += 1;
+    }
+    assert!(n == N, "N is parameter_count(scope)");
+    out
+}
 
 /// `a` then `b`, at compile time.
 pub const fn concat<const A: usize, const B: usize, const C: usize>(
@@ -295,82 +203,49 @@ pub const fn concat<const A: usize, const B: usize, const C: usize>(
     out
 }
 
-const DEG: f64 = 57.295_779_513_082_32;
+/// The SI units both units use: the registry's.
+pub const UNITS: [Unit; params::Unit::ALL.len()] = {
+    let mut out = [Unit {
+        name: "",
+        base: [0; 4],
+        display: None,
+    }; params::Unit::ALL.len()];
+    let mut i = 0;
+    while i < out.len() {
+        let u = params::Unit::ALL[i];
+        let b = u.base();
+        out[i] = Unit {
+            name: u.symbol().expect("every unit of Unit::ALL has a symbol"),
+            base: [b[0] as i32, b[1] as i32, b[2] as i32, b[3] as i32],
+            display: u.display(),
+        };
+        i += 1;
+    }
+    out
+};
 
-/// The SI units both units use.
-pub const UNITS: &[Unit] = &[
-    Unit {
-        name: "m",
-        base: [0, 1, 0, 0],
-        display: None,
-    },
-    Unit {
-        name: "m2",
-        base: [0, 2, 0, 0],
-        display: None,
-    },
-    Unit {
-        name: "m/s",
-        base: [0, 1, -1, 0],
-        display: None,
-    },
-    Unit {
-        name: "m/s2",
-        base: [0, 1, -2, 0],
-        display: None,
-    },
-    Unit {
-        name: "s",
-        base: [0, 0, 1, 0],
-        display: None,
-    },
-    Unit {
-        name: "kg",
-        base: [1, 0, 0, 0],
-        display: None,
-    },
-    Unit {
-        name: "N",
-        base: [1, 1, -2, 0],
-        display: None,
-    },
-    Unit {
-        name: "rad",
-        base: [0, 0, 0, 1],
-        display: Some(("deg", DEG)),
-    },
-    Unit {
-        name: "rad/s",
-        base: [0, 0, -1, 1],
-        display: Some(("deg/s", DEG)),
-    },
-    Unit {
-        name: "rad/s2",
-        base: [0, 0, -2, 1],
-        display: Some(("deg/s2", DEG)),
-    },
-];
+const ATMOSPHERE_ITEMS: [(&str, i32, &str); Atmosphere::ALL.len()] = {
+    let mut out = [("", 0, ""); Atmosphere::ALL.len()];
+    let mut i = 0;
+    while i < out.len() {
+        let m = Atmosphere::ALL[i];
+        out[i] = (m.name(), m.number(), m.description());
+        i += 1;
+    }
+    out
+};
 
-/// The Atmosphere enumeration.
+/// The Atmosphere enumeration: [`Atmosphere::ALL`].
 pub const ATMOSPHERE_ENUM: Enumeration = Enumeration {
-    name: "Atmosphere",
-    items: &[
-        (
-            "paper",
-            1,
-            "The paper's exponential density and linear sound speed, eqs. (28)-(29)",
-        ),
-        ("isa76", 2, "The U.S. Standard Atmosphere 1976"),
-    ],
+    name: ATMOSPHERE.type_name,
+    items: &ATMOSPHERE_ITEMS,
 };
 
 /// The shared parameter values of one instance.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Rocket {
-    /// Launch, vehicle, g, atmosphere, solver step.
+    /// The registry's Real parameters and the atmosphere.
     pub params: Parameters,
-    /// The atmosphere enumeration as set (checked at initialization).
-    pub atmosphere: i32,
     /// aeroTable.
     pub aero_table: String,
     /// massTable.
@@ -380,80 +255,54 @@ pub struct Rocket {
 impl Default for Rocket {
     fn default() -> Self {
         Rocket {
-            params: Parameters::paper_example(23_000.0),
-            atmosphere: 1,
-            aero_table: AERO_RESOURCE.into(),
-            mass_table: MASS_RESOURCE.into(),
+            params: Parameters::default(),
+            aero_table: params::AERO_TABLE.resource.into(),
+            mass_table: params::MASS_TABLE.resource.into(),
         }
     }
 }
 
+/// The registry's Real parameter of value reference `r` in a unit of `scope`.
+#[inline]
+fn real_in(scope: Scope, r: u32) -> Option<&'static Param> {
+    params::by_id(r).filter(|p| in_scope(p, scope))
+}
+
 impl Rocket {
-    /// A shared Real parameter, if `r` is one.
-    pub fn get_real(&self, r: u32) -> Option<f64> {
-        let p = &self.params;
-        Some(match r {
-            vr::THETA => p.launch.theta,
-            vr::H0 => p.launch.h0,
-            vr::X0 => p.launch.x0,
-            vr::V0 => p.launch.v0,
-            vr::Q0 => p.launch.q0,
-            vr::EPS0 => p.launch.eps0,
-            vr::T0 => p.vehicle.thrust,
-            vr::T_A => p.vehicle.t_a,
-            vr::T_TR => p.vehicle.t_tr,
-            vr::M0 => p.vehicle.m0,
-            vr::M_F => p.vehicle.m_f,
-            vr::S => p.vehicle.area,
-            vr::L => p.vehicle.ref_length,
-            vr::G => p.g,
-            vr::DT => p.solver.dt,
-            vr::CD0_FACTOR => p.factors.cd0,
-            vr::CLA_FACTOR => p.factors.cla,
-            vr::CLB_FACTOR => p.factors.clb,
-            vr::CMA_FACTOR => p.factors.cma,
-            vr::CMB_FACTOR => p.factors.cmb,
-            vr::CMQ_FACTOR => p.factors.cmq,
-            vr::J_FACTOR => p.factors.j,
-            vr::XI_FACTOR => p.factors.xi,
-            _ => return None,
-        })
+    /// A registry Real parameter of a unit of `scope`, if `r` is one's value
+    /// reference.
+    #[inline]
+    pub fn get_real(&self, scope: Scope, r: u32) -> Option<f64> {
+        real_in(scope, r).map(|p| (p.get)(&self.params))
     }
 
-    /// Sets a shared Real parameter; false if `r` is not one.
-    pub fn set_real(&mut self, r: u32, v: f64) -> bool {
-        let p = &mut self.params;
-        let slot = match r {
-            vr::THETA => &mut p.launch.theta,
-            vr::H0 => &mut p.launch.h0,
-            vr::X0 => &mut p.launch.x0,
-            vr::V0 => &mut p.launch.v0,
-            vr::Q0 => &mut p.launch.q0,
-            vr::EPS0 => &mut p.launch.eps0,
-            vr::T0 => &mut p.vehicle.thrust,
-            vr::T_A => &mut p.vehicle.t_a,
-            vr::T_TR => &mut p.vehicle.t_tr,
-            vr::M0 => &mut p.vehicle.m0,
-            vr::M_F => &mut p.vehicle.m_f,
-            vr::S => &mut p.vehicle.area,
-            vr::L => &mut p.vehicle.ref_length,
-            vr::G => &mut p.g,
-            vr::DT => &mut p.solver.dt,
-            vr::CD0_FACTOR => &mut p.factors.cd0,
-            vr::CLA_FACTOR => &mut p.factors.cla,
-            vr::CLB_FACTOR => &mut p.factors.clb,
-            vr::CMA_FACTOR => &mut p.factors.cma,
-            vr::CMB_FACTOR => &mut p.factors.cmb,
-            vr::CMQ_FACTOR => &mut p.factors.cmq,
-            vr::J_FACTOR => &mut p.factors.j,
-            vr::XI_FACTOR => &mut p.factors.xi,
-            _ => return false,
-        };
-        *slot = v;
+    /// Sets a registry Real parameter of a unit of `scope`; false if `r` is
+    /// not one.
+    #[inline]
+    pub fn set_real(&mut self, scope: Scope, r: u32, v: f64) -> bool {
+        real_in(scope, r)
+            .map(|p| (p.set)(&mut self.params, v))
+            .is_some()
+    }
+
+    /// The atmosphere, if `r` is its value reference.
+    pub fn get_integer(&self, r: u32) -> Option<i32> {
+        (r == ATMOSPHERE.id).then(|| self.params.atmosphere.number())
+    }
+
+    /// Sets the atmosphere; false if `r` is not its value reference (the
+    /// layer has checked that `v` is an item of the enumeration).
+    pub fn set_integer(&mut self, r: u32, v: i32) -> bool {
+        if r != ATMOSPHERE.id {
+            return false;
+        }
+        if let Some(a) = Atmosphere::from_number(v) {
+            self.params.atmosphere = a;
+        }
         true
     }
 
-    /// A shared String parameter.
+    /// A table parameter.
     pub fn get_string(&self, r: u32) -> Option<&str> {
         match r {
             vr::AERO_TABLE => Some(&self.aero_table),
@@ -462,7 +311,7 @@ impl Rocket {
         }
     }
 
-    /// Sets a shared String parameter; false if `r` is not one.
+    /// Sets a table parameter; false if `r` is not one.
     pub fn set_string(&mut self, r: u32, v: &str) -> bool {
         match r {
             vr::AERO_TABLE => self.aero_table = v.to_string(),
@@ -472,27 +321,14 @@ impl Rocket {
         true
     }
 
-    /// The parameters with the atmosphere checked and applied.
-    pub fn parameters(&self) -> Result<Parameters, String> {
-        let mut p = self.params;
-        p.atmosphere = match self.atmosphere {
-            1 => Atmosphere::Paper,
-            2 => Atmosphere::Isa76,
-            other => {
-                return Err(format!(
-                    "atmosphere = {other} is not 1 (paper) or 2 (isa76)"
-                ));
-            }
-        };
-        Ok(p)
-    }
-
-    /// Loads both tables; errors name the parameter, the file and the problem.
+    /// Loads both tables (relative paths against `resources`); errors name
+    /// the parameter, the file and the problem.
     pub fn load_tables(&self, resources: Option<&Path>) -> Result<(AeroTable, MassTable), String> {
-        let aero = tables::load_aero(&resolve(resources, "aeroTable", &self.aero_table)?)
-            .map_err(|e| format!("aeroTable: {e}"))?;
-        let mass = tables::load_mass(&resolve(resources, "massTable", &self.mass_table)?)
-            .map_err(|e| format!("massTable: {e}"))?;
+        let (a, m) = (&params::AERO_TABLE, &params::MASS_TABLE);
+        let aero = tables::load_aero(&resolve(resources, a.name, &self.aero_table)?)
+            .map_err(|e| format!("{}: {e}", a.name))?;
+        let mass = tables::load_mass(&resolve(resources, m.name, &self.mass_table)?)
+            .map_err(|e| format!("{}: {e}", m.name))?;
         Ok((aero, mass))
     }
 }
@@ -547,10 +383,122 @@ fn table_in<const N: usize>((source, rows): (String, Vec<Vec<f64>>)) -> Result<T
     Ok(Table { source, rows })
 }
 
-/// The bundled tables, for packaging into `resources/`.
+/// The bundled tables, for packaging into `resources/`: (file name, text).
 pub fn bundled_tables() -> [(&'static str, &'static str); 2] {
-    [
-        (AERO_RESOURCE, rocket_guidance::model::EXAMPLE_AERO_CSV),
-        (MASS_RESOURCE, rocket_guidance::model::EXAMPLE_MASS_CSV),
-    ]
+    TABLES.map(|t| (t.resource, t.bundled))
+}
+
+/// The models' part of a serialized state: postcard's compact encoding of
+/// plain data (the layer's envelope adds the version, the unit, the GUID and
+/// a CRC-32).
+pub fn encode<T: Serialize>(value: &T) -> Vec<u8> {
+    postcard::to_allocvec(value).expect("plain data encodes")
+}
+
+/// The inverse of [`encode`]; refuses bytes that do not decode, or that
+/// decode with bytes left over.
+pub fn decode<'a, T: Deserialize<'a>>(bytes: &'a [u8]) -> Result<T, String> {
+    let (value, rest) = postcard::take_from_bytes(bytes)
+        .map_err(|e| format!("the model state does not decode: {e}"))?;
+    if !rest.is_empty() {
+        return Err(format!(
+            "the model state has {} unexpected bytes at its end",
+            rest.len()
+        ));
+    }
+    Ok(value)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each registry parameter is the FMI variable of its name, with its id,
+    /// unit, display unit, default and description, in both scopes as it
+    /// should be.
+    #[test]
+    fn the_variables_are_the_registry() {
+        const G: [Variable; parameter_count(Scope::Guidance)] = parameters(Scope::Guidance);
+        const B: [Variable; parameter_count(Scope::Both)] = parameters(Scope::Both);
+        for p in &REAL {
+            for (vars, scope) in [(&G[..], Scope::Guidance), (&B[..], Scope::Both)] {
+                let v = vars.iter().find(|v| v.name == p.name);
+                if !in_scope(p, scope) {
+                    assert!(v.is_none(), "{} in {scope:?}", p.name);
+                    continue;
+                }
+                let v = v.unwrap_or_else(|| panic!("{} missing in {scope:?}", p.name));
+                assert_eq!(v.vr, p.id);
+                assert_eq!(v.description, p.description);
+                assert_eq!((v.causality, v.variability), (Parameter, Fixed));
+                let Kind::Real {
+                    start,
+                    unit,
+                    display_unit,
+                } = v.kind
+                else {
+                    panic!("{} is not Real", p.name)
+                };
+                assert_eq!(start.map(f64::to_bits), Some(p.default.to_bits()));
+                assert_eq!(unit, p.unit.symbol());
+                assert_eq!(display_unit, p.unit.display().map(|d| d.0));
+                if let Some(u) = unit {
+                    assert!(UNITS.iter().any(|x| x.name == u), "{u} not declared");
+                }
+            }
+        }
+        assert_eq!(G.len(), REAL.len() + 3);
+        assert_eq!(B.len(), REAL.len() + 2);
+        let a = G.iter().find(|v| v.name == "atmosphere").unwrap();
+        assert_eq!(a.vr, ATMOSPHERE.id);
+        for t in &TABLES {
+            let v = G.iter().find(|v| v.name == t.name).unwrap();
+            assert_eq!(
+                (v.vr, v.kind),
+                (
+                    t.id,
+                    Kind::String {
+                        start: Some(t.resource)
+                    }
+                )
+            );
+        }
+    }
+
+    #[test]
+    fn get_and_set_go_through_the_registry() {
+        let mut r = Rocket::default();
+        for p in &REAL {
+            assert_eq!(r.get_real(Scope::Guidance, p.id), Some(p.default));
+            assert!(r.set_real(Scope::Guidance, p.id, -3.5));
+            assert_eq!((p.get)(&r.params), -3.5);
+            // A unit of the other scope does not see a guidance-only one.
+            let both = matches!(p.scope, Scope::Both);
+            assert_eq!(r.get_real(Scope::Both, p.id).is_some(), both, "{}", p.name);
+            assert_eq!(r.set_real(Scope::Both, p.id, 1.0), both, "{}", p.name);
+        }
+        assert_eq!(r.get_real(Scope::Guidance, 99), None);
+        assert!(!r.set_real(Scope::Guidance, 99, 1.0));
+        for m in Atmosphere::ALL {
+            assert!(r.set_integer(ATMOSPHERE.id, m.number()));
+            assert_eq!(r.get_integer(ATMOSPHERE.id), Some(m.number()));
+            assert_eq!(r.params.atmosphere, m);
+        }
+        assert_eq!(ATMOSPHERE_ENUM.items.len(), Atmosphere::ALL.len());
+    }
+
+    #[test]
+    fn the_state_encoding_round_trips_and_refuses_leftovers() {
+        let r = Rocket::default();
+        let b = encode(&r);
+        assert_eq!(decode::<Rocket>(&b).unwrap(), r);
+        let mut longer = b.clone();
+        longer.push(0);
+        assert!(
+            decode::<Rocket>(&longer)
+                .unwrap_err()
+                .contains("1 unexpected bytes")
+        );
+        assert!(decode::<Rocket>(&b[..b.len() - 3]).is_err());
+    }
 }

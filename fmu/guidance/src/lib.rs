@@ -14,26 +14,61 @@
 //! through the backward differences) is the solver's own. Nothing else is
 //! taken from the inputs. With `stateSource = internal` the inputs are ignored.
 
+#![deny(unsafe_code)]
+
+/// The registry parameters this unit carries.
+const SCOPE: rocket_guidance::params::Scope = rocket_guidance::params::Scope::Guidance;
+
 mod variables;
 
 use fmi2_slave::{Log, Model, StepOutcome, types::fmi2Status};
 pub use rocket_fmu_common::bundled_tables;
-use rocket_fmu_common::{Rocket, aero_in, mass_in, table_out};
+use rocket_fmu_common::{Rocket, aero_in, decode, encode, mass_in, table_out};
 use rocket_guidance::guidance::{Guidance, State};
-use rocket_guidance::model::Parameters;
 use rocket_guidance::tables::{AeroTable, MassTable};
 use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 pub use variables::{INFO, vr};
 
-/// Where the measured x and V come from.
+/// Where the measured x and V come from (the `stateSource` enumeration).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum StateSource {
     /// The solver's own x and V.
-    Internal = 1,
+    Internal,
     /// x_in and V_in at the start of each step.
-    Measured = 2,
+    Measured,
+}
+
+impl StateSource {
+    /// Every item, in the order of their numbers.
+    pub const ALL: [StateSource; 2] = [StateSource::Internal, StateSource::Measured];
+
+    /// The item's name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            StateSource::Internal => "internal",
+            StateSource::Measured => "measured",
+        }
+    }
+
+    /// One line on what it means.
+    pub const fn description(self) -> &'static str {
+        match self {
+            StateSource::Internal => "The solver's own x and V",
+            StateSource::Measured => "x and V taken from x_in and V_in at the start of each step",
+        }
+    }
+
+    /// The item's value in the enumeration: 1, 2.
+    pub const fn number(self) -> i32 {
+        self as i32 + 1
+    }
+
+    /// The item of value `n`.
+    pub fn from_number(n: i32) -> Option<StateSource> {
+        StateSource::ALL.into_iter().find(|s| s.number() == n)
+    }
 }
 
 /// The solver once initialized, with the tables it was built on.
@@ -47,15 +82,14 @@ struct Run {
     clamps_reported: u64,
 }
 
-/// One RocketGuidance instance.
+/// One RocketGuidance instance. (The resources folder is the instance's,
+/// not part of this state: it comes with each initialization.)
 #[derive(Debug, Clone)]
 pub struct RocketGuidance {
     rocket: Rocket,
-    alpha_tolerance: f64,
-    state_source: i32,
+    state_source: StateSource,
     x_in: f64,
     v_in: f64,
-    resources: Option<PathBuf>,
     run: Option<Run>,
 }
 
@@ -63,12 +97,8 @@ pub struct RocketGuidance {
 /// anywhere, even where the table files are not).
 #[derive(Serialize, Deserialize)]
 struct Saved {
-    params: Parameters,
-    atmosphere: i32,
-    alpha_tolerance: f64,
-    state_source: i32,
-    aero_table: String,
-    mass_table: String,
+    rocket: Rocket,
+    state_source: StateSource,
     x_in: f64,
     v_in: f64,
     run: Option<SavedRun>,
@@ -89,27 +119,17 @@ impl RocketGuidance {
         self.run.as_ref().map(|r| &r.solver)
     }
 
-    /// The library's parameters: the shared ones and the fixed-point tolerance.
-    fn parameters(&self) -> Result<Parameters, String> {
-        let mut params = self.rocket.parameters()?;
-        params.solver.iteration.tolerance = self.alpha_tolerance;
-        Ok(params)
+    /// The solver on the parameters and the given tables.
+    fn new_solver(&self, aero: &AeroTable, mass: &MassTable) -> Result<Guidance, String> {
+        let params = &self.rocket.params;
+        let model = params.build(aero, mass).map_err(|e| e.to_string())?;
+        Guidance::new(Arc::new(model), params.solver).map_err(|e| format!("initial incidence: {e}"))
     }
 
-    fn build(&self, start_time: f64) -> Result<Run, String> {
-        let params = self.parameters()?;
-        if ![1, 2].contains(&self.state_source) {
-            return Err(format!(
-                "stateSource = {} is not 1 (internal) or 2 (measured)",
-                self.state_source
-            ));
-        }
-        let (aero, mass) = self.rocket.load_tables(self.resources.as_deref())?;
-        let model = params.build(&aero, &mass).map_err(|e| e.to_string())?;
-        let solver = Guidance::new(Arc::new(model), params.solver)
-            .map_err(|e| format!("initial incidence: {e}"))?;
+    fn build(&self, start_time: f64, resources: Option<&Path>) -> Result<Run, String> {
+        let (aero, mass) = self.rocket.load_tables(resources)?;
         Ok(Run {
-            solver,
+            solver: self.new_solver(&aero, &mass)?,
             tables: Arc::new((aero, mass)),
             start_time,
             clamps_reported: 0,
@@ -117,7 +137,7 @@ impl RocketGuidance {
     }
 
     fn measured(&self) -> bool {
-        self.state_source == StateSource::Measured as i32
+        self.state_source == StateSource::Measured
     }
 }
 
@@ -193,16 +213,14 @@ impl Model for RocketGuidance {
         &INFO
     }
 
-    fn new(resources: Option<&Path>) -> Self {
+    fn new() -> Self {
         let rocket = Rocket::default();
         let p = rocket.params;
         RocketGuidance {
-            alpha_tolerance: p.solver.iteration.tolerance,
             rocket,
-            state_source: StateSource::Internal as i32,
+            state_source: StateSource::Internal,
             x_in: p.launch.x0,
             v_in: p.launch.v0,
-            resources: resources.map(Path::to_path_buf),
             run: None,
         }
     }
@@ -215,7 +233,7 @@ impl Model for RocketGuidance {
         {
             return *v;
         }
-        if let Some(v) = self.rocket.get_real(r) {
+        if let Some(v) = self.rocket.get_real(SCOPE, r) {
             return v;
         }
         let p = &self.rocket.params;
@@ -223,7 +241,6 @@ impl Model for RocketGuidance {
         let out =
             |f: fn(&rocket_guidance::guidance::Sample) -> f64, before: f64| s.map_or(before, f);
         match r {
-            vr::ALPHA_TOLERANCE => self.alpha_tolerance,
             vr::X_IN => self.x_in,
             vr::V_IN => self.v_in,
             // Outputs: before fmi2ExitInitializationMode, the launch values
@@ -243,9 +260,11 @@ impl Model for RocketGuidance {
 
     fn get_integer(&self, r: u32) -> i32 {
         let s = self.run.as_ref().map(|r| *r.solver.current());
+        if let Some(v) = self.rocket.get_integer(r) {
+            return v;
+        }
         match r {
-            vr::ATMOSPHERE => self.rocket.atmosphere,
-            vr::STATE_SOURCE => self.state_source,
+            vr::STATE_SOURCE => self.state_source.number(),
             vr::ITERATIONS => s.map_or(0, |s| s.iterations as i32),
             vr::STAGE => s.map_or(1, |s| s.stage as i32 + 1),
             _ => 0,
@@ -257,11 +276,10 @@ impl Model for RocketGuidance {
     }
 
     fn set_real(&mut self, r: u32, v: f64) {
-        if self.rocket.set_real(r, v) {
+        if self.rocket.set_real(SCOPE, r, v) {
             return;
         }
         match r {
-            vr::ALPHA_TOLERANCE => self.alpha_tolerance = v,
             vr::X_IN => self.x_in = v,
             vr::V_IN => self.v_in = v,
             _ => {}
@@ -269,10 +287,14 @@ impl Model for RocketGuidance {
     }
 
     fn set_integer(&mut self, r: u32, v: i32) {
-        match r {
-            vr::ATMOSPHERE => self.rocket.atmosphere = v,
-            vr::STATE_SOURCE => self.state_source = v,
-            _ => {}
+        if self.rocket.set_integer(r, v) {
+            return;
+        }
+        // The layer has checked that v is an item of the enumeration.
+        if r == vr::STATE_SOURCE
+            && let Some(s) = StateSource::from_number(v)
+        {
+            self.state_source = s;
         }
     }
 
@@ -280,8 +302,13 @@ impl Model for RocketGuidance {
         self.rocket.set_string(r, v);
     }
 
-    fn exit_initialization(&mut self, start_time: f64, log: &impl Log) -> Result<(), String> {
-        let run = self.build(start_time)?;
+    fn exit_initialization(
+        &mut self,
+        start_time: f64,
+        resources: Option<&Path>,
+        log: &impl Log,
+    ) -> Result<(), String> {
+        let run = self.build(start_time, resources)?;
         if log.enabled("logSolver") {
             let s = run.solver.current();
             log.log(
@@ -329,12 +356,8 @@ impl Model for RocketGuidance {
 
     fn to_bytes(&self) -> Vec<u8> {
         let saved = Saved {
-            params: self.rocket.params,
-            atmosphere: self.rocket.atmosphere,
-            alpha_tolerance: self.alpha_tolerance,
+            rocket: self.rocket.clone(),
             state_source: self.state_source,
-            aero_table: self.rocket.aero_table.clone(),
-            mass_table: self.rocket.mass_table.clone(),
             x_in: self.x_in,
             v_in: self.v_in,
             run: self.run.as_ref().map(|r| SavedRun {
@@ -345,36 +368,24 @@ impl Model for RocketGuidance {
                 clamps_reported: r.clamps_reported,
             }),
         };
-        bincode::serialize(&saved).expect("plain data serializes")
+        encode(&saved)
     }
 
-    fn from_bytes(bytes: &[u8], resources: Option<&Path>) -> Result<Self, String> {
-        use bincode::Options;
-        let saved: Saved = bincode::DefaultOptions::new()
-            .with_fixint_encoding()
-            .with_limit(1 << 24)
-            .deserialize(bytes)
-            .map_err(|e| format!("the model state does not decode: {e}"))?;
-        let mut m = RocketGuidance::new(resources);
-        m.rocket = Rocket {
-            params: saved.params,
-            atmosphere: saved.atmosphere,
-            aero_table: saved.aero_table,
-            mass_table: saved.mass_table,
+    fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
+        let saved: Saved = decode(bytes)?;
+        let mut m = RocketGuidance {
+            rocket: saved.rocket,
+            state_source: saved.state_source,
+            x_in: saved.x_in,
+            v_in: saved.v_in,
+            run: None,
         };
-        m.alpha_tolerance = saved.alpha_tolerance;
-        m.state_source = saved.state_source;
-        m.x_in = saved.x_in;
-        m.v_in = saved.v_in;
         if let Some(r) = saved.run {
             let aero: AeroTable = aero_in(r.aero)?;
             let mass: MassTable = mass_in(r.mass)?;
-            let params = m.parameters()?;
-            let model = params
-                .build(&aero, &mass)
+            let mut solver = m
+                .new_solver(&aero, &mass)
                 .map_err(|e| format!("the saved parameters are invalid: {e}"))?;
-            let mut solver =
-                Guidance::new(Arc::new(model), params.solver).map_err(|e| e.to_string())?;
             solver.restore(r.state).map_err(|e| e.to_string())?;
             m.run = Some(Run {
                 solver,

@@ -2,19 +2,18 @@
 //! written. `modelDescription.xml` is generated from it (`cargo xtask fmu`).
 
 use fmi2_slave::description::{
-    Causality::*, Enumeration, Kind, ModelInfo, Variability::*, Variable,
+    Causality::*, Enumeration, GuidCache, Kind, ModelInfo, Variability::*, Variable,
 };
 use rocket_fmu_common::{
-    ATMOSPHERE_ENUM, PARAMETERS, UNITS, angle, concat, input, output, param, real,
+    ATMOSPHERE_ENUM, UNITS, concat, input, of_unit, output, parameter_count, parameters, real,
 };
+use rocket_guidance::params::{Scope, Unit};
 
 /// Value references (unique per base type: Real, Integer, String); the
-/// shared parameters' come from `rocket_fmu_common::vr`.
+/// registry parameters' come from `rocket_fmu_common::vr`.
 pub mod vr {
     #![allow(missing_docs)]
     pub use rocket_fmu_common::vr::*;
-    // Real parameter
-    pub const ALPHA_TOLERANCE: u32 = 16;
     // Real inputs
     pub const X_IN: u32 = 20;
     pub const V_IN: u32 = 21;
@@ -34,13 +33,7 @@ pub mod vr {
     pub const STAGE: u32 = 31;
 }
 
-const OWN: [Variable; 15] = [
-    param(
-        "alphaTolerance",
-        vr::ALPHA_TOLERANCE,
-        angle(Some(1e-12), "rad", "deg"),
-        "Stopping tolerance of the fixed-point iteration for alpha (error bound of eq. 22, > 0)",
-    ),
+const OWN: [Variable; 14] = [
     Variable {
         name: "stateSource",
         vr: vr::STATE_SOURCE,
@@ -49,7 +42,7 @@ const OWN: [Variable; 15] = [
         variability: Fixed,
         kind: Kind::Enumeration {
             declared_type: "StateSource",
-            start: Some(1),
+            start: Some(crate::StateSource::Internal.number()),
         },
     },
     input(
@@ -67,13 +60,13 @@ const OWN: [Variable; 15] = [
     output(
         "alpha",
         vr::ALPHA,
-        angle(None, "rad", "deg"),
+        of_unit(None, Unit::Rad),
         "Incidence: angle from the velocity to the body axis, nose-up positive",
     ),
     output(
         "beta",
         vr::BETA,
-        angle(None, "rad", "deg"),
+        of_unit(None, Unit::Rad),
         "Canard deflection that keeps the rocket on the line: the command",
     ),
     output("V", vr::V, real(None, "m/s"), "Speed"),
@@ -92,7 +85,7 @@ const OWN: [Variable; 15] = [
     output(
         "q",
         vr::Q,
-        angle(None, "rad/s", "deg/s"),
+        of_unit(None, Unit::RadPerS),
         "Pitch rate d(alpha)/dt",
     ),
     output(
@@ -119,7 +112,19 @@ const OWN: [Variable; 15] = [
     ),
 ];
 
-const VARIABLES: [Variable; 41] = concat(PARAMETERS, OWN);
+const STATE_SOURCE_ITEMS: [(&str, i32, &str); 2] = {
+    let mut out = [("", 0, ""); 2];
+    let mut i = 0;
+    while i < out.len() {
+        let s = crate::StateSource::ALL[i];
+        out[i] = (s.name(), s.number(), s.description());
+        i += 1;
+    }
+    out
+};
+
+const PARAMETERS: [Variable; parameter_count(Scope::Guidance)] = parameters(Scope::Guidance);
+const VARIABLES: [Variable; PARAMETERS.len() + OWN.len()] = concat(PARAMETERS, OWN);
 
 /// The unit's description.
 pub static INFO: ModelInfo = ModelInfo {
@@ -146,19 +151,12 @@ the canard deflection beta(t), incidence alpha(t) and speed V(t) through the pow
         ),
     ],
     default_experiment: (0.0, 25.0, 0.001),
-    units: UNITS,
+    units: &UNITS,
     enumerations: &[
         ATMOSPHERE_ENUM,
         Enumeration {
             name: "StateSource",
-            items: &[
-                ("internal", 1, "The solver's own x and V"),
-                (
-                    "measured",
-                    2,
-                    "x and V taken from x_in and V_in at the start of each step",
-                ),
-            ],
+            items: &STATE_SOURCE_ITEMS,
         },
         Enumeration {
             name: "Stage",
@@ -171,6 +169,7 @@ the canard deflection beta(t), incidence alpha(t) and speed V(t) through the pow
     ],
     variables: &VARIABLES,
     about_html: ABOUT,
+    guid_cache: GuidCache::new(),
 };
 
 const ABOUT: &str = r#"<p>After A. Codoban, <i>Determination of necessary commands for the motion of a rocket on a given linear

@@ -1,5 +1,9 @@
 //! RocketGuidance loaded as an importer loads it: dlopen of the built cdylib,
 //! the 34 functions by name.
+// The raw calls of an importer: each keeps the standard's contract (valid
+// instance, arrays of the given length), which is what these tests check the
+// unit against.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 mod common;
 

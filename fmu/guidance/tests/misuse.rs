@@ -8,6 +8,10 @@
 //! The cases of each function run in a child process (this test binary run
 //! again with `MISUSE_FUNCTION` set), so a crash is one failed function, not a
 //! dead test runner.
+// The raw calls of an importer: each keeps the standard's contract (valid
+// instance, arrays of the given length), which is what these tests check the
+// unit against.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 mod common;
 

@@ -20,7 +20,7 @@ fn guid_is_stable_and_changes_with_the_table() {
     let g = INFO.guid();
     assert_eq!(g.len(), 38);
     assert!(INFO.model_description().contains(&format!("guid=\"{g}\"")));
-    let mut other = INFO;
+    let mut other = INFO.clone();
     other.default_experiment.1 = 30.0;
     assert_ne!(other.guid(), g);
 }

@@ -1,5 +1,9 @@
 //! fmi2DoStep (and fmi2GetReal) allocate nothing: a counting global allocator
 //! around 25 000 steps of the paper's example, called in-process.
+// The raw calls of an importer: each keeps the standard's contract (valid
+// instance, arrays of the given length), which is what these tests check the
+// unit against.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 mod common;
 

@@ -17,7 +17,7 @@ fn valid() -> &'static (Vec<u8>, Vec<u8>) {
         for (n, t) in rocket_guidance_fmu::bundled_tables() {
             std::fs::write(d.join(n), t).unwrap();
         }
-        let mut m = RocketGuidance::new(Some(&d));
+        let mut m = RocketGuidance::new();
         struct Quiet;
         impl fmi2_slave::Log for Quiet {
             fn enabled(&self, _: &str) -> bool {
@@ -25,7 +25,7 @@ fn valid() -> &'static (Vec<u8>, Vec<u8>) {
             }
             fn log(&self, _: fmi2_slave::types::fmi2Status, _: &str, _: &str) {}
         }
-        m.exit_initialization(0.0, &Quiet).unwrap();
+        m.exit_initialization(0.0, Some(&d), &Quiet).unwrap();
         m.do_step(0.0, 0.5, &Quiet);
         let payload = m.to_bytes();
         let data = fmi2_slave::instance::Data {
@@ -45,8 +45,8 @@ proptest! {
 
     #[test]
     fn arbitrary_bytes_are_refused(b in proptest::collection::vec(any::<u8>(), 0..2000)) {
-        prop_assert!(deserialize::<RocketGuidance>(&b, None).is_err());
-        let _ = RocketGuidance::from_bytes(&b, None);
+        prop_assert!(deserialize::<RocketGuidance>(&b).is_err());
+        let _ = RocketGuidance::from_bytes(&b);
     }
 
     #[test]
@@ -58,19 +58,19 @@ proptest! {
             w[i] ^= b.max(1);
         }
         // The envelope's checksum catches every mutation of the whole.
-        prop_assert!(deserialize::<RocketGuidance>(&w, None).is_err());
+        prop_assert!(deserialize::<RocketGuidance>(&w).is_err());
         // The payload decoder, reached directly (no checksum): error or a model.
         let mut m = payload.clone();
         for &(p, b) in &edits {
             let i = p % m.len();
             m[i] ^= b.max(1);
         }
-        let _ = RocketGuidance::from_bytes(&m, None);
+        let _ = RocketGuidance::from_bytes(&m);
     }
 }
 
 #[test]
 fn the_valid_state_decodes() {
     let (whole, _) = valid();
-    assert!(deserialize::<RocketGuidance>(whole, None).is_ok());
+    assert!(deserialize::<RocketGuidance>(whole).is_ok());
 }

@@ -2,7 +2,9 @@
 //! Its cost per step is the floor of the layer and of the importer, against
 //! which the benchmarks compare RocketGuidance.
 
-use fmi2_slave::description::{Causality, Kind, ModelInfo, Variability, Variable};
+#![deny(unsafe_code)]
+
+use fmi2_slave::description::{Causality, GuidCache, Kind, ModelInfo, Variability, Variable};
 use fmi2_slave::{Log, Model, StepOutcome};
 use std::path::Path;
 
@@ -41,12 +43,17 @@ pub static INFO: ModelInfo = ModelInfo {
     log_categories: &[
         ("logStatusError", "Errors"),
         ("logStatusWarning", "Warnings"),
+        (
+            "logStatusDiscard",
+            "Discarded steps and unavailable statuses",
+        ),
     ],
     default_experiment: (0.0, 25.0, 0.001),
     units: &[],
     enumerations: &[],
     variables: VARIABLES,
     about_html: "<p>A unit that does no work, as the floor of benchmarks.</p>",
+    guid_cache: GuidCache::new(),
 };
 
 /// The state: the input and the output.
@@ -60,7 +67,7 @@ impl Model for NullUnit {
     fn info() -> &'static ModelInfo {
         &INFO
     }
-    fn new(_: Option<&Path>) -> Self {
+    fn new() -> Self {
         NullUnit::default()
     }
     fn get_real(&self, vr: u32) -> f64 {
@@ -79,7 +86,12 @@ impl Model for NullUnit {
     }
     fn set_integer(&mut self, _: u32, _: i32) {}
     fn set_string(&mut self, _: u32, _: &str) {}
-    fn exit_initialization(&mut self, _: f64, _: &impl Log) -> Result<(), String> {
+    fn exit_initialization(
+        &mut self,
+        _: f64,
+        _: Option<&Path>,
+        _: &impl Log,
+    ) -> Result<(), String> {
         Ok(())
     }
     fn do_step(&mut self, _: f64, _: f64, _: &impl Log) -> StepOutcome {
@@ -89,7 +101,7 @@ impl Model for NullUnit {
     fn to_bytes(&self) -> Vec<u8> {
         [self.u.to_le_bytes(), self.y.to_le_bytes()].concat()
     }
-    fn from_bytes(b: &[u8], _: Option<&Path>) -> Result<Self, String> {
+    fn from_bytes(b: &[u8]) -> Result<Self, String> {
         if b.len() != 16 {
             return Err(format!("{} bytes where 16 are expected", b.len()));
         }

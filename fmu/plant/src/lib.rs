@@ -16,17 +16,23 @@
 //!   rocket (eqs. 24-27 with thrustFactor = 1): the launch the guidance assumes.
 //! * Time counts from ignition at the experiment's start time.
 
-use fmi2_slave::description::{Enumeration, Kind, ModelInfo, Variable};
+#![deny(unsafe_code)]
+
+/// The registry parameters this unit carries.
+const SCOPE: rocket_guidance::params::Scope = rocket_guidance::params::Scope::Both;
+
+use fmi2_slave::description::{Enumeration, GuidCache, Kind, ModelInfo, Variable};
 use fmi2_slave::{Log, Model, StepOutcome};
 use rocket_fmu_common::{
-    ATMOSPHERE_ENUM, PARAMETERS, Rocket, UNITS, aero_in, angle, concat, input, mass_in, output,
-    param, real, table_out,
+    ATMOSPHERE_ENUM, Rocket, UNITS, aero_in, concat, decode, encode, input, mass_in, of_unit,
+    output, param, parameter_count, parameters, real, table_out,
 };
 use rocket_guidance::guidance::Guidance;
+use rocket_guidance::params::{Scope, Unit};
 use rocket_guidance::plant::Plant;
 use rocket_guidance::tables::{AeroTable, MassTable};
 use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
 pub use rocket_fmu_common::bundled_tables;
@@ -60,7 +66,7 @@ const OWN: [Variable; 9] = [
     input(
         "beta",
         vr::BETA,
-        angle(Some(0.0), "rad", "deg"),
+        of_unit(Some(0.0), Unit::Rad),
         "Canard deflection, held constant over each communication step",
     ),
     output(
@@ -74,16 +80,16 @@ const OWN: [Variable; 9] = [
     output(
         "gamma",
         vr::GAMMA,
-        angle(None, "rad", "deg"),
+        of_unit(None, Unit::Rad),
         "Flight-path angle above the horizontal",
     ),
     output(
         "alpha",
         vr::ALPHA,
-        angle(None, "rad", "deg"),
+        of_unit(None, Unit::Rad),
         "Incidence: pitch attitude minus flight-path angle",
     ),
-    output("q", vr::Q, angle(None, "rad/s", "deg/s"), "Pitch rate"),
+    output("q", vr::Q, of_unit(None, Unit::RadPerS), "Pitch rate"),
     output(
         "deviation",
         vr::DEVIATION,
@@ -92,7 +98,8 @@ const OWN: [Variable; 9] = [
     ),
 ];
 
-const VARIABLES: [Variable; 35] = concat(PARAMETERS, OWN);
+const PARAMETERS: [Variable; parameter_count(Scope::Both)] = parameters(Scope::Both);
+const VARIABLES: [Variable; PARAMETERS.len() + OWN.len()] = concat(PARAMETERS, OWN);
 
 /// The unit's description.
 pub static INFO: ModelInfo = ModelInfo {
@@ -115,7 +122,7 @@ pub static INFO: ModelInfo = ModelInfo {
         ),
     ],
     default_experiment: (0.0, 25.0, 0.001),
-    units: UNITS,
+    units: &UNITS,
     enumerations: &[ATMOSPHERE_ENUM] as &[Enumeration],
     variables: &VARIABLES,
     about_html: r#"<p>A planar rigid body in the vertical plane (horizontal position X, altitude Z, speed V, flight-path angle
@@ -126,6 +133,7 @@ substeps no larger than <code>dt</code>, landing on the thrust breakpoints. <cod
 The rocket starts on the line at x0 with speed V0, flight path theta, pitch rate q0 and the trimmed incidence of the nominal
 rocket. <code>deviation</code> is the signed perpendicular distance from the commanded line (positive above it).
 Approximations: flat Earth, constant g, no jet damping, aerodynamics linear in alpha and beta.</p>"#,
+    guid_cache: GuidCache::new(),
 };
 
 #[derive(Debug, Clone)]
@@ -135,22 +143,19 @@ struct Run {
     start_time: f64,
 }
 
-/// One RocketPlant instance.
+/// One RocketPlant instance. (The resources folder is the instance's, not
+/// part of this state: it comes with each initialization.)
 #[derive(Debug, Clone)]
 pub struct RocketPlant {
     rocket: Rocket,
     thrust_factor: f64,
     beta: f64,
-    resources: Option<PathBuf>,
     run: Option<Run>,
 }
 
 #[derive(Serialize, Deserialize)]
 struct Saved {
-    params: rocket_guidance::model::Parameters,
-    atmosphere: i32,
-    aero_table: String,
-    mass_table: String,
+    rocket: Rocket,
     thrust_factor: f64,
     beta: f64,
     run: Option<SavedRun>,
@@ -167,7 +172,7 @@ struct SavedRun {
 
 impl RocketPlant {
     fn build(&self, aero: AeroTable, mass: MassTable, start_time: f64) -> Result<Run, String> {
-        let params = self.rocket.parameters()?;
+        let params = self.rocket.params;
         let model = Arc::new(params.build(&aero, &mass).map_err(|e| e.to_string())?);
         // The nominal rocket's trimmed incidence at t = 0 (thrustFactor = 1).
         let alpha0 = Guidance::new(model.clone(), params.solver)
@@ -189,18 +194,17 @@ impl Model for RocketPlant {
         &INFO
     }
 
-    fn new(resources: Option<&Path>) -> Self {
+    fn new() -> Self {
         RocketPlant {
             rocket: Rocket::default(),
             thrust_factor: 1.0,
             beta: 0.0,
-            resources: resources.map(Path::to_path_buf),
             run: None,
         }
     }
 
     fn get_real(&self, r: u32) -> f64 {
-        if let Some(v) = self.rocket.get_real(r) {
+        if let Some(v) = self.rocket.get_real(SCOPE, r) {
             return v;
         }
         let l = self.rocket.params.launch;
@@ -220,10 +224,7 @@ impl Model for RocketPlant {
     }
 
     fn get_integer(&self, r: u32) -> i32 {
-        match r {
-            vr::ATMOSPHERE => self.rocket.atmosphere,
-            _ => 0,
-        }
+        self.rocket.get_integer(r).unwrap_or(0)
     }
 
     fn get_string(&self, r: u32) -> &str {
@@ -231,7 +232,7 @@ impl Model for RocketPlant {
     }
 
     fn set_real(&mut self, r: u32, v: f64) {
-        if !self.rocket.set_real(r, v) {
+        if !self.rocket.set_real(SCOPE, r, v) {
             match r {
                 vr::THRUST_FACTOR => self.thrust_factor = v,
                 vr::BETA => self.beta = v,
@@ -241,17 +242,20 @@ impl Model for RocketPlant {
     }
 
     fn set_integer(&mut self, r: u32, v: i32) {
-        if r == vr::ATMOSPHERE {
-            self.rocket.atmosphere = v;
-        }
+        self.rocket.set_integer(r, v);
     }
 
     fn set_string(&mut self, r: u32, v: &str) {
         self.rocket.set_string(r, v);
     }
 
-    fn exit_initialization(&mut self, start_time: f64, _log: &impl Log) -> Result<(), String> {
-        let (aero, mass) = self.rocket.load_tables(self.resources.as_deref())?;
+    fn exit_initialization(
+        &mut self,
+        start_time: f64,
+        resources: Option<&Path>,
+        _log: &impl Log,
+    ) -> Result<(), String> {
+        let (aero, mass) = self.rocket.load_tables(resources)?;
         self.run = Some(self.build(aero, mass, start_time)?);
         Ok(())
     }
@@ -295,10 +299,7 @@ impl Model for RocketPlant {
 
     fn to_bytes(&self) -> Vec<u8> {
         let saved = Saved {
-            params: self.rocket.params,
-            atmosphere: self.rocket.atmosphere,
-            aero_table: self.rocket.aero_table.clone(),
-            mass_table: self.rocket.mass_table.clone(),
+            rocket: self.rocket.clone(),
             thrust_factor: self.thrust_factor,
             beta: self.beta,
             run: self.run.as_ref().map(|r| SavedRun {
@@ -309,25 +310,17 @@ impl Model for RocketPlant {
                 start_time: r.start_time,
             }),
         };
-        bincode::serialize(&saved).expect("plain data serializes")
+        encode(&saved)
     }
 
-    fn from_bytes(bytes: &[u8], resources: Option<&Path>) -> Result<Self, String> {
-        use bincode::Options;
-        let s: Saved = bincode::DefaultOptions::new()
-            .with_fixint_encoding()
-            .with_limit(1 << 24)
-            .deserialize(bytes)
-            .map_err(|e| format!("the model state does not decode: {e}"))?;
-        let mut m = RocketPlant::new(resources);
-        m.rocket = Rocket {
-            params: s.params,
-            atmosphere: s.atmosphere,
-            aero_table: s.aero_table,
-            mass_table: s.mass_table,
+    fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
+        let s: Saved = decode(bytes)?;
+        let mut m = RocketPlant {
+            rocket: s.rocket,
+            thrust_factor: s.thrust_factor,
+            beta: s.beta,
+            run: None,
         };
-        m.thrust_factor = s.thrust_factor;
-        m.beta = s.beta;
         if let Some(r) = s.run {
             let mut run = m.build(aero_in(r.aero)?, mass_in(r.mass)?, r.start_time)?;
             run.plant.restore(r.t, r.y).map_err(|e| e.to_string())?;

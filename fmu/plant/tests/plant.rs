@@ -27,7 +27,7 @@ fn instance(logging: bool) -> fmi2_host::Instance {
     let unit = Fmu::load(&so()).unwrap();
     unit.instantiate(
         "plant",
-        &INFO.guid(),
+        INFO.guid(),
         Some(&fmi2_host::file_uri(&resources())),
         logging,
     )
@@ -98,6 +98,8 @@ fn a_wrong_thrust_leaves_the_line() {
     assert!(
         i.messages()
             .iter()
-            .any(|(_, _, t)| t.contains("thrustFactor"))
+            .any(|(_, _, t)| t.contains("thrustFactor")),
+        "{:?}",
+        i.messages()
     );
 }

@@ -106,9 +106,9 @@ int main(int argc, char **argv) {
     CHECK(fmi2SetRealInputDerivatives(c, out, 1, &order, &dv), fmi2Error);
     CHECK(fmi2GetRealOutputDerivatives(c, out, 1, &order, &dv), fmi2Error);
     CHECK(fmi2CancelStep(c), fmi2Error);
-    CHECK(fmi2GetStatus(c, fmi2DoStepStatus, &st), fmi2Error);
-    CHECK(fmi2GetIntegerStatus(c, fmi2DoStepStatus, &i0), fmi2Error);
-    CHECK(fmi2GetStringStatus(c, fmi2PendingStatus, &s), fmi2Error);
+    CHECK(fmi2GetStatus(c, fmi2DoStepStatus, &st), fmi2Discard);
+    CHECK(fmi2GetIntegerStatus(c, fmi2DoStepStatus, &i0), fmi2Discard);
+    CHECK(fmi2GetStringStatus(c, fmi2PendingStatus, &s), fmi2Discard);
     CHECK(fmi2Terminate(c), fmi2OK);
     CHECK(fmi2Reset(c), fmi2OK);
     fmi2FreeInstance(c);

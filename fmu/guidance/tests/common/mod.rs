@@ -1,5 +1,9 @@
 //! Helpers: the built cdylib, loaded as an importer would.
 #![allow(dead_code)]
+// The raw calls of an importer: each keeps the standard's contract (valid
+// instance, arrays of the given length), which is what these tests check the
+// unit against.
+#![allow(clippy::undocumented_unsafe_blocks)]
 
 use fmi2_host::{Fmu, Instance};
 use std::path::PathBuf;
@@ -36,7 +40,7 @@ pub fn fmu() -> Arc<Fmu> {
 }
 
 pub fn guid() -> String {
-    rocket_guidance_fmu::INFO.guid()
+    rocket_guidance_fmu::INFO.guid().to_string()
 }
 
 pub fn instance(name: &str) -> Instance {

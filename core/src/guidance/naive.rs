@@ -11,10 +11,10 @@
 //! stable only for ωΔt ≲ 2.8) and undefined when it is zero. This is the
 //! formulation the paper's method avoids; it is here to show why.
 
-use super::grid;
 use super::law;
 use super::{Diagnostics, SolverOptions, Trajectory, initial_point, sample};
 use crate::error::GuidanceError;
+use crate::grid;
 use crate::model::Model;
 use crate::vehicle::Stage;
 

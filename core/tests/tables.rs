@@ -157,7 +157,7 @@ fn files_missing_directories_and_binary() {
 
 #[test]
 fn the_bundled_tables_are_valid() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../data");
     let a = load_aero(&dir.join("aero.csv")).unwrap();
     assert!(a.rows[0][0] <= 0.3 && a.rows.last().unwrap()[0] >= 4.0);
     let m = load_mass(&dir.join("mass.csv")).unwrap();

@@ -113,7 +113,7 @@ impl<const N: usize> Spline<N> {
         let h = (*hint).min(last);
         let inside = x >= self.x[h] && (x < self.x[h + 1] || (h == last && x <= self.x[h + 1]));
         if !inside {
-            crate::error::rare();
+            crate::cold::rare();
             let (r, clamp) = self.eval(x);
             if clamp == Clamp::Inside && x.is_finite() {
                 *hint = (self.x.partition_point(|&k| k <= x) - 1).min(last);

@@ -20,7 +20,7 @@
 //! no J̇ term in the moment balance; aerodynamics linear in α and β as in (6).
 
 use crate::error::GuidanceError;
-use crate::guidance::grid;
+use crate::grid;
 use crate::model::Model;
 use crate::vehicle::Stage;
 use std::sync::Arc;

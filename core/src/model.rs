@@ -1,6 +1,6 @@
 //! The flight model: the look-ups of one instant combined into [`Conditions`].
 //!
-//! Sign conventions (those of `shared/paper/EQUATIONS.md`):
+//! Sign conventions (those of `docs/equations.md`):
 //!
 //! * x is the distance flown along the commanded line, tilted by θ above the
 //!   horizontal; V = ẋ; altitude `h = h0 + x sin θ` (8).
@@ -14,66 +14,14 @@
 //! * Angles are radians inside; degrees only for display.
 
 use crate::aero::{AeroCoeffs, Aerodynamics};
-use crate::atmosphere::{AirState, Atmosphere, G0};
-use crate::error::{GuidanceError, InvalidParameter, require};
+use crate::atmosphere::{AirState, Atmosphere};
+use crate::error::{GuidanceError, InvalidParameter};
 use crate::spline::Clamp;
 use crate::tables;
-use crate::vehicle::{Stage, Vehicle, VehicleParams, VehicleState};
-use serde::{Deserialize, Serialize};
+use crate::vehicle::{Stage, Vehicle, VehicleState};
 
-/// The bundled aerodynamic table of the example rocket (not the paper's
-/// values: the paper's figures 3-5 are lost; see `data/README.md`).
-pub const EXAMPLE_AERO_CSV: &str = include_str!("../data/aero.csv");
-/// The bundled mass-properties table of the example rocket.
-pub const EXAMPLE_MASS_CSV: &str = include_str!("../data/mass.csv");
-
-/// Launch conditions and the commanded line (SI units, radians).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Launch {
-    /// Line angle above the horizontal θ, rad.
-    pub theta: f64,
-    /// Altitude at x = 0, h0, m.
-    pub h0: f64,
-    /// Initial distance along the line x0, m.
-    pub x0: f64,
-    /// Initial speed V0, m/s.
-    pub v0: f64,
-    /// Initial pitch rate q0 = α̇(0), rad/s.
-    pub q0: f64,
-    /// Initial pitch acceleration ε0 = α̈(0), rad/s².
-    pub eps0: f64,
-}
-
-impl Launch {
-    /// The paper's example: θ = 15°, h0 = 1000 m, V0 = 900 m/s, x0 = q0 = ε0 = 0.
-    pub fn paper_example() -> Self {
-        Launch {
-            theta: 15f64.to_radians(),
-            h0: 1000.0,
-            x0: 0.0,
-            v0: 900.0,
-            q0: 0.0,
-            eps0: 0.0,
-        }
-    }
-
-    /// Checks every parameter; the error names the first one out of range.
-    pub fn validate(&self) -> Result<(), InvalidParameter> {
-        let half_pi = std::f64::consts::FRAC_PI_2;
-        require(
-            "theta",
-            self.theta,
-            self.theta.abs() < half_pi,
-            "-pi/2 < theta < pi/2 rad (-90° to 90°)",
-        )?;
-        require("h0", self.h0, true, "h0 in m")?;
-        require("x0", self.x0, true, "x0 in m")?;
-        require("V0", self.v0, self.v0 > 0.0, "V0 > 0 m/s")?;
-        require("q0", self.q0, true, "q0 in rad/s")?;
-        require("eps0", self.eps0, true, "eps0 in rad/s²")?;
-        Ok(())
-    }
-}
+// The parameter groups are defined with the registry (`crate::params`).
+pub use crate::params::{EXAMPLE_AERO_CSV, EXAMPLE_MASS_CSV, Factors, Launch, Parameters};
 
 /// Where the last look-ups fell in the aerodynamic and mass tables (interval
 /// indices): a search hint that changes no value.
@@ -164,7 +112,7 @@ impl Model {
         g: f64,
     ) -> Result<Self, InvalidParameter> {
         launch.validate()?;
-        require("g", g, g > 0.0, "g > 0 m/s²")?;
+        crate::params::G.check(g, f64::NAN)?;
         Ok(Model {
             vehicle,
             aero,
@@ -268,7 +216,7 @@ impl Model {
         hints: &mut Hints,
     ) -> Result<(f64, AirState), GuidanceError> {
         if v.is_nan() || v <= 0.0 {
-            crate::error::rare();
+            crate::cold::rare();
             return Err(GuidanceError::NonPositiveSpeed { t, v });
         }
         let h = self.altitude(x);
@@ -384,120 +332,15 @@ fn cd_zero(stage: Stage, cd0: f64, cdfd: f64) -> f64 {
     }
 }
 
-/// Multiplicative factors on table columns (dispersion studies, model
-/// mismatch): each column of the aerodynamic or mass table is multiplied by its
-/// factor before splining. All 1 by default. k_D, C_Dfd are not scaled.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Factors {
-    /// On C_D0.
-    pub cd0: f64,
-    /// On C_L^α.
-    pub cla: f64,
-    /// On C_L^β.
-    pub clb: f64,
-    /// On C_m^α.
-    pub cma: f64,
-    /// On C_m^β.
-    pub cmb: f64,
-    /// On C_m^q.
-    pub cmq: f64,
-    /// On J.
-    pub j: f64,
-    /// On ξ.
-    pub xi: f64,
-}
-
-impl Default for Factors {
-    fn default() -> Self {
-        Factors {
-            cd0: 1.0,
-            cla: 1.0,
-            clb: 1.0,
-            cma: 1.0,
-            cmb: 1.0,
-            cmq: 1.0,
-            j: 1.0,
-            xi: 1.0,
-        }
-    }
-}
-
-impl Factors {
-    /// The tables with the factors applied; refused unless every factor is
-    /// finite and the J factor positive.
-    pub fn apply(
-        &self,
-        aero: &tables::AeroTable,
-        mass: &tables::MassTable,
-    ) -> Result<(tables::AeroTable, tables::MassTable), InvalidParameter> {
-        for (name, v) in [
-            ("cd0Factor", self.cd0),
-            ("claFactor", self.cla),
-            ("clbFactor", self.clb),
-            ("cmaFactor", self.cma),
-            ("cmbFactor", self.cmb),
-            ("cmqFactor", self.cmq),
-            ("xiFactor", self.xi),
-        ] {
-            require(name, v, true, "a finite factor")?;
-        }
-        require("JFactor", self.j, self.j > 0.0, "JFactor > 0")?;
-        let mut a = aero.clone();
-        for r in &mut a.rows {
-            r[1] *= self.cd0;
-            r[4] *= self.cla;
-            r[5] *= self.clb;
-            r[6] *= self.cma;
-            r[7] *= self.cmb;
-            r[8] *= self.cmq;
-        }
-        let mut m = mass.clone();
-        for r in &mut m.rows {
-            r[1] *= self.j;
-            r[2] *= self.xi;
-        }
-        Ok((a, m))
-    }
-}
-
-/// Every scalar parameter of a run, flat and in SI units (angles in rad): the
-/// command line's flags and the FMU's parameters map onto it one to one.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Parameters {
-    /// Line and initial state.
-    pub launch: Launch,
-    /// Rocket.
-    pub vehicle: VehicleParams,
-    /// Gravity, m/s².
-    pub g: f64,
-    /// Atmosphere model.
-    pub atmosphere: Atmosphere,
-    /// Solver settings.
-    pub solver: crate::guidance::SolverOptions,
-    /// Factors on the table columns.
-    pub factors: Factors,
-}
-
 impl Parameters {
-    /// The paper's example (section 6) with thrust `thrust` (N), Δt = 1 ms.
-    pub fn paper_example(thrust: f64) -> Self {
-        Parameters {
-            launch: Launch::paper_example(),
-            vehicle: VehicleParams::paper_example(thrust),
-            g: G0,
-            atmosphere: Atmosphere::Paper,
-            solver: crate::guidance::SolverOptions::default(),
-            factors: Factors::default(),
-        }
-    }
-
-    /// Builds the model on the given tables, after checking every parameter.
+    /// Builds the model on the given tables, after checking every parameter
+    /// ([`Parameters::validate`]).
     pub fn build(
         &self,
         aero: &tables::AeroTable,
         mass: &tables::MassTable,
     ) -> Result<Model, InvalidParameter> {
-        self.solver.validate()?;
+        self.validate()?;
         let (aero, mass) = self.factors.apply(aero, mass)?;
         let vehicle = Vehicle::new(self.vehicle, &mass)?;
         Model::new(

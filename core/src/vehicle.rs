@@ -14,7 +14,9 @@
 //! evaluated with the law of the stage it lies in (so the values at a
 //! breakpoint are the left limits of the stage that ends there).
 
-use crate::error::InvalidParameter;
+use crate::error::{InvalidParameter, ParameterValue};
+// Defined with the registry (`crate::params`).
+pub use crate::params::VehicleParams;
 use crate::spline::Spline;
 use crate::tables::MassTable;
 use serde::{Deserialize, Serialize};
@@ -39,63 +41,6 @@ impl Stage {
             Stage::Transition => "transition",
             Stage::Coast => "coast",
         }
-    }
-}
-
-/// The rocket's propulsion and mass parameters (SI units).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct VehicleParams {
-    /// Initial mass m0, kg.
-    pub m0: f64,
-    /// Mass after burn-out m_f, kg.
-    pub m_f: f64,
-    /// Full thrust T0, N.
-    pub thrust: f64,
-    /// Burn time t_a (includes the tail-off), s.
-    pub t_a: f64,
-    /// Tail-off duration t_tr, s.
-    pub t_tr: f64,
-    /// Reference area S, m².
-    pub area: f64,
-    /// Reference length l of the moment coefficients, m.
-    pub ref_length: f64,
-}
-
-impl VehicleParams {
-    /// The paper's example rocket (section 6) with thrust `thrust` (N).
-    pub fn paper_example(thrust: f64) -> Self {
-        VehicleParams {
-            m0: 600.0,
-            m_f: 400.0,
-            thrust,
-            t_a: 3.0,
-            t_tr: 0.4,
-            area: 1.0,
-            ref_length: 0.7,
-        }
-    }
-
-    /// Checks every parameter; the error names the first one out of range.
-    pub fn validate(&self) -> Result<(), InvalidParameter> {
-        use crate::error::require;
-        require("m0", self.m0, self.m0 > 0.0, "m0 > 0 kg")?;
-        require(
-            "m_f",
-            self.m_f,
-            self.m_f > 0.0 && self.m_f <= self.m0,
-            "0 < m_f ≤ m0",
-        )?;
-        require("T0", self.thrust, self.thrust >= 0.0, "T0 ≥ 0 N")?;
-        require("t_a", self.t_a, self.t_a > 0.0, "t_a > 0 s")?;
-        require(
-            "t_tr",
-            self.t_tr,
-            self.t_tr >= 0.0 && self.t_tr <= self.t_a,
-            "0 ≤ t_tr ≤ t_a",
-        )?;
-        require("S", self.area, self.area > 0.0, "S > 0 m²")?;
-        require("l", self.ref_length, self.ref_length > 0.0, "l > 0 m")?;
-        Ok(())
     }
 }
 
@@ -133,11 +78,11 @@ impl Vehicle {
         let (t0, t1) = (t[0], t[t.len() - 1]);
         if t0 > 0.0 || t1 < params.t_a {
             return Err(InvalidParameter {
-                name: "massTable",
-                value: params.t_a,
+                name: crate::params::MASS_TABLE.name,
+                value: ParameterValue::Table(table.source.clone()),
                 expected: format!(
-                    "a mass table covering [0, t_a] = [0, {}] s; {} covers [{t0}, {t1}] s",
-                    params.t_a, table.source
+                    "a mass table covering [0, t_a] = [0, {}] s (t_a = {}); it covers [{t0}, {t1}] s",
+                    params.t_a, params.t_a
                 ),
             });
         }
@@ -146,9 +91,12 @@ impl Vehicle {
         let (props_end, _) = props.eval(params.t_a);
         if props_end[0] <= 0.0 {
             return Err(InvalidParameter {
-                name: "massTable",
-                value: props_end[0],
-                expected: format!("J(t_a) > 0 from {}", table.source),
+                name: crate::params::MASS_TABLE.name,
+                value: ParameterValue::Table(table.source.clone()),
+                expected: format!(
+                    "J(t_a) > 0; the table gives J({}) = {}",
+                    params.t_a, props_end[0]
+                ),
             });
         }
         Ok(Vehicle {

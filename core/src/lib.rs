@@ -7,15 +7,21 @@
 //! the rocket on a line tilted by θ, through the powered stage, the thrust
 //! tail-off and the coast.
 //!
-//! The equations are those of `shared/paper/EQUATIONS.md`, with their numbers
-//! in the docs; SI units and radians inside. Sign conventions: see [`model`].
+//! The equations are those of `docs/equations.md` in the repository, with
+//! their numbers in the docs; SI units and radians inside. Sign conventions:
+//! see [`model`]. Its dependencies are serde and thiserror, nothing else: the
+//! FMUs embed it.
 //!
+//! * [`params`]: the parameter registry (every parameter once: name, unit,
+//!   range, default, description) and [`params::Parameters`].
 //! * [`atmosphere`]: density and sound speed, the paper's law or the 1976 standard.
 //! * [`tables`]: CSV loading and validation of the aerodynamic and mass tables.
 //! * [`spline`]: not-a-knot cubic splines.
 //! * [`aero`], [`vehicle`]: coefficients over Mach; mass, thrust, J, ξ over time.
 //! * [`model`]: the look-ups of one instant, and the paper's example.
 //! * [`guidance`]: the paper's solver, the step halving and the naive method.
+//! * [`grid`]: the internal step grid, landing on the breakpoints (the solver's
+//!   and the forward model's).
 //! * [`plant`]: the rocket flown forward in time from the force and moment balance.
 //!
 //! ```
@@ -27,12 +33,16 @@
 //! assert!(solver.current().beta.abs() < 0.2);
 //! ```
 
+#![forbid(unsafe_code)]
+
 pub mod aero;
 pub mod atmosphere;
-pub mod dispersion;
+mod cold;
 pub mod error;
+pub mod grid;
 pub mod guidance;
 pub mod model;
+pub mod params;
 pub mod plant;
 pub mod spline;
 pub mod tables;

@@ -42,14 +42,16 @@
 //! ([`Guidance::run`]); for the same grid both give identical numbers.
 
 pub mod differences;
-pub mod grid;
 pub mod halving;
 pub mod law;
 pub mod naive;
 pub mod sincos;
 
 use crate::error::GuidanceError;
+use crate::grid;
+// Defined with the registry (`crate::params`).
 use crate::model::{Conditions, Hints, Model};
+pub use crate::params::SolverOptions;
 use crate::vehicle::Stage;
 use differences::{
     Datum, confluent_weights, first_derivative_3, interpolate_3, second_derivative_4,
@@ -58,66 +60,6 @@ use law::{Differences, FixedPoint, IterationOptions};
 use serde::{Deserialize, Serialize};
 use sincos::SinCos;
 use std::sync::Arc;
-
-/// How the solver steps.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct SolverOptions {
-    /// Largest internal step Δt, s.
-    pub dt: f64,
-    /// Each stretch's step count is multiplied by 2^refinement (the step
-    /// halving uses it, so that successive grids nest exactly).
-    pub refinement: u32,
-    /// The fixed-point iteration's stopping rule and validity range.
-    pub iteration: IterationOptions,
-    /// Redo each step once with α at the stage times interpolated through the
-    /// new α_i (off: extrapolated from the history only, as the paper).
-    pub corrector: bool,
-}
-
-impl Default for SolverOptions {
-    fn default() -> Self {
-        SolverOptions {
-            dt: 1e-3,
-            refinement: 0,
-            iteration: IterationOptions::default(),
-            corrector: false,
-        }
-    }
-}
-
-impl SolverOptions {
-    /// Checks the options; the error names the first one out of range.
-    pub fn validate(&self) -> Result<(), crate::error::InvalidParameter> {
-        use crate::error::require;
-        require("dt", self.dt, self.dt > 0.0, "dt > 0 s")?;
-        let it = &self.iteration;
-        require(
-            "alphaTolerance",
-            it.tolerance,
-            it.tolerance > 0.0,
-            "a tolerance > 0 rad",
-        )?;
-        require(
-            "alphaMax",
-            it.alpha_max,
-            it.alpha_max > 0.0 && it.alpha_max < 1.5,
-            "0 < alpha_max < 1.5 rad",
-        )?;
-        require(
-            "maxIterations",
-            it.max_iterations as f64,
-            it.max_iterations >= 1,
-            "at least 1 iteration",
-        )?;
-        require(
-            "refinement",
-            self.refinement as f64,
-            self.refinement <= 20,
-            "at most 20 halvings",
-        )?;
-        Ok(())
-    }
-}
 
 /// The solution at one point of the grid (SI units, radians).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]

@@ -19,7 +19,7 @@ use std::process::{Command, ExitCode};
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
-        .expect("build/ is in the workspace")
+        .expect("xtask/ is in the workspace")
         .to_path_buf()
 }
 
@@ -45,12 +45,12 @@ fn main() -> ExitCode {
         Some("model-description") => package::write_model_description().map(wrote),
         Some("example") => package::fmu().and_then(|ps| package::example(&ps[0])),
         Some("bench") => package::fmu()
-            .and_then(|_| cargo(&["build", "--release", "--package", "rocket-guidance"]))
+            .and_then(|_| cargo(&["build", "--release", "--bin", "rocket-guidance"]))
             .and_then(|_| {
                 cargo(&[
                     "bench",
                     "--package",
-                    "rocket-guidance",
+                    "rocket-guidance-cli",
                     "--bench",
                     "figures",
                 ])

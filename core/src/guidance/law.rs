@@ -18,6 +18,8 @@
 use super::sincos::SinCos;
 use crate::error::GuidanceError;
 use crate::model::Conditions;
+// Defined with the registry (`crate::params`).
+pub use crate::params::IterationOptions;
 
 /// The backward-difference form of α̇ and α̈ at the new point, eq. (14).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -124,29 +126,6 @@ impl FixedPoint {
     }
 }
 
-/// Stopping rule and validity range of the iteration.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct IterationOptions {
-    /// Stop when the a-posteriori bound (22) `λ/(1−λ)|α_n − α_{n−1}|` is at most
-    /// this, rad.
-    pub tolerance: f64,
-    /// Give up after this many iterations.
-    pub max_iterations: u32,
-    /// The declared validity range |α| < `alpha_max` of the method (the paper
-    /// proves the contraction for |α| < 0.2 rad), rad.
-    pub alpha_max: f64,
-}
-
-impl Default for IterationOptions {
-    fn default() -> Self {
-        IterationOptions {
-            tolerance: 1e-12,
-            max_iterations: 50,
-            alpha_max: 0.2,
-        }
-    }
-}
-
 /// The converged α of one step and how it was reached.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Solution {
@@ -215,7 +194,7 @@ pub fn solve_from(
             (fp.f_sc(&sc), f64::NAN)
         };
         if !next.is_finite() {
-            crate::error::rare();
+            crate::cold::rare();
             return Err(GuidanceError::Singular {
                 t,
                 quantity: "the fixed-point iterate alpha",
@@ -241,7 +220,7 @@ pub fn solve_from(
         }
         if n >= 2 {
             if lambda >= 1.0 {
-                crate::error::rare();
+                crate::cold::rare();
                 return Err(GuidanceError::NotContracting {
                     t,
                     lambda,
@@ -274,7 +253,7 @@ fn finish(
     opts: &IterationOptions,
 ) -> Result<Solution, GuidanceError> {
     if alpha.abs() >= opts.alpha_max {
-        crate::error::rare();
+        crate::cold::rare();
         return Err(GuidanceError::AlphaOutOfRange {
             t,
             alpha,
@@ -322,7 +301,7 @@ pub fn beta_sc(
         + k.xi_bar * (alpha * c.cla * cos + k.cd(alpha) * sin);
     let beta = moment / control;
     if !beta.is_finite() || control == 0.0 {
-        crate::error::rare();
+        crate::cold::rare();
         return Err(GuidanceError::Singular {
             t: k.t,
             quantity: "the control power C_m^β − ξ̄ C_L^β cos α",

@@ -1,10 +1,11 @@
 //! Dispersion studies: many command laws under scattered thrust, aerodynamics,
 //! mass and launch conditions.
 //!
-//! A [`Spec`] (TOML) names each uncertain quantity by its FMU parameter name
-//! (`T0`, `t_a`, `m0`, `m_f`, `V0`, `h0`, `theta` in rad, and the factors
+//! A [`Spec`] (TOML) names each uncertain quantity by its parameter name in
+//! the registry ([`rocket_guidance::params::REAL`], the FMU variables' names:
+//! `T0`, `t_a`, `m0`, `m_f`, `V0`, `h0`, `theta` in rad, the factors
 //! `cd0Factor`, `claFactor`, `clbFactor`, `cmaFactor`, `cmbFactor`,
-//! `cmqFactor`, `JFactor`, `xiFactor`) with its distribution, and a seed:
+//! `cmqFactor`, `JFactor`, `xiFactor`, …) with its distribution, and a seed:
 //!
 //! ```toml
 //! seed = 20261213
@@ -24,11 +25,13 @@
 //! [`run_case`] computes one case; [`summarize`] gives the percentiles, the
 //! infeasible share and the rank correlations. No I/O here.
 
-use crate::guidance::{Guidance, Trajectory};
-use crate::model::Parameters;
-use crate::tables::{AeroTable, MassTable};
+#![forbid(unsafe_code)]
+
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal, Uniform};
+use rocket_guidance::guidance::{Guidance, Trajectory};
+use rocket_guidance::params::Parameters;
+use rocket_guidance::tables::{AeroTable, MassTable};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -101,43 +104,13 @@ pub struct CaseResult {
     pub beta_trace: Vec<f64>,
 }
 
-/// Sets a parameter by its FMU name.
+/// Sets a Real parameter by its registry name (the FMU variable's,
+/// [`rocket_guidance::params::REAL`]).
 pub fn set_parameter(p: &mut Parameters, name: &str, v: f64) -> Result<(), String> {
-    *slot(p, name)? = v;
-    Ok(())
-}
-
-/// The field of `p` a dispersion can vary, by FMU parameter name.
-fn slot<'a>(p: &'a mut Parameters, name: &str) -> Result<&'a mut f64, String> {
-    Ok(match name {
-        "theta" => &mut p.launch.theta,
-        "h0" => &mut p.launch.h0,
-        "x0" => &mut p.launch.x0,
-        "V0" => &mut p.launch.v0,
-        "q0" => &mut p.launch.q0,
-        "eps0" => &mut p.launch.eps0,
-        "T0" => &mut p.vehicle.thrust,
-        "t_a" => &mut p.vehicle.t_a,
-        "t_tr" => &mut p.vehicle.t_tr,
-        "m0" => &mut p.vehicle.m0,
-        "m_f" => &mut p.vehicle.m_f,
-        "S" => &mut p.vehicle.area,
-        "l" => &mut p.vehicle.ref_length,
-        "g" => &mut p.g,
-        "dt" => &mut p.solver.dt,
-        "cd0Factor" => &mut p.factors.cd0,
-        "claFactor" => &mut p.factors.cla,
-        "clbFactor" => &mut p.factors.clb,
-        "cmaFactor" => &mut p.factors.cma,
-        "cmbFactor" => &mut p.factors.cmb,
-        "cmqFactor" => &mut p.factors.cmq,
-        "JFactor" => &mut p.factors.j,
-        "xiFactor" => &mut p.factors.xi,
-        other => {
-            return Err(format!(
-                "'{other}' is not a parameter a dispersion can vary"
-            ));
-        }
+    p.set(name, v).map_err(|_| {
+        format!(
+            "'{name}' is not a parameter a dispersion can vary (see rocket_guidance::params::REAL)"
+        )
     })
 }
 
@@ -183,7 +156,7 @@ impl Spec {
 
     /// The nominal value of a quantity (a name checked by [`Spec::parse`]).
     fn nominal_of(&self, name: &str) -> f64 {
-        *slot(&mut self.nominal(), name).expect("checked by parse")
+        self.nominal().get(name).expect("checked by parse")
     }
 
     /// The sample set: `n` cases drawn from the seed.
@@ -295,7 +268,7 @@ fn trace_len(t_final: f64) -> usize {
 /// The metrics of one run.
 pub fn summarize_run(index: usize, tr: &Trajectory, t_final: f64) -> CaseResult {
     let s = &tr.samples;
-    let max = |f: fn(&crate::guidance::Sample) -> f64| {
+    let max = |f: fn(&rocket_guidance::guidance::Sample) -> f64| {
         s.iter().map(f).fold(0.0f64, |a, v| a.max(v.abs()))
     };
     let rate = s

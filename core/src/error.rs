@@ -6,12 +6,32 @@ use crate::atmosphere::AltitudeOutOfRange;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("parameter {name} = {value} is invalid: expected {expected}")]
 pub struct InvalidParameter {
-    /// The parameter's name (as in the FMU's variables).
+    /// The parameter's name (as in the registry, `crate::params`, and the
+    /// FMU's variables).
     pub name: &'static str,
     /// The value given.
-    pub value: f64,
+    pub value: ParameterValue,
     /// What is allowed.
     pub expected: String,
+}
+
+/// The value of a refused parameter: a number, or a table (named by where it
+/// came from).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParameterValue {
+    /// A Real parameter's value.
+    Real(f64),
+    /// A table parameter, by its source (file name).
+    Table(String),
+}
+
+impl std::fmt::Display for ParameterValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ParameterValue::Real(v) => write!(f, "{v}"),
+            ParameterValue::Table(source) => write!(f, "'{source}'"),
+        }
+    }
 }
 
 /// `Ok` if `ok` and `value` is finite, else an [`InvalidParameter`].
@@ -26,18 +46,11 @@ pub(crate) fn require(
     } else {
         Err(InvalidParameter {
             name,
-            value,
+            value: ParameterValue::Real(value),
             expected: format!("a finite value with {expected}"),
         })
     }
 }
-
-/// Marks the branch it is called in as rare (an error, a table-search miss):
-/// the compiler lays such branches out of the hot path, which keeps the
-/// code a step runs through short and contiguous.
-#[cold]
-#[inline(never)]
-pub(crate) fn rare() {}
 
 /// Why the solver could not produce the next point.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

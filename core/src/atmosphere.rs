@@ -63,13 +63,16 @@ impl fmt::Display for Atmosphere {
 impl std::str::FromStr for Atmosphere {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s {
-            "paper" => Ok(Atmosphere::Paper),
-            "isa76" => Ok(Atmosphere::Isa76),
-            other => Err(format!(
-                "unknown atmosphere '{other}': expected 'paper' or 'isa76'"
-            )),
-        }
+        Atmosphere::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| {
+                let names: Vec<String> = Atmosphere::ALL
+                    .iter()
+                    .map(|m| format!("'{}'", m.name()))
+                    .collect();
+                format!("unknown atmosphere '{s}': expected {}", names.join(" or "))
+            })
     }
 }
 
@@ -125,12 +128,37 @@ fn layer_bases() -> &'static [(f64, f64); 7] {
 }
 
 impl Atmosphere {
-    /// The model's name as used in files and on the command line.
-    pub fn name(self) -> &'static str {
+    /// Every model, in the order of their numbers ([`Atmosphere::number`]).
+    pub const ALL: [Atmosphere; 2] = [Atmosphere::Paper, Atmosphere::Isa76];
+
+    /// The model's name as used in files, on the command line and as the FMU
+    /// enumeration's item name.
+    pub const fn name(self) -> &'static str {
         match self {
             Atmosphere::Paper => "paper",
             Atmosphere::Isa76 => "isa76",
         }
+    }
+
+    /// One line on what the model is.
+    pub const fn description(self) -> &'static str {
+        match self {
+            Atmosphere::Paper => {
+                "The paper's exponential density and linear sound speed, eqs. (28)-(29)"
+            }
+            Atmosphere::Isa76 => "The U.S. Standard Atmosphere 1976",
+        }
+    }
+
+    /// The model's number, 1, 2, … in the order of [`Atmosphere::ALL`] (the
+    /// FMU enumeration's item value).
+    pub const fn number(self) -> i32 {
+        self as i32 + 1
+    }
+
+    /// The model of number `n`, if there is one.
+    pub fn from_number(n: i32) -> Option<Atmosphere> {
+        Atmosphere::ALL.into_iter().find(|m| m.number() == n)
     }
 
     /// Density and sound speed at geometric altitude `h` (m).
@@ -331,7 +359,7 @@ fn paper_band_of(h: f64, bands: &[PaperBand; 20]) -> usize {
 #[inline]
 fn paper(h: f64, hint: &mut usize) -> Result<AirState, AltitudeOutOfRange> {
     if h.is_nan() || h > PAPER_H_MAX {
-        crate::error::rare();
+        crate::cold::rare();
         return Err(AltitudeOutOfRange {
             h,
             model: Atmosphere::Paper,
@@ -342,7 +370,7 @@ fn paper(h: f64, hint: &mut usize) -> Result<AirState, AltitudeOutOfRange> {
     let bands = paper_bands();
     let mut j = (*hint).min(19);
     if !(h >= bands[j].lo && h < bands[j].hi) {
-        crate::error::rare();
+        crate::cold::rare();
         j = paper_band_of(h, bands);
         *hint = j;
     }
@@ -527,9 +555,17 @@ mod tests {
 
     #[test]
     fn names_round_trip() {
-        for m in [Atmosphere::Paper, Atmosphere::Isa76] {
+        for (i, m) in Atmosphere::ALL.into_iter().enumerate() {
             assert_eq!(m.name().parse::<Atmosphere>().unwrap(), m);
+            assert_eq!(m.number(), i as i32 + 1);
+            assert_eq!(Atmosphere::from_number(m.number()), Some(m));
         }
-        assert!("isa".parse::<Atmosphere>().unwrap_err().contains("isa"));
+        assert_eq!(Atmosphere::from_number(0), None);
+        assert_eq!(Atmosphere::from_number(3), None);
+        let e = "isa".parse::<Atmosphere>().unwrap_err();
+        assert!(
+            e.contains("'isa'") && e.contains("'paper' or 'isa76'"),
+            "{e}"
+        );
     }
 }

@@ -1,0 +1,1092 @@
+//! The parameter registry: every parameter of a run written once, with its
+//! name, unit, allowed range, default and description, and [`Parameters`], the
+//! flat set of their values.
+//!
+//! Everything that names a parameter is derived from here: the command line's
+//! flags (`rocket-guidance simulate`), the FMU variables of both units (names,
+//! units, descriptions, start values, value references), the names a
+//! dispersion study varies, and the validation ([`Parameters::validate`],
+//! whose messages name the parameter and its range). Each consumer has a test
+//! that it matches the registry.
+//!
+//! * [`REAL`]: the Real parameters ([`Param`]), in the order of their ids.
+//! * [`ATMOSPHERE`]: the atmosphere model, an enumeration ([`Atmosphere::ALL`]).
+//! * [`TABLES`]: the two table files ([`TableParam`]).
+//!
+//! SI units inside; angles in rad ([`Unit::Rad`], displayed in degrees). The
+//! defaults are the paper's example (section 6) with T0 = 23 000 N on the
+//! bundled tables, Δt = 1 ms.
+
+use crate::atmosphere::{Atmosphere, G0};
+use crate::error::{InvalidParameter, require};
+use crate::tables::{AeroTable, MassTable};
+use serde::{Deserialize, Serialize};
+
+/// A unit of the SI (with the radian as a base unit, as FMI counts it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Unit {
+    /// Dimensionless.
+    One,
+    /// Metre.
+    M,
+    /// Square metre.
+    M2,
+    /// Metre per second.
+    MPerS,
+    /// Metre per second squared.
+    MPerS2,
+    /// Second.
+    S,
+    /// Kilogram.
+    Kg,
+    /// Newton.
+    N,
+    /// Radian.
+    Rad,
+    /// Radian per second.
+    RadPerS,
+    /// Radian per second squared.
+    RadPerS2,
+}
+
+/// Degrees per radian, 180/π: the display factor of the angles.
+pub const DEG_PER_RAD: f64 = 57.295_779_513_082_32;
+
+impl Unit {
+    /// Every unit with a symbol (all but [`Unit::One`]).
+    pub const ALL: [Unit; 10] = [
+        Unit::M,
+        Unit::M2,
+        Unit::MPerS,
+        Unit::MPerS2,
+        Unit::S,
+        Unit::Kg,
+        Unit::N,
+        Unit::Rad,
+        Unit::RadPerS,
+        Unit::RadPerS2,
+    ];
+
+    /// The symbol in ASCII, as FMI names units (`m/s2`); `None` when
+    /// dimensionless.
+    pub const fn symbol(self) -> Option<&'static str> {
+        Some(match self {
+            Unit::One => return None,
+            Unit::M => "m",
+            Unit::M2 => "m2",
+            Unit::MPerS => "m/s",
+            Unit::MPerS2 => "m/s2",
+            Unit::S => "s",
+            Unit::Kg => "kg",
+            Unit::N => "N",
+            Unit::Rad => "rad",
+            Unit::RadPerS => "rad/s",
+            Unit::RadPerS2 => "rad/s2",
+        })
+    }
+
+    /// Exponents of kg, m, s and rad.
+    pub const fn base(self) -> [i8; 4] {
+        match self {
+            Unit::One => [0, 0, 0, 0],
+            Unit::M => [0, 1, 0, 0],
+            Unit::M2 => [0, 2, 0, 0],
+            Unit::MPerS => [0, 1, -1, 0],
+            Unit::MPerS2 => [0, 1, -2, 0],
+            Unit::S => [0, 0, 1, 0],
+            Unit::Kg => [1, 0, 0, 0],
+            Unit::N => [1, 1, -2, 0],
+            Unit::Rad => [0, 0, 0, 1],
+            Unit::RadPerS => [0, 0, -1, 1],
+            Unit::RadPerS2 => [0, 0, -2, 1],
+        }
+    }
+
+    /// The display unit and its factor (display value = factor × SI value):
+    /// degrees for the angles, none for the rest.
+    pub const fn display(self) -> Option<(&'static str, f64)> {
+        match self {
+            Unit::Rad => Some(("deg", DEG_PER_RAD)),
+            Unit::RadPerS => Some(("deg/s", DEG_PER_RAD)),
+            Unit::RadPerS2 => Some(("deg/s2", DEG_PER_RAD)),
+            _ => None,
+        }
+    }
+}
+
+/// The values a parameter may take. Every parameter must also be finite.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Range {
+    /// Any finite value.
+    Finite,
+    /// `v > 0`.
+    Positive,
+    /// `v ≥ 0`.
+    NonNegative,
+    /// `min < v < max`, described by the text (in display units).
+    Open {
+        /// Lower bound (excluded).
+        min: f64,
+        /// Upper bound (excluded).
+        max: f64,
+        /// The range in words, e.g. `-90 deg < theta < 90 deg`.
+        text: &'static str,
+    },
+    /// `0 < v ≤` the parameter named.
+    PositiveAtMost(&'static str),
+    /// `0 ≤ v ≤` the parameter named.
+    NonNegativeAtMost(&'static str),
+}
+
+impl Range {
+    /// Whether `v` is allowed (`bound`: the value of the parameter an
+    /// `AtMost` range names).
+    pub fn allows(&self, v: f64, bound: f64) -> bool {
+        v.is_finite()
+            && match *self {
+                Range::Finite => true,
+                Range::Positive => v > 0.0,
+                Range::NonNegative => v >= 0.0,
+                Range::Open { min, max, .. } => min < v && v < max,
+                Range::PositiveAtMost(_) => v > 0.0 && v <= bound,
+                Range::NonNegativeAtMost(_) => v >= 0.0 && v <= bound,
+            }
+    }
+
+    /// The range in words for the parameter `name`, e.g. `V0 > 0`; empty for
+    /// [`Range::Finite`]. Every description of a bounded parameter contains
+    /// it (tested).
+    pub fn text(&self, name: &str) -> String {
+        match *self {
+            Range::Finite => String::new(),
+            Range::Positive => format!("{name} > 0"),
+            Range::NonNegative => format!("{name} >= 0"),
+            Range::Open { text, .. } => text.to_string(),
+            Range::PositiveAtMost(b) => format!("0 < {name} <= {b}"),
+            Range::NonNegativeAtMost(b) => format!("0 <= {name} <= {b}"),
+        }
+    }
+
+    /// The parameter an `AtMost` range names.
+    pub fn bound(&self) -> Option<&'static str> {
+        match *self {
+            Range::PositiveAtMost(b) | Range::NonNegativeAtMost(b) => Some(b),
+            _ => None,
+        }
+    }
+}
+
+/// Which FMUs carry a parameter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scope {
+    /// RocketGuidance and RocketPlant (the rocket, the launch, the step).
+    Both,
+    /// RocketGuidance only (a setting of the paper's solver).
+    Guidance,
+}
+
+/// How the command line takes a value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FlagUnit {
+    /// In the parameter's SI unit.
+    Si,
+    /// In degrees (the flag's name ends in `-deg`), converted by `to_radians`.
+    Degrees,
+}
+
+/// One Real parameter.
+#[derive(Debug, Clone, Copy)]
+pub struct Param {
+    /// The name: the FMU variable's and the dispersion specification's.
+    pub name: &'static str,
+    /// The command line's long flag, without the dashes.
+    pub flag: &'static str,
+    /// What the command line's value is in.
+    pub flag_unit: FlagUnit,
+    /// A stable number, unique among the Real parameters: the FMU variable's
+    /// value reference (users' scripts and SSP files refer to it).
+    pub id: u32,
+    /// SI unit.
+    pub unit: Unit,
+    /// Allowed values.
+    pub range: Range,
+    /// Default (the paper's example), in the SI unit.
+    pub default: f64,
+    /// What it is, with its range in words ([`Range::text`]).
+    pub description: &'static str,
+    /// Which FMUs carry it.
+    pub scope: Scope,
+    /// Its value in a [`Parameters`].
+    pub get: fn(&Parameters) -> f64,
+    /// Sets its value in a [`Parameters`].
+    pub set: fn(&mut Parameters, f64),
+}
+
+impl Param {
+    /// `Ok` if `v` is in the range (`bound`: the value of the parameter an
+    /// `AtMost` range names), else the error that names the parameter.
+    pub fn check(&self, v: f64, bound: f64) -> Result<(), InvalidParameter> {
+        if self.range.allows(v, bound) {
+            return Ok(());
+        }
+        let unit = self
+            .unit
+            .symbol()
+            .map_or(String::new(), |u| format!(" ({u})"));
+        let range = self.range.text(self.name);
+        Err(InvalidParameter {
+            name: self.name,
+            value: crate::error::ParameterValue::Real(v),
+            expected: if range.is_empty() {
+                format!("a finite value{unit}")
+            } else {
+                format!("a finite value with {range}{unit}")
+            },
+        })
+    }
+}
+
+/// Line angle above the horizontal θ.
+pub const THETA: Param = Param {
+    name: "theta",
+    flag: "theta-deg",
+    flag_unit: FlagUnit::Degrees,
+    id: 1,
+    unit: Unit::Rad,
+    range: Range::Open {
+        min: -std::f64::consts::FRAC_PI_2,
+        max: std::f64::consts::FRAC_PI_2,
+        text: "-90 deg < theta < 90 deg",
+    },
+    // 15°: 15f64.to_radians() (tested).
+    default: 0.261_799_387_799_149_4,
+    description: "Angle of the commanded line above the horizontal (-90 deg < theta < 90 deg)",
+    scope: Scope::Both,
+    get: |p| p.launch.theta,
+    set: |p, v| p.launch.theta = v,
+};
+
+/// Altitude of the line at x = 0, h0.
+pub const H0: Param = Param {
+    name: "h0",
+    flag: "h0",
+    flag_unit: FlagUnit::Si,
+    id: 2,
+    unit: Unit::M,
+    range: Range::Finite,
+    default: 1000.0,
+    description: "Altitude of the line at x = 0",
+    scope: Scope::Both,
+    get: |p| p.launch.h0,
+    set: |p, v| p.launch.h0 = v,
+};
+
+/// Initial distance along the line x0.
+pub const X0: Param = Param {
+    name: "x0",
+    flag: "x0",
+    flag_unit: FlagUnit::Si,
+    id: 3,
+    unit: Unit::M,
+    range: Range::Finite,
+    default: 0.0,
+    description: "Initial distance along the line",
+    scope: Scope::Both,
+    get: |p| p.launch.x0,
+    set: |p, v| p.launch.x0 = v,
+};
+
+/// Initial speed V0.
+pub const V0: Param = Param {
+    name: "V0",
+    flag: "v0",
+    flag_unit: FlagUnit::Si,
+    id: 4,
+    unit: Unit::MPerS,
+    range: Range::Positive,
+    default: 900.0,
+    description: "Initial speed (V0 > 0)",
+    scope: Scope::Both,
+    get: |p| p.launch.v0,
+    set: |p, v| p.launch.v0 = v,
+};
+
+/// Initial pitch rate q0 = α̇(0).
+pub const Q0: Param = Param {
+    name: "q0",
+    flag: "q0",
+    flag_unit: FlagUnit::Si,
+    id: 5,
+    unit: Unit::RadPerS,
+    range: Range::Finite,
+    default: 0.0,
+    description: "Initial pitch rate d(alpha)/dt at t = 0",
+    scope: Scope::Both,
+    get: |p| p.launch.q0,
+    set: |p, v| p.launch.q0 = v,
+};
+
+/// Initial pitch acceleration ε0 = α̈(0).
+pub const EPS0: Param = Param {
+    name: "eps0",
+    flag: "eps0",
+    flag_unit: FlagUnit::Si,
+    id: 6,
+    unit: Unit::RadPerS2,
+    range: Range::Finite,
+    default: 0.0,
+    description: "Initial pitch acceleration d2(alpha)/dt2 at t = 0",
+    scope: Scope::Both,
+    get: |p| p.launch.eps0,
+    set: |p, v| p.launch.eps0 = v,
+};
+
+/// Full thrust T0.
+pub const T0: Param = Param {
+    name: "T0",
+    flag: "thrust",
+    flag_unit: FlagUnit::Si,
+    id: 7,
+    unit: Unit::N,
+    range: Range::NonNegative,
+    default: 23_000.0,
+    description: "Full thrust (T0 >= 0)",
+    scope: Scope::Both,
+    get: |p| p.vehicle.thrust,
+    set: |p, v| p.vehicle.thrust = v,
+};
+
+/// Burn time t_a, tail-off included.
+pub const T_A: Param = Param {
+    name: "t_a",
+    flag: "t-burn",
+    flag_unit: FlagUnit::Si,
+    id: 8,
+    unit: Unit::S,
+    range: Range::Positive,
+    default: 3.0,
+    description: "Burn time, tail-off included (t_a > 0); the mass table must cover [0, t_a]",
+    scope: Scope::Both,
+    get: |p| p.vehicle.t_a,
+    set: |p, v| p.vehicle.t_a = v,
+};
+
+/// Duration of the linear thrust tail-off t_tr.
+pub const T_TR: Param = Param {
+    name: "t_tr",
+    flag: "t-tail",
+    flag_unit: FlagUnit::Si,
+    id: 9,
+    unit: Unit::S,
+    range: Range::NonNegativeAtMost("t_a"),
+    default: 0.4,
+    description: "Duration of the linear thrust tail-off (0 <= t_tr <= t_a)",
+    scope: Scope::Both,
+    get: |p| p.vehicle.t_tr,
+    set: |p, v| p.vehicle.t_tr = v,
+};
+
+/// Initial mass m0.
+pub const M0: Param = Param {
+    name: "m0",
+    flag: "m0",
+    flag_unit: FlagUnit::Si,
+    id: 10,
+    unit: Unit::Kg,
+    range: Range::Positive,
+    default: 600.0,
+    description: "Initial mass (m0 > 0)",
+    scope: Scope::Both,
+    get: |p| p.vehicle.m0,
+    set: |p, v| p.vehicle.m0 = v,
+};
+
+/// Mass after burn-out m_f.
+pub const M_F: Param = Param {
+    name: "m_f",
+    flag: "mf",
+    flag_unit: FlagUnit::Si,
+    id: 11,
+    unit: Unit::Kg,
+    range: Range::PositiveAtMost("m0"),
+    default: 400.0,
+    description: "Mass after burn-out (0 < m_f <= m0)",
+    scope: Scope::Both,
+    get: |p| p.vehicle.m_f,
+    set: |p, v| p.vehicle.m_f = v,
+};
+
+/// Reference area S of the aerodynamic coefficients.
+pub const S: Param = Param {
+    name: "S",
+    flag: "area",
+    flag_unit: FlagUnit::Si,
+    id: 12,
+    unit: Unit::M2,
+    range: Range::Positive,
+    default: 1.0,
+    description: "Reference area of the aerodynamic coefficients (S > 0)",
+    scope: Scope::Both,
+    get: |p| p.vehicle.area,
+    set: |p, v| p.vehicle.area = v,
+};
+
+/// Reference length l of the moment coefficients.
+pub const L: Param = Param {
+    name: "l",
+    flag: "ref-length",
+    flag_unit: FlagUnit::Si,
+    id: 13,
+    unit: Unit::M,
+    range: Range::Positive,
+    default: 0.7,
+    description: "Reference length of the moment coefficients (l > 0)",
+    scope: Scope::Both,
+    get: |p| p.vehicle.ref_length,
+    set: |p, v| p.vehicle.ref_length = v,
+};
+
+/// Gravity g.
+pub const G: Param = Param {
+    name: "g",
+    flag: "g",
+    flag_unit: FlagUnit::Si,
+    id: 14,
+    unit: Unit::MPerS2,
+    range: Range::Positive,
+    default: G0,
+    description: "Gravity (g > 0)",
+    scope: Scope::Both,
+    get: |p| p.g,
+    set: |p, v| p.g = v,
+};
+
+/// Largest internal step Δt.
+pub const DT: Param = Param {
+    name: "dt",
+    flag: "dt",
+    flag_unit: FlagUnit::Si,
+    id: 15,
+    unit: Unit::S,
+    range: Range::Positive,
+    default: 1e-3,
+    description: "Largest internal step (dt > 0); each communication step is split into steps no larger than this",
+    scope: Scope::Both,
+    get: |p| p.solver.dt,
+    set: |p, v| p.solver.dt = v,
+};
+
+/// Stopping tolerance of the fixed-point iteration for α.
+pub const ALPHA_TOLERANCE: Param = Param {
+    name: "alphaTolerance",
+    flag: "alpha-tol",
+    flag_unit: FlagUnit::Si,
+    id: 16,
+    unit: Unit::Rad,
+    range: Range::Positive,
+    default: 1e-12,
+    description: "Stopping tolerance of the fixed-point iteration for alpha, the error bound of eq. (22) (alphaTolerance > 0)",
+    scope: Scope::Guidance,
+    get: |p| p.solver.iteration.tolerance,
+    set: |p, v| p.solver.iteration.tolerance = v,
+};
+
+macro_rules! factor {
+    ($(#[$doc:meta])* $c:ident, $name:literal, $flag:literal, $id:literal, $field:ident, $range:expr, $description:literal) => {
+        $(#[$doc])*
+        pub const $c: Param = Param {
+            name: $name,
+            flag: $flag,
+            flag_unit: FlagUnit::Si,
+            id: $id,
+            unit: Unit::One,
+            range: $range,
+            default: 1.0,
+            description: $description,
+            scope: Scope::Both,
+            get: |p| p.factors.$field,
+            set: |p, v| p.factors.$field = v,
+        };
+    };
+}
+
+factor!(
+    /// Factor on the C_D0 column.
+    CD0_FACTOR, "cd0Factor", "cd0-factor", 40, cd0, Range::Finite,
+    "Factor on the CD0 column of the aerodynamic table (dispersion, model error)"
+);
+factor!(
+    /// Factor on the C_L^α column.
+    CLA_FACTOR, "claFactor", "cla-factor", 41, cla, Range::Finite,
+    "Factor on the CLa column of the aerodynamic table"
+);
+factor!(
+    /// Factor on the C_L^β column.
+    CLB_FACTOR, "clbFactor", "clb-factor", 42, clb, Range::Finite,
+    "Factor on the CLb column of the aerodynamic table"
+);
+factor!(
+    /// Factor on the C_m^α column.
+    CMA_FACTOR, "cmaFactor", "cma-factor", 43, cma, Range::Finite,
+    "Factor on the Cma column of the aerodynamic table"
+);
+factor!(
+    /// Factor on the C_m^β column.
+    CMB_FACTOR, "cmbFactor", "cmb-factor", 44, cmb, Range::Finite,
+    "Factor on the Cmb column of the aerodynamic table"
+);
+factor!(
+    /// Factor on the C_m^q column.
+    CMQ_FACTOR, "cmqFactor", "cmq-factor", 45, cmq, Range::Finite,
+    "Factor on the Cmq column of the aerodynamic table"
+);
+factor!(
+    /// Factor on the J column.
+    J_FACTOR, "JFactor", "j-factor", 46, j, Range::Positive,
+    "Factor on the J column of the mass table (JFactor > 0)"
+);
+factor!(
+    /// Factor on the ξ column.
+    XI_FACTOR, "xiFactor", "xi-factor", 47, xi, Range::Finite,
+    "Factor on the xi column of the mass table"
+);
+
+/// Every Real parameter, in the order of their ids.
+pub const REAL: [Param; 24] = [
+    THETA,
+    H0,
+    X0,
+    V0,
+    Q0,
+    EPS0,
+    T0,
+    T_A,
+    T_TR,
+    M0,
+    M_F,
+    S,
+    L,
+    G,
+    DT,
+    ALPHA_TOLERANCE,
+    CD0_FACTOR,
+    CLA_FACTOR,
+    CLB_FACTOR,
+    CMA_FACTOR,
+    CMB_FACTOR,
+    CMQ_FACTOR,
+    J_FACTOR,
+    XI_FACTOR,
+];
+
+/// The Real parameter called `name`.
+pub fn find(name: &str) -> Option<&'static Param> {
+    REAL.iter().find(|p| p.name == name)
+}
+
+/// The largest Real parameter id, plus one.
+const ID_END: usize = 48;
+
+/// Real parameter index by id, built at compile time.
+const BY_ID: [u8; ID_END] = {
+    let mut t = [u8::MAX; ID_END];
+    let mut i = 0;
+    while i < REAL.len() {
+        let id = REAL[i].id as usize;
+        assert!(
+            id < ID_END && t[id] == u8::MAX,
+            "Real ids are unique and < 48"
+        );
+        t[id] = i as u8;
+        i += 1;
+    }
+    t
+};
+
+/// The Real parameter of id `id` (one indexed load).
+#[inline]
+pub fn by_id(id: u32) -> Option<&'static Param> {
+    let i = *BY_ID.get(id as usize)?;
+    REAL.get(i as usize)
+}
+
+/// The atmosphere model parameter: an enumeration of [`Atmosphere::ALL`].
+#[derive(Debug, Clone, Copy)]
+pub struct ChoiceParam {
+    /// FMU variable name.
+    pub name: &'static str,
+    /// The command line's flag.
+    pub flag: &'static str,
+    /// The FMU enumeration type's name.
+    pub type_name: &'static str,
+    /// A stable number among the Integer and Enumeration variables (the FMU
+    /// value reference).
+    pub id: u32,
+    /// Default.
+    pub default: Atmosphere,
+    /// What it is.
+    pub description: &'static str,
+}
+
+/// The atmosphere model.
+pub const ATMOSPHERE: ChoiceParam = ChoiceParam {
+    name: "atmosphere",
+    flag: "atmosphere",
+    type_name: "Atmosphere",
+    id: 1,
+    default: Atmosphere::Paper,
+    description: "Atmosphere model: paper (eqs. 28-29) or isa76 (U.S. Standard Atmosphere 1976)",
+};
+
+/// A table file parameter.
+#[derive(Debug, Clone, Copy)]
+pub struct TableParam {
+    /// FMU variable name.
+    pub name: &'static str,
+    /// The command line's flag.
+    pub flag: &'static str,
+    /// A stable number among the String variables (the FMU value reference).
+    pub id: u32,
+    /// The bundled table's file name (in the FMU's `resources/`).
+    pub resource: &'static str,
+    /// The bundled table's text.
+    pub bundled: &'static str,
+    /// What it is: the header and what a valid table covers.
+    pub description: &'static str,
+}
+
+/// The aerodynamic table.
+pub const AERO_TABLE: TableParam = TableParam {
+    name: "aeroTable",
+    flag: "aero",
+    id: 1,
+    resource: "aero.csv",
+    bundled: EXAMPLE_AERO_CSV,
+    description: "Aerodynamic table CSV (header mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq; Mach strictly increasing, at least 4 rows; outside its Mach range the end values are held): a path, absolute or relative to the resources folder (the working directory for the command line)",
+};
+
+/// The mass-properties table.
+pub const MASS_TABLE: TableParam = TableParam {
+    name: "massTable",
+    flag: "mass",
+    id: 2,
+    resource: "mass.csv",
+    bundled: EXAMPLE_MASS_CSV,
+    description: "Mass-properties table CSV (header t,J,xi; t strictly increasing, at least 4 rows, covering [0, t_a]): a path, absolute or relative to the resources folder (the working directory for the command line)",
+};
+
+/// The bundled aerodynamic table of the example rocket (not the paper's
+/// values: the paper's figures 3-5 are lost; see `data/README.md`).
+pub const EXAMPLE_AERO_CSV: &str = include_str!("../../data/aero.csv");
+/// The bundled mass-properties table of the example rocket.
+pub const EXAMPLE_MASS_CSV: &str = include_str!("../../data/mass.csv");
+
+/// Both tables.
+pub const TABLES: [TableParam; 2] = [AERO_TABLE, MASS_TABLE];
+
+// ----------------------------------------------------------- parameter groups
+
+/// Launch conditions and the commanded line (SI units, radians).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Launch {
+    /// Line angle above the horizontal θ, rad.
+    pub theta: f64,
+    /// Altitude at x = 0, h0, m.
+    pub h0: f64,
+    /// Initial distance along the line x0, m.
+    pub x0: f64,
+    /// Initial speed V0, m/s.
+    pub v0: f64,
+    /// Initial pitch rate q0 = α̇(0), rad/s.
+    pub q0: f64,
+    /// Initial pitch acceleration ε0 = α̈(0), rad/s².
+    pub eps0: f64,
+}
+
+impl Launch {
+    /// The paper's example: the registry's defaults (θ = 15°, h0 = 1000 m,
+    /// V0 = 900 m/s, x0 = q0 = ε0 = 0).
+    pub fn paper_example() -> Self {
+        Launch {
+            theta: THETA.default,
+            h0: H0.default,
+            x0: X0.default,
+            v0: V0.default,
+            q0: Q0.default,
+            eps0: EPS0.default,
+        }
+    }
+
+    /// Checks every parameter against its registry range; the error names
+    /// the first one out of range.
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        for (p, v) in [
+            (&THETA, self.theta),
+            (&H0, self.h0),
+            (&X0, self.x0),
+            (&V0, self.v0),
+            (&Q0, self.q0),
+            (&EPS0, self.eps0),
+        ] {
+            p.check(v, f64::NAN)?;
+        }
+        Ok(())
+    }
+}
+
+/// The rocket's propulsion and mass parameters (SI units).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct VehicleParams {
+    /// Initial mass m0, kg.
+    pub m0: f64,
+    /// Mass after burn-out m_f, kg.
+    pub m_f: f64,
+    /// Full thrust T0, N.
+    pub thrust: f64,
+    /// Burn time t_a (includes the tail-off), s.
+    pub t_a: f64,
+    /// Tail-off duration t_tr, s.
+    pub t_tr: f64,
+    /// Reference area S, m².
+    pub area: f64,
+    /// Reference length l of the moment coefficients, m.
+    pub ref_length: f64,
+}
+
+impl VehicleParams {
+    /// The paper's example rocket (section 6) with thrust `thrust` (N): the
+    /// registry's defaults for the rest.
+    pub fn paper_example(thrust: f64) -> Self {
+        VehicleParams {
+            m0: M0.default,
+            m_f: M_F.default,
+            thrust,
+            t_a: T_A.default,
+            t_tr: T_TR.default,
+            area: S.default,
+            ref_length: L.default,
+        }
+    }
+
+    /// Checks every parameter against its registry range (m_f ≤ m0,
+    /// t_tr ≤ t_a included); the error names the first one out of range.
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        T0.check(self.thrust, f64::NAN)?;
+        T_A.check(self.t_a, f64::NAN)?;
+        T_TR.check(self.t_tr, self.t_a)?;
+        M0.check(self.m0, f64::NAN)?;
+        M_F.check(self.m_f, self.m0)?;
+        S.check(self.area, f64::NAN)?;
+        L.check(self.ref_length, f64::NAN)?;
+        Ok(())
+    }
+}
+
+/// How the solver steps.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SolverOptions {
+    /// Largest internal step Δt, s.
+    pub dt: f64,
+    /// Each stretch's step count is multiplied by 2^refinement (the step
+    /// halving uses it, so that successive grids nest exactly).
+    pub refinement: u32,
+    /// The fixed-point iteration's stopping rule and validity range.
+    pub iteration: IterationOptions,
+    /// Redo each step once with α at the stage times interpolated through the
+    /// new α_i (off: extrapolated from the history only, as the paper).
+    pub corrector: bool,
+}
+
+impl Default for SolverOptions {
+    fn default() -> Self {
+        SolverOptions {
+            dt: DT.default,
+            refinement: 0,
+            iteration: IterationOptions::default(),
+            corrector: false,
+        }
+    }
+}
+
+impl SolverOptions {
+    /// Checks the options (Δt and the tolerance against their registry
+    /// ranges); the error names the first one out of range.
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        DT.check(self.dt, f64::NAN)?;
+        let it = &self.iteration;
+        ALPHA_TOLERANCE.check(it.tolerance, f64::NAN)?;
+        require(
+            "alphaMax",
+            it.alpha_max,
+            it.alpha_max > 0.0 && it.alpha_max < 1.5,
+            "0 < alpha_max < 1.5 rad",
+        )?;
+        require(
+            "maxIterations",
+            it.max_iterations as f64,
+            it.max_iterations >= 1,
+            "at least 1 iteration",
+        )?;
+        require(
+            "refinement",
+            self.refinement as f64,
+            self.refinement <= 20,
+            "at most 20 halvings",
+        )?;
+        Ok(())
+    }
+}
+
+/// Stopping rule and validity range of the iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct IterationOptions {
+    /// Stop when the a-posteriori bound (22) `λ/(1−λ)|α_n − α_{n−1}|` is at most
+    /// this, rad.
+    pub tolerance: f64,
+    /// Give up after this many iterations.
+    pub max_iterations: u32,
+    /// The declared validity range |α| < `alpha_max` of the method (the paper
+    /// proves the contraction for |α| < 0.2 rad), rad.
+    pub alpha_max: f64,
+}
+
+impl Default for IterationOptions {
+    fn default() -> Self {
+        IterationOptions {
+            tolerance: ALPHA_TOLERANCE.default,
+            max_iterations: 50,
+            alpha_max: 0.2,
+        }
+    }
+}
+
+/// Multiplicative factors on table columns (dispersion studies, model
+/// mismatch): each column of the aerodynamic or mass table is multiplied by its
+/// factor before splining. All 1 by default. k_D, C_Dfd are not scaled.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Factors {
+    /// On C_D0.
+    pub cd0: f64,
+    /// On C_L^α.
+    pub cla: f64,
+    /// On C_L^β.
+    pub clb: f64,
+    /// On C_m^α.
+    pub cma: f64,
+    /// On C_m^β.
+    pub cmb: f64,
+    /// On C_m^q.
+    pub cmq: f64,
+    /// On J.
+    pub j: f64,
+    /// On ξ.
+    pub xi: f64,
+}
+
+impl Default for Factors {
+    fn default() -> Self {
+        Factors {
+            cd0: 1.0,
+            cla: 1.0,
+            clb: 1.0,
+            cma: 1.0,
+            cmb: 1.0,
+            cmq: 1.0,
+            j: 1.0,
+            xi: 1.0,
+        }
+    }
+}
+
+impl Factors {
+    /// The tables with the factors applied; refused unless every factor is
+    /// finite and the J factor positive.
+    pub fn apply(
+        &self,
+        aero: &AeroTable,
+        mass: &MassTable,
+    ) -> Result<(AeroTable, MassTable), InvalidParameter> {
+        for (p, v) in [
+            (&CD0_FACTOR, self.cd0),
+            (&CLA_FACTOR, self.cla),
+            (&CLB_FACTOR, self.clb),
+            (&CMA_FACTOR, self.cma),
+            (&CMB_FACTOR, self.cmb),
+            (&CMQ_FACTOR, self.cmq),
+            (&J_FACTOR, self.j),
+            (&XI_FACTOR, self.xi),
+        ] {
+            p.check(v, f64::NAN)?;
+        }
+        let mut a = aero.clone();
+        for r in &mut a.rows {
+            r[1] *= self.cd0;
+            r[4] *= self.cla;
+            r[5] *= self.clb;
+            r[6] *= self.cma;
+            r[7] *= self.cmb;
+            r[8] *= self.cmq;
+        }
+        let mut m = mass.clone();
+        for r in &mut m.rows {
+            r[1] *= self.j;
+            r[2] *= self.xi;
+        }
+        Ok((a, m))
+    }
+}
+
+/// Every scalar parameter of a run, flat and in SI units (angles in rad): the
+/// registry's [`REAL`] parameters and the [`ATMOSPHERE`] choice, plus the
+/// solver settings no user-facing interface exposes (the refinement, the
+/// iteration limits, the corrector pass).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    /// Line and initial state.
+    pub launch: Launch,
+    /// Rocket.
+    pub vehicle: VehicleParams,
+    /// Gravity, m/s².
+    pub g: f64,
+    /// Atmosphere model.
+    pub atmosphere: Atmosphere,
+    /// Solver settings.
+    pub solver: SolverOptions,
+    /// Factors on the table columns.
+    pub factors: Factors,
+}
+
+impl Default for Parameters {
+    /// The registry's defaults: the paper's example with T0 = 23 000 N.
+    fn default() -> Self {
+        Parameters::paper_example(T0.default)
+    }
+}
+
+impl Parameters {
+    /// The paper's example (section 6) with thrust `thrust` (N), Δt = 1 ms:
+    /// every other parameter at its registry default.
+    pub fn paper_example(thrust: f64) -> Self {
+        Parameters {
+            launch: Launch::paper_example(),
+            vehicle: VehicleParams::paper_example(thrust),
+            g: G.default,
+            atmosphere: ATMOSPHERE.default,
+            solver: SolverOptions {
+                dt: DT.default,
+                iteration: IterationOptions {
+                    tolerance: ALPHA_TOLERANCE.default,
+                    ..IterationOptions::default()
+                },
+                ..SolverOptions::default()
+            },
+            factors: Factors::default(),
+        }
+    }
+
+    /// The value of the Real parameter called `name`.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        find(name).map(|p| (p.get)(self))
+    }
+
+    /// Sets the Real parameter called `name`; the error names the unknown one.
+    pub fn set(&mut self, name: &str, v: f64) -> Result<(), String> {
+        let p = find(name).ok_or_else(|| format!("'{name}' is not a parameter"))?;
+        (p.set)(self, v);
+        Ok(())
+    }
+
+    /// Checks every Real parameter against its range, in the registry's
+    /// order, then the solver's own settings; the error names the first one
+    /// out of range.
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        for p in &REAL {
+            let bound = p
+                .range
+                .bound()
+                .and_then(|b| self.get(b))
+                .unwrap_or(f64::NAN);
+            p.check((p.get)(self), bound)?;
+        }
+        self.solver.validate()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ids_are_in_order_and_names_and_flags_unique() {
+        for w in REAL.windows(2) {
+            assert!(w[0].id < w[1].id, "{} before {}", w[0].name, w[1].name);
+        }
+        for (i, a) in REAL.iter().enumerate() {
+            for b in &REAL[i + 1..] {
+                assert_ne!(a.name, b.name);
+                assert_ne!(a.flag, b.flag);
+            }
+            assert_eq!(by_id(a.id).map(|p| p.name), Some(a.name));
+            assert_eq!(find(a.name).map(|p| p.id), Some(a.id));
+        }
+        assert!(by_id(0).is_none() && by_id(17).is_none() && by_id(1000).is_none());
+    }
+
+    #[test]
+    fn defaults_are_the_paper_example() {
+        let p = Parameters::default();
+        for r in &REAL {
+            assert_eq!((r.get)(&p).to_bits(), r.default.to_bits(), "{}", r.name);
+        }
+        assert_eq!(THETA.default, 15f64.to_radians());
+        assert_eq!(p.atmosphere, Atmosphere::Paper);
+        p.validate().unwrap();
+    }
+
+    #[test]
+    fn get_and_set_reach_the_named_field_and_only_it() {
+        for (i, r) in REAL.iter().enumerate() {
+            let mut p = Parameters::default();
+            p.set(r.name, 0.123_456).unwrap();
+            assert_eq!(p.get(r.name), Some(0.123_456));
+            for (j, other) in REAL.iter().enumerate() {
+                if i != j {
+                    assert_eq!(
+                        (other.get)(&p),
+                        other.default,
+                        "{} moved {}",
+                        r.name,
+                        other.name
+                    );
+                }
+            }
+        }
+        assert!(
+            Parameters::default()
+                .set("nope", 1.0)
+                .unwrap_err()
+                .contains("'nope'")
+        );
+        assert_eq!(Parameters::default().get("nope"), None);
+    }
+
+    #[test]
+    fn descriptions_state_the_ranges() {
+        for r in &REAL {
+            let text = r.range.text(r.name);
+            assert!(
+                r.description.contains(&text),
+                "{}: '{}' lacks '{text}'",
+                r.name,
+                r.description
+            );
+            if let Some(b) = r.range.bound() {
+                assert!(
+                    find(b).is_some(),
+                    "{} is bounded by an unknown '{b}'",
+                    r.name
+                );
+            }
+        }
+    }
+}
