@@ -199,7 +199,10 @@ impl Atmosphere {
         let (h_ref, rho_ref) = reference;
         let inside = |z: f64| z >= b.lo && z < b.hi;
         let de = (h - h_ref) * (b.p + b.q * (h + h_ref));
-        (inside(h) && inside(h_ref) && de.abs() <= NEAR_EXPONENT).then(|| {
+        let taken = inside(h) && inside(h_ref) && de.abs() <= NEAR_EXPONENT;
+        #[cfg(test)]
+        crate::cold::shortcuts::count(&crate::cold::shortcuts::NEAR, taken);
+        taken.then(|| {
             let series = 1.0 + de * (1.0 + de * 0.5 * (1.0 + de * INV_3 * (1.0 + de * 0.25)));
             AirState {
                 rho: rho_ref * series,

@@ -112,6 +112,8 @@ impl<const N: usize> Spline<N> {
         let last = self.pieces.len() - 1;
         let h = (*hint).min(last);
         let inside = x >= self.x[h] && (x < self.x[h + 1] || (h == last && x <= self.x[h + 1]));
+        #[cfg(test)]
+        crate::cold::shortcuts::count(&crate::cold::shortcuts::HINT, inside);
         if !inside {
             crate::cold::rare();
             let (r, clamp) = self.eval(x);

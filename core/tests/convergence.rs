@@ -9,25 +9,7 @@
 
 mod common;
 
-use common::{THRUSTS, example_model, run};
-use rocket_guidance::guidance::Trajectory;
-
-/// Largest |α|, |β|, |V| errors of `coarse` against `reference` on the coarse grid.
-fn errors(coarse: &Trajectory, reference: &Trajectory) -> [f64; 3] {
-    let mut e = [0.0f64; 3];
-    let mut j = 0;
-    for s in &coarse.samples {
-        while reference.samples[j].t < s.t {
-            j += 1;
-        }
-        let r = &reference.samples[j];
-        assert_eq!(r.t, s.t, "the grids must nest exactly");
-        e[0] = e[0].max((s.alpha - r.alpha).abs());
-        e[1] = e[1].max((s.beta - r.beta).abs());
-        e[2] = e[2].max((s.v - r.v).abs());
-    }
-    e
-}
+use common::{THRUSTS, errors, example_model, run};
 
 #[test]
 fn second_order_in_alpha_beta_and_v() {

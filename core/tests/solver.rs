@@ -2,25 +2,13 @@
 
 mod common;
 
-use common::{example_model, run};
+use common::{eq12, example_model, run};
 use rocket_guidance::GuidanceError;
 use rocket_guidance::guidance::law::{Differences, FixedPoint, IterationOptions, beta, solve};
 use rocket_guidance::guidance::{Guidance, SolverOptions, halving};
 use rocket_guidance::model::{Launch, Model, Parameters, example_tables};
 use rocket_guidance::vehicle::Stage;
 use std::sync::Arc;
-
-/// Eq. (12) written out as in the paper, independently of (17)-(19):
-/// `(T* sin α + α C_L^α − G*)(C_m^β − ξ̄ C_L^β cos α)
-///   + C_L^β [J* α̈ − α C_m^α − q̄ C_m^q + ξ̄ (α C_L^α cos α + C_D sin α)]`.
-fn eq12(k: &rocket_guidance::model::Conditions, alpha: f64, q: f64, eps: f64) -> f64 {
-    let c = &k.aero;
-    let (s, co) = alpha.sin_cos();
-    (k.t_star * s + alpha * c.cla - k.g_star) * (c.cmb - k.xi_bar * c.clb * co)
-        + c.clb
-            * (k.j_star * eps - alpha * c.cma - k.l_2v * q * c.cmq
-                + k.xi_bar * (alpha * c.cla * co + k.cd(alpha) * s))
-}
 
 #[test]
 fn every_point_satisfies_eq_12_and_the_force_balance() {

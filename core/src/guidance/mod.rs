@@ -677,3 +677,44 @@ impl Guidance {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cold::shortcuts::{self, HINT, NEAR};
+
+    /// The performance shortcuts engage on the example's path: the inner
+    /// Runge-Kutta stages take the density by the series from the step's
+    /// start (three per step; the direct form only where a stage crosses a
+    /// 1-km band or the start has no reference), and the table look-ups hit
+    /// their interval hint but where a Mach or time node is crossed. Losing
+    /// one changes no value, only the cost: this test is where it shows.
+    #[test]
+    fn the_shortcuts_engage_on_the_example() {
+        let model = Arc::new(Model::paper_example(23_000.0).unwrap());
+        let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
+        shortcuts::take(&NEAR);
+        shortcuts::take(&HINT);
+        g.step_to(25.0, |_| {}).unwrap();
+        let steps = g.state().diagnostics.steps;
+        assert_eq!(steps, 25_000);
+        let (series, direct) = shortcuts::take(&NEAR);
+        assert_eq!(series + direct, 3 * steps, "three inner stages a step");
+        // h goes from 1000 m to about 2.6 km: a few band crossings.
+        assert!(
+            direct <= 20,
+            "{direct} direct evaluations of {}",
+            series + direct
+        );
+        let (hits, searches) = shortcuts::take(&HINT);
+        // Look-ups: the aero table at the 4 points of a step, the mass table
+        // at the full look-up while it burns (3000 steps; constant after
+        // t_a); each Mach or time node crossed costs one search.
+        assert!(hits >= 4 * steps + 2_900, "{hits} hits");
+        assert!(
+            searches <= 100,
+            "{searches} searches of {}",
+            hits + searches
+        );
+    }
+}

@@ -40,3 +40,32 @@ pub fn run_to_rounding(model: &Arc<Model>, dt: f64, t_final: f64) -> Trajectory 
     opts.iteration.tolerance = 1e-16;
     Guidance::new(model.clone(), opts).unwrap().run(t_final)
 }
+
+/// Eq. (12) written out as in the paper, independently of (17)-(19):
+/// `(T* sin α + α C_L^α − G*)(C_m^β − ξ̄ C_L^β cos α)
+///   + C_L^β [J* α̈ − α C_m^α − q̄ C_m^q + ξ̄ (α C_L^α cos α + C_D sin α)]`.
+pub fn eq12(k: &rocket_guidance::model::Conditions, alpha: f64, q: f64, eps: f64) -> f64 {
+    let c = &k.aero;
+    let (s, co) = alpha.sin_cos();
+    (k.t_star * s + alpha * c.cla - k.g_star) * (c.cmb - k.xi_bar * c.clb * co)
+        + c.clb
+            * (k.j_star * eps - alpha * c.cma - k.l_2v * q * c.cmq
+                + k.xi_bar * (alpha * c.cla * co + k.cd(alpha) * s))
+}
+
+/// Largest |α|, |β|, |V| errors of `coarse` against `reference` on the coarse grid.
+pub fn errors(coarse: &Trajectory, reference: &Trajectory) -> [f64; 3] {
+    let mut e = [0.0f64; 3];
+    let mut j = 0;
+    for s in &coarse.samples {
+        while reference.samples[j].t < s.t {
+            j += 1;
+        }
+        let r = &reference.samples[j];
+        assert_eq!(r.t, s.t, "the grids must nest exactly");
+        e[0] = e[0].max((s.alpha - r.alpha).abs());
+        e[1] = e[1].max((s.beta - r.beta).abs());
+        e[2] = e[2].max((s.v - r.v).abs());
+    }
+    e
+}

@@ -103,3 +103,48 @@ fn a_wrong_thrust_leaves_the_line() {
         i.messages()
     );
 }
+
+/// The resources folder belongs to the instance, not to its state: a state
+/// taken before initialization from an instance whose folder is then deleted,
+/// set into another instance (or deserialized by it), initializes from the
+/// restoring instance's own folder.
+#[test]
+fn a_restored_state_reads_the_restoring_instances_resources() {
+    let unit = Fmu::load(&so()).unwrap();
+    let dir = |name: &str| {
+        let d = std::env::temp_dir()
+            .join(format!("rg plant {} {name}", std::process::id()))
+            .join("resources");
+        std::fs::create_dir_all(&d).unwrap();
+        for (n, t) in rocket_plant_fmu::bundled_tables() {
+            std::fs::write(d.join(n), t).unwrap();
+        }
+        d
+    };
+    let (gone, kept) = (dir("gone"), dir("kept"));
+    let at = |d: &std::path::Path| {
+        unit.instantiate("plant", INFO.guid(), Some(&fmi2_host::file_uri(d)), true)
+            .unwrap()
+    };
+    let a = at(&gone);
+    assert_eq!(a.set_real(&[vr::THRUST_FACTOR], &[1.05]), fmi2OK);
+    let s = a.get_state().unwrap();
+    let bytes = a.serialize(&s).unwrap();
+    std::fs::remove_dir_all(gone.parent().unwrap()).unwrap();
+    for how in ["set", "deserialized"] {
+        let b = at(&kept);
+        let state = if how == "set" {
+            None
+        } else {
+            Some(b.deserialize(&bytes).unwrap())
+        };
+        assert_eq!(b.set_state(state.as_ref().unwrap_or(&s)), fmi2OK);
+        assert_eq!(b.initialize(0.0, None), fmi2OK, "{how}: {:?}", b.messages());
+        assert_eq!(b.get_real(&[vr::THRUST_FACTOR]).unwrap(), vec![1.05]);
+        assert_eq!(b.do_step(0.0, 0.1), fmi2OK, "{how}");
+        if let Some(st) = state {
+            b.free_state(st);
+        }
+    }
+    a.free_state(s);
+}
