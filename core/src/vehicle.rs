@@ -192,6 +192,13 @@ mod tests {
     }
 
     #[test]
+    fn stages_have_their_names_and_the_vehicle_its_source() {
+        let names = [Stage::Powered, Stage::Transition, Stage::Coast].map(Stage::name);
+        assert_eq!(names, ["powered", "transition", "coast"]);
+        assert_eq!(vehicle().source(), "m.csv");
+    }
+
+    #[test]
     fn thrust_and_mass_follow_eqs_2_to_5() {
         let v = vehicle();
         assert_eq!(v.breakpoints(), [2.6, 3.0]);

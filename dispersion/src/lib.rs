@@ -388,6 +388,28 @@ pub fn summarize(cases: &[Case], results: &[CaseResult]) -> Summary {
 mod tests {
     use super::*;
 
+    /// A dispersion may vary every Real parameter of the registry, by its
+    /// name, and only those.
+    #[test]
+    fn the_names_are_the_registry() {
+        for r in &rocket_guidance::params::REAL {
+            let mut p = Parameters::default();
+            set_parameter(&mut p, r.name, 0.75).unwrap();
+            assert_eq!((r.get)(&p), 0.75, "{}", r.name);
+            let mut q = Parameters::default();
+            (r.set)(&mut q, 0.75);
+            assert_eq!(p, q, "{} sets only its own field", r.name);
+        }
+        let e = set_parameter(&mut Parameters::default(), "atmosphere", 1.0).unwrap_err();
+        assert!(
+            e.contains("'atmosphere' is not a parameter a dispersion can vary"),
+            "{e}"
+        );
+        let toml = "seed = 1\n[quantities.thrust]\ndist = \"normal\"\nsigma = 1.0\n";
+        let e = Spec::parse(toml, "spec.toml").unwrap_err();
+        assert!(e.contains("spec.toml: [quantities] 'thrust'"), "{e}");
+    }
+
     #[test]
     fn statistics_are_right_on_known_data() {
         let v: Vec<f64> = (1..=1000).map(f64::from).collect();
