@@ -177,7 +177,7 @@ pub fn example(fmu: &Path) -> Result<(), String> {
         "run",
         "--release",
         "--quiet",
-        "--package",
+        "--bin",
         "rocket-guidance",
         "--",
         "example",
