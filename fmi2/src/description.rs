@@ -244,8 +244,7 @@ impl ModelInfo {
     /// Whether the description is consistent: the three standard log
     /// categories declared, value references unique per base type, every
     /// unit and enumeration a variable uses declared, and every start value
-    /// of an enumeration one of its items. The packager refuses a unit that
-    /// fails this.
+    /// of an enumeration one of its items. Each unit's tests call it.
     pub fn check(&self) -> Result<(), String> {
         let id = self.model_identifier;
         for c in [LOG_ERROR, LOG_WARNING, LOG_DISCARD] {

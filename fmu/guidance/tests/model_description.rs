@@ -80,3 +80,29 @@ fn every_variable_has_a_description_and_unique_reference() {
             .is_some()
     );
 }
+
+/// The unit's description passes the layer's consistency check (RocketPlant's
+/// and NullUnit's are checked in their crates), and the check refuses what it
+/// should: a missing standard log category, two
+/// variables sharing a value reference of one type, an undeclared unit, an
+/// enumeration start that is not an item.
+#[test]
+fn the_descriptions_are_consistent_and_the_check_can_fail() {
+    INFO.check().unwrap();
+    let mut no_discard = INFO.clone();
+    no_discard.log_categories = &[("logStatusError", ""), ("logStatusWarning", "")];
+    assert!(no_discard.check().unwrap_err().contains("logStatusDiscard"));
+    let vars: &'static mut [fmi2_slave::description::Variable] =
+        Box::leak(INFO.variables.to_vec().into_boxed_slice());
+    vars[1].vr = vars[0].vr;
+    let mut shared = INFO.clone();
+    shared.variables = vars;
+    let e = shared.check().unwrap_err();
+    assert!(e.contains("share the Real value reference 1"), "{e}");
+    let mut no_units = INFO.clone();
+    no_units.units = &[];
+    assert!(no_units.check().unwrap_err().contains("undeclared unit"));
+    let mut no_enums = INFO.clone();
+    no_enums.enumerations = &[];
+    assert!(no_enums.check().unwrap_err().contains("undeclared type"));
+}

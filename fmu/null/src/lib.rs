@@ -111,3 +111,11 @@ impl Model for NullUnit {
 }
 
 fmi2_slave::export_fmi2!(crate::NullUnit);
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_description_is_consistent() {
+        super::INFO.check().unwrap();
+    }
+}

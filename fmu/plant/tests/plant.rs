@@ -36,6 +36,7 @@ fn instance(logging: bool) -> fmi2_host::Instance {
 
 #[test]
 fn committed_model_description_is_up_to_date() {
+    INFO.check().unwrap();
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../modelDescription/RocketPlant.xml");
     assert!(
