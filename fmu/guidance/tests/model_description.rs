@@ -106,3 +106,58 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
     no_enums.enumerations = &[];
     assert!(no_enums.check().unwrap_err().contains("undeclared type"));
 }
+
+/// The value references users' SSP files and scripts refer to, as published
+/// before the parameter registry (modelDescription of commit ebd86ab): every
+/// variable keeps its number.
+#[test]
+fn published_value_references_are_kept() {
+    let published: &[(&str, u32)] = &[
+        ("theta", 1),
+        ("h0", 2),
+        ("x0", 3),
+        ("V0", 4),
+        ("q0", 5),
+        ("eps0", 6),
+        ("T0", 7),
+        ("t_a", 8),
+        ("t_tr", 9),
+        ("m0", 10),
+        ("m_f", 11),
+        ("S", 12),
+        ("l", 13),
+        ("g", 14),
+        ("dt", 15),
+        ("cd0Factor", 40),
+        ("claFactor", 41),
+        ("clbFactor", 42),
+        ("cmaFactor", 43),
+        ("cmbFactor", 44),
+        ("cmqFactor", 45),
+        ("JFactor", 46),
+        ("xiFactor", 47),
+        ("atmosphere", 1),
+        ("aeroTable", 1),
+        ("massTable", 2),
+        ("alphaTolerance", 16),
+        ("stateSource", 2),
+        ("x_in", 20),
+        ("V_in", 21),
+        ("alpha", 30),
+        ("beta", 31),
+        ("V", 32),
+        ("x", 33),
+        ("h", 34),
+        ("mach", 35),
+        ("q", 36),
+        ("thrust", 37),
+        ("mass", 38),
+        ("iterations", 30),
+        ("stage", 31),
+    ];
+    for (name, vr) in published {
+        let v = INFO.variables.iter().find(|v| v.name == *name);
+        assert_eq!(v.map(|v| v.vr), Some(*vr), "{name}");
+    }
+    assert_eq!(INFO.variables.len(), published.len());
+}

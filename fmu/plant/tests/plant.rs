@@ -149,3 +149,51 @@ fn a_restored_state_reads_the_restoring_instances_resources() {
     }
     a.free_state(s);
 }
+
+/// The value references users' SSP files and scripts refer to, as published
+/// before the parameter registry (modelDescription of commit ebd86ab).
+#[test]
+fn published_value_references_are_kept() {
+    let published: &[(&str, u32)] = &[
+        ("theta", 1),
+        ("h0", 2),
+        ("x0", 3),
+        ("V0", 4),
+        ("q0", 5),
+        ("eps0", 6),
+        ("T0", 7),
+        ("t_a", 8),
+        ("t_tr", 9),
+        ("m0", 10),
+        ("m_f", 11),
+        ("S", 12),
+        ("l", 13),
+        ("g", 14),
+        ("dt", 15),
+        ("cd0Factor", 40),
+        ("claFactor", 41),
+        ("clbFactor", 42),
+        ("cmaFactor", 43),
+        ("cmbFactor", 44),
+        ("cmqFactor", 45),
+        ("JFactor", 46),
+        ("xiFactor", 47),
+        ("atmosphere", 1),
+        ("aeroTable", 1),
+        ("massTable", 2),
+        ("thrustFactor", 16),
+        ("beta", 20),
+        ("x", 30),
+        ("V", 31),
+        ("h", 32),
+        ("gamma", 33),
+        ("alpha", 34),
+        ("q", 35),
+        ("deviation", 36),
+    ];
+    for (name, vr) in published {
+        let v = INFO.variables.iter().find(|v| v.name == *name);
+        assert_eq!(v.map(|v| v.vr), Some(*vr), "{name}");
+    }
+    assert_eq!(INFO.variables.len(), published.len());
+}
