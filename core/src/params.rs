@@ -1070,6 +1070,105 @@ mod tests {
         assert_eq!(Parameters::default().get("nope"), None);
     }
 
+    /// The base exponents are those the symbol spells (parsed here: factors
+    /// of kg, m, s, rad with optional powers, `/` before the denominator),
+    /// and only the angles display in degrees, 180/π of them.
+    #[test]
+    fn units_are_what_their_symbols_say() {
+        fn parse(symbol: &str) -> [i8; 4] {
+            let mut e = [0i8; 4];
+            for (k, part) in symbol.split('/').enumerate() {
+                let sign = if k == 0 { 1 } else { -1 };
+                let base = part.trim_end_matches(|c: char| c.is_ascii_digit());
+                let power: i8 = part[base.len()..].parse().unwrap_or(1);
+                let i = match base {
+                    "kg" => 0,
+                    "m" => 1,
+                    "s" => 2,
+                    "rad" => 3,
+                    "N" => {
+                        // N = kg m / s2
+                        e[0] += sign;
+                        e[1] += sign;
+                        e[2] -= 2 * sign;
+                        continue;
+                    }
+                    other => panic!("unknown base unit {other}"),
+                };
+                e[i] += sign * power;
+            }
+            e
+        }
+        for u in Unit::ALL {
+            let s = u.symbol().unwrap();
+            assert_eq!(u.base(), parse(s), "{s}");
+            match u.display() {
+                Some((d, f)) => {
+                    assert!(
+                        s.starts_with("rad") && d == s.replacen("rad", "deg", 1),
+                        "{s}"
+                    );
+                    assert_eq!(f, 180.0 / std::f64::consts::PI);
+                }
+                None => assert!(!s.starts_with("rad"), "{s}"),
+            }
+        }
+        assert_eq!(
+            (Unit::One.symbol(), Unit::One.base(), Unit::One.display()),
+            (None, [0; 4], None)
+        );
+        let symbols: Vec<_> = Unit::ALL.iter().map(|u| u.symbol().unwrap()).collect();
+        assert_eq!(
+            symbols,
+            [
+                "m", "m2", "m/s", "m/s2", "s", "kg", "N", "rad", "rad/s", "rad/s2"
+            ]
+        );
+    }
+
+    /// The range in words, and the refusal that names the parameter, its
+    /// value, the range and the unit.
+    #[test]
+    fn ranges_read_as_written_and_refusals_say_so() {
+        let nan = f64::NAN;
+        let texts = [
+            (V0.range.text("V0"), "V0 > 0"),
+            (T0.range.text("T0"), "T0 >= 0"),
+            (M_F.range.text("m_f"), "0 < m_f <= m0"),
+            (T_TR.range.text("t_tr"), "0 <= t_tr <= t_a"),
+            (THETA.range.text("theta"), "-90 deg < theta < 90 deg"),
+            (H0.range.text("h0"), ""),
+        ];
+        for (got, want) in texts {
+            assert_eq!(got, want);
+        }
+        let refusals = [
+            (
+                V0.check(0.0, nan),
+                "parameter V0 = 0 is invalid: expected a finite value with V0 > 0 (m/s)",
+            ),
+            (
+                M_F.check(601.0, 600.0),
+                "parameter m_f = 601 is invalid: expected a finite value with 0 < m_f <= m0 (kg)",
+            ),
+            (
+                H0.check(nan, nan),
+                "parameter h0 = NaN is invalid: expected a finite value (m)",
+            ),
+            (
+                CD0_FACTOR.check(f64::INFINITY, nan),
+                "parameter cd0Factor = inf is invalid: expected a finite value",
+            ),
+        ];
+        for (got, want) in refusals {
+            assert_eq!(got.unwrap_err().to_string(), want);
+        }
+        assert_eq!(M_F.range.bound(), Some("m0"));
+        assert_eq!(T_TR.range.bound(), Some("t_a"));
+        assert_eq!(V0.range.bound(), None);
+        assert!(M_F.check(600.0, 600.0).is_ok() && T_TR.check(3.0, 3.0).is_ok());
+    }
+
     #[test]
     fn descriptions_state_the_ranges() {
         for r in &REAL {
