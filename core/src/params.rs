@@ -1169,6 +1169,62 @@ mod tests {
         assert!(M_F.check(600.0, 600.0).is_ok() && T_TR.check(3.0, 3.0).is_ok());
     }
 
+    /// Each factor multiplies its own column, and only it.
+    #[test]
+    fn factors_scale_their_columns() {
+        let (aero, mass) = crate::model::example_tables();
+        let f = Factors {
+            cd0: 2.0,
+            cla: 3.0,
+            clb: 5.0,
+            cma: 7.0,
+            cmb: 11.0,
+            cmq: 13.0,
+            j: 17.0,
+            xi: 19.0,
+        };
+        let (a, m) = f.apply(&aero, &mass).unwrap();
+        let aero_factors = [1.0, 2.0, 1.0, 1.0, 3.0, 5.0, 7.0, 11.0, 13.0];
+        for (r, s) in aero.rows.iter().zip(&a.rows) {
+            for c in 0..9 {
+                assert_eq!(s[c], r[c] * aero_factors[c], "aero column {c}");
+            }
+        }
+        for (r, s) in mass.rows.iter().zip(&m.rows) {
+            assert_eq!(*s, [r[0], r[1] * 17.0, r[2] * 19.0]);
+        }
+        let bad = Factors { j: 0.0, ..f };
+        assert_eq!(bad.apply(&aero, &mass).unwrap_err().name, "JFactor");
+    }
+
+    /// The solver's own settings (no interface exposes them) at their bounds.
+    #[test]
+    fn solver_settings_are_checked_at_their_bounds() {
+        let ok = SolverOptions::default();
+        let with = |f: &dyn Fn(&mut SolverOptions)| {
+            let mut o = ok;
+            f(&mut o);
+            o.validate().map_err(|e| e.name)
+        };
+        assert_eq!(with(&|_| {}), Ok(()));
+        assert_eq!(with(&|o| o.iteration.alpha_max = 0.0), Err("alphaMax"));
+        assert_eq!(with(&|o| o.iteration.alpha_max = 1.5), Err("alphaMax"));
+        assert_eq!(with(&|o| o.iteration.alpha_max = 1.49), Ok(()));
+        assert_eq!(with(&|o| o.iteration.alpha_max = 1e-9), Ok(()));
+        assert_eq!(
+            with(&|o| o.iteration.max_iterations = 0),
+            Err("maxIterations")
+        );
+        assert_eq!(with(&|o| o.iteration.max_iterations = 1), Ok(()));
+        assert_eq!(with(&|o| o.refinement = 21), Err("refinement"));
+        assert_eq!(with(&|o| o.refinement = 20), Ok(()));
+        assert_eq!(with(&|o| o.dt = 0.0), Err("dt"));
+        assert_eq!(
+            with(&|o| o.iteration.tolerance = 0.0),
+            Err("alphaTolerance")
+        );
+    }
+
     #[test]
     fn descriptions_state_the_ranges() {
         for r in &REAL {
