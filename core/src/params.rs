@@ -1172,7 +1172,8 @@ mod tests {
     /// Each factor multiplies its own column, and only it.
     #[test]
     fn factors_scale_their_columns() {
-        let (aero, mass) = crate::model::example_tables();
+        let aero = crate::tables::parse_aero(EXAMPLE_AERO_CSV, "aero.csv").unwrap();
+        let mass = crate::tables::parse_mass(EXAMPLE_MASS_CSV, "mass.csv").unwrap();
         let f = Factors {
             cd0: 2.0,
             cla: 3.0,
