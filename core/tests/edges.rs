@@ -83,22 +83,7 @@ fn a_pitching_launch_satisfies_eq_12_and_starts_at_q0_and_eps0() {
     assert!(tr.error.is_none());
     let tol = IterationOptions::default().tolerance;
     for s in &tr.samples {
-        let k = m.conditions(s.t, s.x, s.v, s.stage).unwrap();
-        let line = |d: f64| {
-            eq12(
-                &k,
-                s.alpha + d,
-                s.q + 1.5 / dt * d,
-                s.eps + 2.0 / (dt * dt) * d,
-            )
-        };
-        let slope = (line(1e-9) - line(-1e-9)) / 2e-9;
-        let r = eq12(&k, s.alpha, s.q, s.eps);
-        assert!(
-            r.abs() < slope.abs() * tol + 1e-11,
-            "eq. (12) residual {r} at t = {}",
-            s.t
-        );
+        common::assert_eq12(&m, s, dt, tol);
     }
     // α̇(t) = q0 + ε0 t + O(t²), α̈(t) = ε0 + O(t): with α''' of the pitch
     // oscillation (~100 rad/s³ here: ω² ≈ 3200 s⁻² times q0, plus the

@@ -19,26 +19,8 @@ fn every_point_satisfies_eq_12_and_the_force_balance() {
     let tol = IterationOptions::default().tolerance;
     let dt = 1e-3;
     for s in tr.samples.iter().step_by(97) {
+        common::assert_eq12(&model, s, dt, tol);
         let k = model.conditions(s.t, s.x, s.v, s.stage).unwrap();
-        let r = eq12(&k, s.alpha, s.q, s.eps);
-        // α is within the iteration's tolerance of the root, and q, ε move
-        // with it (b1 = 3/(2Δt), c1 = 2/Δt², eq. 15): the residual may be
-        // |dr/dα| · tol along that line (dominated by C_L^β J* c1), plus rounding.
-        let line = |d: f64| {
-            eq12(
-                &k,
-                s.alpha + d,
-                s.q + 1.5 / dt * d,
-                s.eps + 2.0 / (dt * dt) * d,
-            )
-        };
-        let slope = (line(1e-9) - line(-1e-9)) / 2e-9;
-        assert!(
-            r.abs() < slope.abs() * tol + 1e-11,
-            "eq. (12) residual {r} at t = {} (allowed {})",
-            s.t,
-            slope.abs() * tol
-        );
         // (1.b): T sin α + L − m g cos θ = 0, with L from α and β.
         let lift = k.qd * (s.alpha * k.aero.cla + s.beta * k.aero.clb);
         let normal = s.thrust * s.alpha.sin() + lift - s.mass * model.g * cos_t;

@@ -69,3 +69,27 @@ pub fn errors(coarse: &Trajectory, reference: &Trajectory) -> [f64; 3] {
     }
     e
 }
+
+/// Asserts that sample `s` satisfies eq. (12) on the step Δt = `dt` to the
+/// iteration's tolerance: α is within `tol` of the root, and q, ε move with
+/// it (b1 = 3/(2Δt), c1 = 2/Δt², eq. 15), so the residual may be
+/// |dr/dα| · tol along that line (dominated by C_L^β J* c1), plus rounding.
+pub fn assert_eq12(model: &Model, s: &rocket_guidance::guidance::Sample, dt: f64, tol: f64) {
+    let k = model.conditions(s.t, s.x, s.v, s.stage).unwrap();
+    let r = eq12(&k, s.alpha, s.q, s.eps);
+    let line = |d: f64| {
+        eq12(
+            &k,
+            s.alpha + d,
+            s.q + 1.5 / dt * d,
+            s.eps + 2.0 / (dt * dt) * d,
+        )
+    };
+    let slope = (line(1e-9) - line(-1e-9)) / 2e-9;
+    assert!(
+        r.abs() < slope.abs() * tol + 1e-11,
+        "eq. (12) residual {r} at t = {} (allowed {})",
+        s.t,
+        slope.abs() * tol
+    );
+}
