@@ -203,6 +203,9 @@ fn measured_position_and_speed_replace_the_solvers() {
     m.step_to(0.501, |_| {}).unwrap();
     assert!((m.current().v - g.current().v - 2.0).abs() < 1e-3);
     assert!(m.set_position_speed(0.0, f64::NAN).is_err());
+    assert!(m.set_position_speed(0.0, 0.0).is_err(), "V = 0 is refused");
+    assert!(m.set_position_speed(0.0, -1.0).is_err());
+    assert!(m.set_position_speed(-5.0, 1e-9).is_ok(), "any x, any V > 0");
     assert!(m.set_position_speed(f64::INFINITY, 900.0).is_err());
 }
 
