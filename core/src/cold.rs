@@ -19,6 +19,9 @@ pub(crate) mod shortcuts {
         pub static NEAR: Cell<(u64, u64)> = const { Cell::new((0, 0)) };
         /// The spline's interval hint: (hit, search).
         pub static HINT: Cell<(u64, u64)> = const { Cell::new((0, 0)) };
+        /// The Runge-Kutta step's start from the previous step's end
+        /// conditions: (reused, evaluated).
+        pub static REUSE: Cell<(u64, u64)> = const { Cell::new((0, 0)) };
     }
 
     /// Counts one use of a shortcut.

@@ -304,3 +304,60 @@ fn every_parameter_is_checked_at_its_bounds() {
     }
     assert!(checked > 80);
 }
+
+/// A table the flight leaves on one side only (above, during the burn): the
+/// warning still comes, with nothing below.
+#[test]
+fn leaving_the_mach_range_on_one_side_is_warned() {
+    let (full, _) = example_tables();
+    let mut cut = full.clone();
+    cut.rows.retain(|r| (1.0..=2.75).contains(&r[0]));
+    let m = model(&Parameters::paper_example(23_000.0), &cut);
+    let tr = run(&m, 1e-3, 25.0);
+    let d = &tr.diagnostics;
+    let above = tr.samples.iter().filter(|s| s.mach > 2.75).count() as u64;
+    assert_eq!((d.mach_below, d.mach_above), (0, above));
+    let w = d.warnings(&m);
+    assert_eq!(w.len(), 1);
+    assert!(
+        w[0].contains(&format!("at {above} points (0 below, {above} above")),
+        "{}",
+        w[0]
+    );
+}
+
+/// The first step of the pitching launch against an independent step:
+/// classical RK4 (the same order and stage times as Gill's variant) of
+/// ẋ = V, V̇ = (13.b) with α(t) = α0 + q0 t + ε0 t²/2 at the stages, the
+/// launch's Taylor expansion, which is what the startup prediction must use.
+/// Without q0 in the prediction V(Δt) moves by ~1e-6 m/s, without ε0 by
+/// ~1e-9; RK4 and Gill differ by ~1e-13 here.
+#[test]
+fn the_first_step_predicts_alpha_from_q0_and_eps0() {
+    let m = launched_pitching();
+    let dt = 1e-3;
+    let g = Guidance::new(m.clone(), SolverOptions::default()).unwrap();
+    let a0 = g.current().alpha;
+    let mut g1 = g.clone();
+    g1.step_to(dt, |_| {}).unwrap();
+    let s1 = *g1.current();
+    let alpha = |t: f64| a0 + Q0 * t + 0.5 * EPS0 * t * t;
+    let f = |t: f64, x: f64, v: f64| -> (f64, f64) {
+        let k = m.conditions(t, x, v, Stage::Powered).unwrap();
+        (v, m.v_dot(&k, alpha(t)))
+    };
+    let (x, v) = (0.0, 900.0);
+    let (k1x, k1v) = f(0.0, x, v);
+    let (k2x, k2v) = f(0.5 * dt, x + 0.5 * dt * k1x, v + 0.5 * dt * k1v);
+    let (k3x, k3v) = f(0.5 * dt, x + 0.5 * dt * k2x, v + 0.5 * dt * k2v);
+    let (k4x, k4v) = f(dt, x + dt * k3x, v + dt * k3v);
+    let v1 = v + dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    let x1 = x + dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+    assert!(
+        (s1.v - v1).abs() < 1e-10,
+        "V {} vs {v1}: {:e}",
+        s1.v,
+        s1.v - v1
+    );
+    assert!((s1.x - x1).abs() < 1e-12, "x {} vs {x1}", s1.x);
+}

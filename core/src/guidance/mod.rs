@@ -284,7 +284,10 @@ pub fn rk_gill_step(
     // (t, x, V, stage) alone, so a restored solver continues bit for bit):
     // the first stage, and the atmosphere's reference for the others.
     let evaluated;
-    let start = match start.filter(|k| k.t == t && k.x == x && k.v == v && k.stage == stage) {
+    let start = start.filter(|k| k.t == t && k.x == x && k.v == v && k.stage == stage);
+    #[cfg(test)]
+    crate::cold::shortcuts::count(&crate::cold::shortcuts::REUSE, start.is_some());
+    let start = match start {
         Some(k) => k,
         None => {
             evaluated = model.conditions_hinted(t, x, v, stage, hints)?;
@@ -681,7 +684,7 @@ impl Guidance {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cold::shortcuts::{self, HINT, NEAR};
+    use crate::cold::shortcuts::{self, HINT, NEAR, REUSE};
 
     /// The performance shortcuts engage on the example's path: the inner
     /// Runge-Kutta stages take the density by the series from the step's
@@ -695,6 +698,7 @@ mod tests {
         let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
         shortcuts::take(&NEAR);
         shortcuts::take(&HINT);
+        shortcuts::take(&REUSE);
         g.step_to(25.0, |_| {}).unwrap();
         let steps = g.state().diagnostics.steps;
         assert_eq!(steps, 25_000);
@@ -716,5 +720,17 @@ mod tests {
             "{searches} searches of {}",
             hits + searches
         );
+        // The first stage starts from the previous step's end conditions,
+        // but where the stage changes (2.6 s, 3 s): evaluated afresh there.
+        assert_eq!(shortcuts::take(&REUSE), (steps - 2, 2));
+        // After a restore or a measured state: afresh, once.
+        let state = *g.state();
+        g.restore(state).unwrap();
+        g.step_to(25.002, |_| {}).unwrap();
+        assert_eq!(shortcuts::take(&REUSE), (1, 1));
+        let s = *g.current();
+        g.set_position_speed(s.x, s.v + 1.0).unwrap();
+        g.step_to(25.004, |_| {}).unwrap();
+        assert_eq!(shortcuts::take(&REUSE), (1, 1));
     }
 }
