@@ -1,6 +1,6 @@
 //! The instance: the model's safe contract ([`Model`]), logging, value access
 //! with the standard's rules, and state snapshots. No unsafe code here (the
-//! importer's logger is called through [`crate::ffi::call_logger`]); the
+//! importer's logger is called through `ffi::call_logger`); the
 //! Co-Simulation rules of the functions are in [`crate::cosim`].
 
 use crate::description::{
