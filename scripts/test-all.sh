@@ -7,9 +7,10 @@ cd "$(dirname "$0")/.."
 echo "== data: the bundled tables are what data/derive_tables.py derives"
 python3 data/derive_tables.py --check
 
-echo "== format and lints"
+echo "== format, lints and docs"
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 
 echo "== Rust tests (unit, integration, doc; the FMU's C ABI in-process and through dlopen)"
 cargo test --workspace

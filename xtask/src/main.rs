@@ -2,8 +2,8 @@
 //!
 //! * `fmu`: builds the units' cdylibs (RocketGuidance, RocketPlant) in release mode, regenerates
 //!   `modelDescription/<Unit>.xml`, and writes `target/fmu/<Unit>.fmu`
-//!   (modelDescription.xml, binaries/linux64/<Unit>.so, resources/,
-//!   documentation/index.html).
+//!   (`modelDescription.xml`, `binaries/linux64/<Unit>.so`, `resources/`,
+//!   `documentation/index.html`).
 //! * `model-description`: only regenerates `modelDescription/`.
 //! * `bench`: `fmu`, the release CLI, then the benchmark figures
 //!   (`benches/figures.rs`).
