@@ -972,14 +972,9 @@ impl Parameters {
             vehicle: VehicleParams::paper_example(thrust),
             g: G.default,
             atmosphere: ATMOSPHERE.default,
-            solver: SolverOptions {
-                dt: DT.default,
-                iteration: IterationOptions {
-                    tolerance: ALPHA_TOLERANCE.default,
-                    ..IterationOptions::default()
-                },
-                ..SolverOptions::default()
-            },
+            // Δt and the tolerance at their registry defaults (SolverOptions'
+            // and IterationOptions' own defaults are those).
+            solver: SolverOptions::default(),
             factors: Factors::default(),
         }
     }
