@@ -563,6 +563,8 @@ mod tests {
             assert_eq!(m.number(), i as i32 + 1);
             assert_eq!(Atmosphere::from_number(m.number()), Some(m));
         }
+        assert!(Atmosphere::Paper.description().contains("(28)-(29)"));
+        assert!(Atmosphere::Isa76.description().contains("1976"));
         assert_eq!(Atmosphere::from_number(0), None);
         assert_eq!(Atmosphere::from_number(3), None);
         let e = "isa".parse::<Atmosphere>().unwrap_err();
