@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{3528b582-d46f-3b04-e056-bad41244d3df}" description="Command law of a canard rocket on a straight line through the atmosphere (A. Codoban&apos;s method): the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{1ce9c77c-25e2-724c-ee07-500eb9ae7756}" description="Command law of a canard rocket on a straight line through the atmosphere (A. Codoban&apos;s method): the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -34,6 +34,10 @@
     <Unit name="rad/s2">
       <BaseUnit s="-2" rad="1"/>
       <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/m">
+      <BaseUnit m="-1" rad="1"/>
+      <DisplayUnit name="deg/km" factor="57295.77951308232"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -82,11 +86,11 @@
       <Real unit="m/s" start="900.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="q0" valueReference="5" description="Initial pitch rate d(alpha)/dt at t = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0" valueReference="5" description="Initial pitch rate at t = 0 (d(alpha)/dt on the straight line; d(alpha)/dt + kappa V on a path)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="eps0" valueReference="6" description="Initial pitch acceleration d2(alpha)/dt2 at t = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eps0" valueReference="6" description="Initial pitch acceleration at t = 0 (d2(alpha)/dt2 on the straight line; plus d2(gamma)/dt2 on a path)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
@@ -174,65 +178,80 @@
       <String start="mass.csv"/>
     </ScalarVariable>
     <!-- index 28 -->
+    <ScalarVariable name="pathTable" valueReference="3" description="Commanded path CSV (header s,theta: arc length in m from the start of the path at altitude h0, the first row at s = 0, and the path angle in rad, -90 deg &lt; theta &lt; 90 deg; s strictly increasing, at least 4 rows; splined, straight beyond the last row; overrides theta), or empty for the straight line at theta; path.csv in the resources is the example pitch-over" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 29 -->
     <ScalarVariable name="stateSource" valueReference="2" description="internal: the solver&apos;s own x and V; measured: x and V reset to x_in and V_in at the start of each step" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="StateSource" start="1"/>
     </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="x_in" valueReference="20" description="Measured distance along the line, used only when stateSource = measured" causality="input" variability="continuous">
+    <!-- index 30 -->
+    <ScalarVariable name="x_in" valueReference="20" description="Measured distance along the path (RocketPlant&apos;s x), used only when stateSource = measured" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 31 -->
     <ScalarVariable name="V_in" valueReference="21" description="Measured speed, used only when stateSource = measured (&gt; 0)" causality="input" variability="continuous">
       <Real unit="m/s" start="900.0"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="alpha" valueReference="30" description="Incidence: angle from the velocity to the body axis, nose-up positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 32 -->
-    <ScalarVariable name="beta" valueReference="31" description="Canard deflection that keeps the rocket on the line: the command" causality="output" variability="continuous" initial="calculated">
+    <!-- index 33 -->
+    <ScalarVariable name="beta" valueReference="31" description="Canard deflection that keeps the rocket on the path: the command" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="V" valueReference="32" description="Speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="x" valueReference="33" description="Distance along the line" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="h" valueReference="34" description="Altitude h0 + x sin(theta)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x" valueReference="33" description="Distance along the path (arc length from its start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 36 -->
+    <ScalarVariable name="h" valueReference="34" description="Altitude (h0 + x sin(theta) on the straight line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 37 -->
     <ScalarVariable name="mach" valueReference="35" description="Mach number" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 37 -->
-    <ScalarVariable name="q" valueReference="36" description="Pitch rate d(alpha)/dt" causality="output" variability="continuous" initial="calculated">
+    <!-- index 38 -->
+    <ScalarVariable name="q" valueReference="36" description="Pitch rate d(alpha)/dt + d(gamma)/dt (d(alpha)/dt on the straight line)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="thrust" valueReference="37" description="Thrust (at a breakpoint, the left limit)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="mass" valueReference="38" description="Mass" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
+    <ScalarVariable name="gamma" valueReference="50" description="Flight-path angle above the horizontal: the path&apos;s angle theta(x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="kappa" valueReference="51" description="Curvature of the path at x, d(theta)/ds, positive turning upward (0 on the straight line)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/m" displayUnit="deg/km"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="downrange" valueReference="52" description="Horizontal distance from the start of the path" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
     <ScalarVariable name="iterations" valueReference="30" description="Fixed-point iterations of the last internal step" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 45 -->
     <ScalarVariable name="stage" valueReference="31" description="Flight stage of the last internal step" causality="output" variability="discrete" initial="calculated">
       <Enumeration declaredType="Stage"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
@@ -243,9 +262,12 @@
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
@@ -256,6 +278,10 @@
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

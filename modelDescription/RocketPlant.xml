@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketPlant" guid="{4211fe09-640b-6adf-79af-e2c184a9c1d8}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketPlant" guid="{8e0ae346-c18f-510e-3494-b6c5f9775b05}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -35,6 +35,10 @@
       <BaseUnit s="-2" rad="1"/>
       <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
     </Unit>
+    <Unit name="rad/m">
+      <BaseUnit m="-1" rad="1"/>
+      <DisplayUnit name="deg/km" factor="57295.77951308232"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="Atmosphere">
@@ -69,11 +73,11 @@
       <Real unit="m/s" start="900.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="q0" valueReference="5" description="Initial pitch rate d(alpha)/dt at t = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q0" valueReference="5" description="Initial pitch rate at t = 0 (d(alpha)/dt on the straight line; d(alpha)/dt + kappa V on a path)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="eps0" valueReference="6" description="Initial pitch acceleration d2(alpha)/dt2 at t = 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="eps0" valueReference="6" description="Initial pitch acceleration at t = 0 (d2(alpha)/dt2 on the straight line; plus d2(gamma)/dt2 on a path)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
@@ -157,60 +161,76 @@
       <String start="mass.csv"/>
     </ScalarVariable>
     <!-- index 27 -->
+    <ScalarVariable name="pathTable" valueReference="3" description="Commanded path CSV (header s,theta: arc length in m from the start of the path at altitude h0, the first row at s = 0, and the path angle in rad, -90 deg &lt; theta &lt; 90 deg; s strictly increasing, at least 4 rows; splined, straight beyond the last row; overrides theta), or empty for the straight line at theta; path.csv in the resources is the example pitch-over" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 28 -->
     <ScalarVariable name="thrustFactor" valueReference="16" description="Multiplicative thrust error of the real rocket (&gt;= 0; 1 = nominal)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 29 -->
     <ScalarVariable name="beta" valueReference="20" description="Canard deflection, held constant over each communication step" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="x" valueReference="30" description="Distance along the commanded line" causality="output" variability="continuous" initial="calculated">
+    <!-- index 30 -->
+    <ScalarVariable name="x" valueReference="30" description="Distance along the commanded path of the foot of the normal from the rocket (= pathDistance; the guidance&apos;s x_in)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 31 -->
     <ScalarVariable name="V" valueReference="31" description="Speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="h" valueReference="32" description="Altitude" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="gamma" valueReference="33" description="Flight-path angle above the horizontal" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="alpha" valueReference="34" description="Incidence: pitch attitude minus flight-path angle" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="q" valueReference="35" description="Pitch rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="deviation" valueReference="36" description="Signed perpendicular distance from the commanded line, positive above it" causality="output" variability="continuous" initial="calculated">
+    <!-- index 36 -->
+    <ScalarVariable name="deviation" valueReference="36" description="Signed normal distance from the commanded path, positive to the left of the direction of flight (above a climbing path)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="pathDistance" valueReference="37" description="Arc length along the commanded path of the foot of the normal from the rocket" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="downrange" valueReference="38" description="Horizontal distance from the start of the path" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
       <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -12,6 +12,9 @@
 # cases), and the FMUs' outputs through fmpy at H = 1 ms
 # (scripts/same_outputs_fmu.py: RocketGuidance alone for four cases, and
 # coupled to RocketPlant with the internal and the measured state).
+# A CSV whose header gained columns (the curved path's gamma, kappa,
+# downrange, pathDistance) is compared on the base's columns, by name, each
+# cell byte for byte, and the added columns are listed.
 # Compared within 2 %: the instructions of one 25-s run of the example
 # (valgrind callgrind on the one_run example, whole process).
 set -euo pipefail
@@ -59,7 +62,24 @@ files=$(cd "$work/base" && find . -name '*.csv' | sort)
 n=0
 for f in $files; do
     n=$((n + 1))
-    if ! cmp -s "$work/base/$f" "$work/head/$f"; then
+    if ! python3 - "$work/base/$f" "$work/head/$f" <<'PY'; then
+import sys
+base, head = (open(p).read().splitlines() for p in sys.argv[1:3])
+if base == head:
+    sys.exit(0)
+if len(base) != len(head) or not base:
+    sys.exit(1)
+bh, hh = base[0].split(","), head[0].split(",")
+if not set(bh) <= set(hh):
+    sys.exit(1)
+cols = [hh.index(c) for c in bh]
+for b, h in zip(base[1:], head[1:]):
+    h = h.split(",")
+    if b != ",".join(h[i] for i in cols):
+        sys.exit(1)
+added = ",".join(c for c in hh if c not in bh)
+print(f"same on the base's columns: {sys.argv[1].split('/base/')[-1]} (added: {added})")
+PY
         echo "DIFFERENT: $f"
         fail=1
     fi

@@ -6,6 +6,7 @@ cd "$(dirname "$0")/.."
 
 echo "== data: the bundled tables are what data/derive_tables.py derives"
 python3 data/derive_tables.py --check
+python3 data/derive_path.py --check
 
 echo "== format, lints and docs"
 cargo fmt --all -- --check

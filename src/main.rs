@@ -177,8 +177,18 @@ fn load_tables(
     Ok((aero, mass))
 }
 
+/// The path: the table's, or the straight line at θ.
+fn load_path(file: Option<&Path>, theta: f64) -> Result<rocket_guidance::path::Path, Failure> {
+    use rocket_guidance::path::Path as P;
+    match file {
+        None => Ok(P::line(theta)),
+        Some(f) => P::from_table(&tables::load_path(f).map_err(input_error)?).map_err(input_error),
+    }
+}
+
 fn run_simulate(a: &SimulateArgs) -> Result<(), Failure> {
     let (aero, mass) = load_tables(a.run.aero.as_deref(), a.run.mass.as_deref())?;
+    let path = load_path(a.run.path.as_deref(), a.run.params.launch.theta)?;
     let mut params = a.run.params;
     params.solver.corrector = a.corrector;
     if !(a.t_final.is_finite() && a.t_final > 0.0) {
@@ -194,7 +204,11 @@ fn run_simulate(a: &SimulateArgs) -> Result<(), Failure> {
             "--tol {tol} must be a finite relative tolerance > 0"
         )));
     }
-    let model = Arc::new(params.build(&aero, &mass).map_err(parameter_error)?);
+    let model = Arc::new(
+        params
+            .build_on(&aero, &mass, path)
+            .map_err(parameter_error)?,
+    );
     let trajectory = match (a.method, a.tol) {
         (Method::Naive, _) => naive::run(&model, &params.solver, a.t_final),
         (Method::Paper, None) => solve(&model, params.solver, a.t_final)?,
@@ -312,6 +326,54 @@ fn run_example(out: &Path, dt: f64) -> Result<(), Failure> {
         &cases.iter().map(|(t, tr, _)| (*t, tr)).collect::<Vec<_>>(),
     )
     .map_err(|e| input_error(format!("cannot draw the figures: {e}")))?;
+    println!("{}", summary(&cases));
+    println!(
+        "wrote {} CSVs and {} figures to {}",
+        cases.len(),
+        figures.len(),
+        out.display()
+    );
+    run_curved_example(&out.join("curved"), dt)
+}
+
+/// The curved example: the three thrusts on data/path.csv (a pitch-over from
+/// 25° to 15° over 8 km, then the paper's line), CSVs and figures.
+fn run_curved_example(out: &Path, dt: f64) -> Result<(), Failure> {
+    use rocket_guidance::params::{EXAMPLE_PATH_CSV, PATH_TABLE};
+    std::fs::create_dir_all(out)
+        .map_err(|e| input_error(format!("cannot create {}: {e}", out.display())))?;
+    let (aero, mass) = model::example_tables();
+    let table = tables::parse_path(EXAMPLE_PATH_CSV, &format!("data/{}", PATH_TABLE.resource))
+        .map_err(input_error)?;
+    let path = rocket_guidance::path::Path::from_table(&table).map_err(input_error)?;
+    let mut cases = Vec::new();
+    for thrust in [23_000.0, 50_000.0, 100_000.0] {
+        let mut params = Parameters::paper_example(thrust);
+        params.solver.dt = dt;
+        let model = Arc::new(
+            params
+                .build_on(&aero, &mass, path.clone())
+                .map_err(parameter_error)?,
+        );
+        let started = std::time::Instant::now();
+        let tr = solve(&model, params.solver, 25.0)?;
+        let elapsed = started.elapsed();
+        let file = out.join(format!("T{thrust:.0}.csv"));
+        csv_out::write_file(&file, &tr.samples).map_err(input_error)?;
+        if let Some(e) = &tr.error {
+            return Err(Failure {
+                code: 1,
+                message: format!("curved path, T0 = {thrust} N: {e}"),
+            });
+        }
+        cases.push((thrust, tr, elapsed));
+    }
+    let figures = plot::path_figures(
+        out,
+        &cases.iter().map(|(t, tr, _)| (*t, tr)).collect::<Vec<_>>(),
+    )
+    .map_err(|e| input_error(format!("cannot draw the figures: {e}")))?;
+    println!("curved path (data/path.csv):");
     println!("{}", summary(&cases));
     println!(
         "wrote {} CSVs and {} figures to {}",

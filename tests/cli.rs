@@ -37,7 +37,7 @@ fn simulate_writes_the_documented_csv() {
     let text = String::from_utf8(out.stdout).unwrap();
     assert_eq!(
         text.lines().next().unwrap(),
-        "t,x,h,V,mach,alpha,beta,q,thrust,mass,rho,a,iterations"
+        "t,x,h,V,mach,alpha,beta,q,thrust,mass,rho,a,iterations,gamma,kappa,downrange"
     );
     let r = rows(&text);
     assert_eq!(r.len(), 501);
@@ -54,9 +54,11 @@ fn simulate_writes_the_documented_csv() {
         .run(1.0);
     for (row, s) in r.iter().zip(&lib.samples) {
         assert_eq!(
-            [row[0], row[5], row[6], row[3]],
-            [s.t, s.alpha, s.beta, s.v]
+            [row[0], row[5], row[6], row[3], row[13], row[14], row[15]],
+            [s.t, s.alpha, s.beta, s.v, s.gamma, s.kappa, s.downrange]
         );
+        // On the line: γ = θ, κ = 0, downrange = x cos θ.
+        assert_eq!((row[13], row[14]), (15f64.to_radians(), 0.0));
     }
 }
 
@@ -205,6 +207,18 @@ fn example_writes_csvs_figures_and_a_summary() {
         assert_eq!(&png[1..4], b"PNG");
         let svg = std::fs::read_to_string(d.join(format!("{stem}.svg"))).unwrap();
         assert!(svg.contains("<svg") && svg.contains("T0 = 50000 N"));
+    }
+    // The curved example: the same thrusts on data/path.csv.
+    assert!(summary.contains("curved path"), "{summary}");
+    for f in ["T23000.csv", "T50000.csv", "T100000.csv"] {
+        let r = rows(&std::fs::read_to_string(d.join("curved").join(f)).unwrap());
+        assert_eq!(r.len(), 6251);
+        assert_eq!(r[0][13], 25f64.to_radians());
+        assert!((r[6250][13] - 15f64.to_radians()).abs() < 1e-15);
+    }
+    for stem in ["path_alpha", "path_beta", "path_gamma", "path_plane"] {
+        let png = std::fs::read(d.join("curved").join(format!("{stem}.png"))).unwrap();
+        assert_eq!(&png[1..4], b"PNG");
     }
     std::fs::remove_dir_all(d).unwrap();
 }
@@ -363,4 +377,89 @@ fn every_numeric_flag_takes_a_negative_value() {
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(what), "{args:?}: {err}");
     }
+}
+
+/// `--path`: a constant-angle path is the line to the bit; the example path
+/// flies; bad tables are refused naming the file, the line and the column.
+#[test]
+fn simulate_on_a_path() {
+    let d = tmp("path");
+    let line = run_ok(bin().args(["simulate", "--t-final", "2", "--theta-deg", "15"])).stdout;
+    let flat = d.join("flat.csv");
+    let theta = 15f64.to_radians();
+    std::fs::write(
+        &flat,
+        format!("s,theta\n0,{theta:?}\n1000,{theta:?}\n2000,{theta:?}\n5000,{theta:?}\n"),
+    )
+    .unwrap();
+    let on_flat = run_ok(
+        bin()
+            .args(["simulate", "--t-final", "2", "--path"])
+            .arg(&flat),
+    )
+    .stdout;
+    assert_eq!(
+        line, on_flat,
+        "a constant-angle path must be the line to the bit"
+    );
+    let curved =
+        run_ok(bin().args(["simulate", "--t-final", "2", "--path", "data/path.csv"])).stdout;
+    let r = rows(&String::from_utf8(curved).unwrap());
+    assert!(r.iter().any(|row| row[14] < -1e-5), "the path curves");
+    for (text, want) in [
+        ("s,theta\n0,0.2\n100,0.2\n200,0.3\n", "has 3 data rows"),
+        (
+            "s,theta\n0,0.2\n100,0.2\n100,0.3\n300,0.3\n",
+            "line 4, column 's'",
+        ),
+        (
+            "s,theta\n0,0.2\n100,1.6\n200,0.3\n300,0.3\n",
+            "line 3, column 'theta'",
+        ),
+        (
+            "s,theta\n10,0.2\n100,0.2\n200,0.3\n300,0.3\n",
+            "line 2, column 's'",
+        ),
+        (
+            "s,angle\n0,0.2\n100,0.2\n200,0.3\n300,0.3\n",
+            "line 1, column 'theta'",
+        ),
+        (
+            "# a comment\ns,theta\n0,0.2\n100,x\n200,0.3\n300,0.3\n",
+            "line 4, column 'theta'",
+        ),
+    ] {
+        let f = d.join("bad.csv");
+        std::fs::write(&f, text).unwrap();
+        let out = bin()
+            .args(["simulate", "--t-final", "1", "--path"])
+            .arg(&f)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{text}: {err}");
+        assert!(
+            err.contains("bad.csv") && err.contains(want),
+            "{text}: {err}"
+        );
+    }
+    // A pitch-up too tight to fly: the solver stops with the time and reason.
+    let tight = d.join("tight.csv");
+    std::fs::write(
+        &tight,
+        "s,theta\n0,0.35\n250,0.4\n500,0.6\n750,0.9\n1000,1.0\n",
+    )
+    .unwrap();
+    let out = bin()
+        .args(["simulate", "--t-final", "3", "--path"])
+        .arg(&tight)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("at t = ") && err.contains("leaves the validity range"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(d).unwrap();
 }

@@ -18,6 +18,7 @@
 //! * [`tables`]: CSV loading and validation of the aerodynamic and mass tables.
 //! * [`spline`]: not-a-knot cubic splines.
 //! * [`aero`], [`vehicle`]: coefficients over Mach; mass, thrust, J, ξ over time.
+//! * [`path`]: the commanded path: the straight line, or a curve θ(s) from a table.
 //! * [`model`]: the look-ups of one instant, and the paper's example.
 //! * [`guidance`]: the paper's solver, the step halving and the naive method.
 //! * [`grid`]: the internal step grid, landing on the breakpoints (the solver's
@@ -43,6 +44,7 @@ pub mod grid;
 pub mod guidance;
 pub mod model;
 pub mod params;
+pub mod path;
 pub mod plant;
 pub mod spline;
 pub mod tables;

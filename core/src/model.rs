@@ -2,11 +2,15 @@
 //!
 //! Sign conventions (those of `docs/equations.md`):
 //!
-//! * x is the distance flown along the commanded line, tilted by θ above the
-//!   horizontal; V = ẋ; altitude `h = h0 + x sin θ` (8).
+//! * x is the distance flown along the commanded path (the arc length s of
+//!   [`crate::path`]); V = ẋ. On the line, tilted by θ above the horizontal,
+//!   the altitude is `h = h0 + x sin θ` (8); on a curve `h = h0 + Z(x)`.
+//! * The flight-path angle is the path's, γ = θ(x), so `γ̇ = κ V` and
+//!   `γ̈ = κ' V² + κ V̇` (κ = dθ/ds, κ' = dκ/ds; both 0 on the line).
 //! * α (incidence) is the angle from the velocity to the body axis, β the canard
-//!   deflection; both positive nose-up. The pitch attitude is θ + α, so the
-//!   pitch rate is `q = α̇` and its rate `ε = α̈`.
+//!   deflection; both positive nose-up. The pitch attitude is γ + α, so the
+//!   pitch rate is `q = α̇ + κ V` and its rate `ε = α̈ + γ̈` (on the line
+//!   `q = α̇`, `ε = α̈`).
 //! * Lift L is normal to V, positive upward for positive α; D opposes V.
 //! * Pitching moments are positive nose-up. `M_F` is taken about the fixed body
 //!   point F; ξ is the distance from F to the centre of mass C, **positive when F
@@ -16,6 +20,7 @@
 use crate::aero::{AeroCoeffs, Aerodynamics};
 use crate::atmosphere::{AirState, Atmosphere};
 use crate::error::{GuidanceError, InvalidParameter};
+use crate::path::{Path, PathPoint};
 use crate::spline::Clamp;
 use crate::tables;
 use crate::vehicle::{Stage, Vehicle, VehicleState};
@@ -33,6 +38,8 @@ pub struct Hints {
     pub mass: usize,
     /// Band of the atmosphere model.
     pub atmosphere: usize,
+    /// Sub-interval of the path's position.
+    pub path: usize,
 }
 
 /// Everything the equations need at one instant.
@@ -40,10 +47,14 @@ pub struct Hints {
 pub struct Conditions {
     /// Time, s.
     pub t: f64,
-    /// Distance along the line, m.
+    /// Distance along the path, m.
     pub x: f64,
     /// Altitude, m.
     pub h: f64,
+    /// Horizontal distance from the start of the path, m.
+    pub downrange: f64,
+    /// The path's angle γ and curvature at x.
+    pub path: PathPoint,
     /// Speed, m/s.
     pub v: f64,
     /// Density, kg/m³.
@@ -64,7 +75,8 @@ pub struct Conditions {
     pub clamp: Option<Clamp>,
     /// T* = T/qd (11).
     pub t_star: f64,
-    /// G* = m g cos θ / qd (11).
+    /// G*_κ = m (g cos γ + κ V²) / qd: eq. (11)'s G* = m g cos θ / qd with
+    /// the centripetal term of a curved path (docs/equations.md, (11')).
     pub g_star: f64,
     /// J* = J/(qd l) (11), s².
     pub j_star: f64,
@@ -94,12 +106,12 @@ pub struct Model {
     pub aero: Aerodynamics,
     /// Density and sound speed model.
     pub atmosphere: Atmosphere,
-    /// The line and the initial state.
+    /// The initial state (and the line's angle, when the path is the line).
     pub launch: Launch,
+    /// The commanded path.
+    pub path: Path,
     /// Gravity g, m/s².
     pub g: f64,
-    sin_theta: f64,
-    cos_theta: f64,
 }
 
 impl Model {
@@ -109,6 +121,7 @@ impl Model {
         aero: Aerodynamics,
         atmosphere: Atmosphere,
         launch: Launch,
+        path: Path,
         g: f64,
     ) -> Result<Self, InvalidParameter> {
         launch.validate()?;
@@ -118,9 +131,8 @@ impl Model {
             aero,
             atmosphere,
             launch,
+            path,
             g,
-            sin_theta: launch.theta.sin(),
-            cos_theta: launch.theta.cos(),
         })
     }
 
@@ -138,15 +150,17 @@ impl Model {
         Ok(p.build(&aero, &mass)?)
     }
 
-    /// sin θ and cos θ of the line.
-    pub fn sin_cos_theta(&self) -> (f64, f64) {
-        (self.sin_theta, self.cos_theta)
-    }
-
-    /// Altitude at distance x along the line, eq. (8), m.
+    /// Altitude at distance x along the path, eq. (8) on the line, m.
     #[inline]
     pub fn altitude(&self, x: f64) -> f64 {
-        self.launch.h0 + x * self.sin_theta
+        self.launch.h0 + self.path.position(x).1
+    }
+
+    /// The altitude and sin γ at x.
+    #[inline(always)]
+    fn altitude_sin(&self, x: f64, hint: &mut usize) -> (f64, f64) {
+        let (z, sin) = self.path.z_sin_hinted(x, hint);
+        (self.launch.h0 + z, sin)
     }
 
     /// The look-ups at (t, x, V) under the law of `stage`.
@@ -172,7 +186,9 @@ impl Model {
         stage: Stage,
         hints: &mut Hints,
     ) -> Result<Conditions, GuidanceError> {
-        let (h, air) = self.air(t, x, v, None, hints)?;
+        let (h, _, air) = self.air(t, x, v, None, hints)?;
+        let path = self.path.point_hinted(x, &mut hints.path);
+        let downrange = self.path.position_hinted(x, &mut hints.path).0;
         let (mach, qd) = self.mach_qd(&air, v);
         let (aero, clamp) = self.aero.coeffs_hinted(mach, &mut hints.aero);
         let veh = self.vehicle.at_hinted(t, stage, &mut hints.mass);
@@ -185,6 +201,8 @@ impl Model {
             t,
             x,
             h,
+            downrange,
+            path,
             v,
             rho: air.rho,
             a: air.a,
@@ -195,7 +213,8 @@ impl Model {
             aero,
             clamp: (clamp != Clamp::Inside).then_some(clamp),
             t_star: veh.thrust * inv_qd,
-            g_star: (veh.mass * self.g * self.cos_theta) * inv_qd,
+            // κ = 0 on the line: the added term is +0.0, the value (11)'s.
+            g_star: (veh.mass * self.g * path.cos + veh.mass * path.kappa * (v * v)) * inv_qd,
             j_star: (veh.j / p.ref_length) * inv_qd,
             xi_bar: veh.xi / p.ref_length,
             l_2v: p.ref_length / (2.0 * v),
@@ -203,9 +222,9 @@ impl Model {
         })
     }
 
-    /// The altitude and the air at (x, V), after checking V > 0 (the checks
-    /// of every look-up); near `reference` (altitude, density) when given
-    /// (see [`Atmosphere::near`]).
+    /// The altitude, sin γ and the air at (x, V), after checking V > 0 (the
+    /// checks of every look-up); near `reference` (altitude, density) when
+    /// given (see [`Atmosphere::near`]).
     #[inline(always)]
     fn air(
         &self,
@@ -214,12 +233,12 @@ impl Model {
         v: f64,
         reference: Option<(f64, f64)>,
         hints: &mut Hints,
-    ) -> Result<(f64, AirState), GuidanceError> {
+    ) -> Result<(f64, f64, AirState), GuidanceError> {
         if v.is_nan() || v <= 0.0 {
             crate::cold::rare();
             return Err(GuidanceError::NonPositiveSpeed { t, v });
         }
-        let h = self.altitude(x);
+        let (h, sin_gamma) = self.altitude_sin(x, &mut hints.path);
         let near = reference.and_then(|r| self.atmosphere.near(h, r, hints.atmosphere));
         let air = match near {
             Some(air) => air,
@@ -228,7 +247,7 @@ impl Model {
                 .at_hinted(h, &mut hints.atmosphere)
                 .map_err(|source| GuidanceError::Altitude { t, source })?,
         };
-        Ok((h, air))
+        Ok((h, sin_gamma, air))
     }
 
     /// The Mach number V/a and qd = ½ρV²S, grouped so that V enters last:
@@ -264,7 +283,7 @@ impl Model {
         reference: Option<(f64, f64)>,
         hints: &mut Hints,
     ) -> Result<f64, GuidanceError> {
-        let (_, air) = self.air(t, x, v, reference, hints)?;
+        let (_, sin_gamma, air) = self.air(t, x, v, reference, hints)?;
         let (mach, qd) = self.mach_qd(&air, v);
         let ([cd0, kd, cdfd], _) = self.aero.drag_hinted(mach, &mut hints.aero);
         let (mass, thrust) = self.vehicle.mass_thrust(t, stage);
@@ -274,14 +293,14 @@ impl Model {
             qd,
             cd_zero(stage, cd0, cdfd),
             kd,
-            alpha,
-            cos_alpha,
+            (alpha, cos_alpha),
+            sin_gamma,
         ))
     }
 
-    /// Acceleration along the line, eq. (13.b) in dimensional form:
-    /// `V̇ = (T cos α − D)/m − g sin θ`, which equals
-    /// `g [(T* cos α − C_D) cos θ / G* − sin θ]`. m/s².
+    /// Acceleration along the path, eq. (13.b) in dimensional form:
+    /// `V̇ = (T cos α − D)/m − g sin γ` (on the line γ = θ, and this equals
+    /// `g [(T* cos α − C_D) cos θ / G* − sin θ]`). m/s².
     #[inline]
     pub fn v_dot(&self, c: &Conditions, alpha: f64) -> f64 {
         self.v_dot_cos(c, alpha, alpha.cos())
@@ -296,12 +315,12 @@ impl Model {
             c.qd,
             c.cd_zero,
             c.aero.kd,
-            alpha,
-            cos_alpha,
+            (alpha, cos_alpha),
+            c.path.sin,
         )
     }
 
-    /// `(T cos α − qd C_D)/m − g sin θ` with `C_D = cd_zero + k_D α²` (7):
+    /// `(T cos α − qd C_D)/m − g sin γ` with `C_D = cd_zero + k_D α²` (7):
     /// the one expression of V̇, whichever look-up fed it.
     #[inline]
     #[allow(clippy::too_many_arguments)]
@@ -312,13 +331,13 @@ impl Model {
         qd: f64,
         cd_zero: f64,
         kd: f64,
-        alpha: f64,
-        cos_alpha: f64,
+        (alpha, cos_alpha): (f64, f64),
+        sin_gamma: f64,
     ) -> f64 {
         // 1/m by itself: the mass depends on t only, so the reciprocal is
         // ready early and the path from V ends in a product, not a division.
         (thrust * cos_alpha - qd * (cd_zero + kd * alpha * alpha)) * (1.0 / mass)
-            - self.g * self.sin_theta
+            - self.g * sin_gamma
     }
 }
 
@@ -333,12 +352,22 @@ fn cd_zero(stage: Stage, cd0: f64, cdfd: f64) -> f64 {
 }
 
 impl Parameters {
-    /// Builds the model on the given tables, after checking every parameter
-    /// ([`Parameters::validate`]).
+    /// Builds the model on the given tables and the straight line at θ,
+    /// after checking every parameter ([`Parameters::validate`]).
     pub fn build(
         &self,
         aero: &tables::AeroTable,
         mass: &tables::MassTable,
+    ) -> Result<Model, InvalidParameter> {
+        self.build_on(aero, mass, Path::line(self.launch.theta))
+    }
+
+    /// [`Parameters::build`] on a given path (θ is then unused).
+    pub fn build_on(
+        &self,
+        aero: &tables::AeroTable,
+        mass: &tables::MassTable,
+        path: Path,
     ) -> Result<Model, InvalidParameter> {
         self.validate()?;
         let (aero, mass) = self.factors.apply(aero, mass)?;
@@ -348,6 +377,7 @@ impl Parameters {
             Aerodynamics::new(&aero),
             self.atmosphere,
             self.launch,
+            path,
             self.g,
         )
     }

@@ -47,6 +47,8 @@ pub enum Unit {
     RadPerS,
     /// Radian per second squared.
     RadPerS2,
+    /// Radian per metre (a curvature).
+    RadPerM,
 }
 
 /// Degrees per radian, 180/π: the display factor of the angles.
@@ -54,7 +56,7 @@ pub const DEG_PER_RAD: f64 = 57.295_779_513_082_32;
 
 impl Unit {
     /// Every unit with a symbol (all but [`Unit::One`]).
-    pub const ALL: [Unit; 10] = [
+    pub const ALL: [Unit; 11] = [
         Unit::M,
         Unit::M2,
         Unit::MPerS,
@@ -65,6 +67,7 @@ impl Unit {
         Unit::Rad,
         Unit::RadPerS,
         Unit::RadPerS2,
+        Unit::RadPerM,
     ];
 
     /// The symbol in ASCII, as FMI names units (`m/s2`); `None` when
@@ -82,6 +85,7 @@ impl Unit {
             Unit::Rad => "rad",
             Unit::RadPerS => "rad/s",
             Unit::RadPerS2 => "rad/s2",
+            Unit::RadPerM => "rad/m",
         })
     }
 
@@ -99,6 +103,7 @@ impl Unit {
             Unit::Rad => [0, 0, 0, 1],
             Unit::RadPerS => [0, 0, -1, 1],
             Unit::RadPerS2 => [0, 0, -2, 1],
+            Unit::RadPerM => [0, -1, 0, 1],
         }
     }
 
@@ -109,6 +114,7 @@ impl Unit {
             Unit::Rad => Some(("deg", DEG_PER_RAD)),
             Unit::RadPerS => Some(("deg/s", DEG_PER_RAD)),
             Unit::RadPerS2 => Some(("deg/s2", DEG_PER_RAD)),
+            Unit::RadPerM => Some(("deg/km", DEG_PER_RAD * 1000.0)),
             _ => None,
         }
     }
@@ -311,7 +317,7 @@ pub const V0: Param = Param {
     set: |p, v| p.launch.v0 = v,
 };
 
-/// Initial pitch rate q0 = α̇(0).
+/// Initial pitch rate q0 (α̇(0) on the line, α̇(0) + κ V0 on a path).
 pub const Q0: Param = Param {
     name: "q0",
     flag: "q0",
@@ -320,13 +326,13 @@ pub const Q0: Param = Param {
     unit: Unit::RadPerS,
     range: Range::Finite,
     default: 0.0,
-    description: "Initial pitch rate d(alpha)/dt at t = 0",
+    description: "Initial pitch rate at t = 0 (d(alpha)/dt on the straight line; d(alpha)/dt + kappa V on a path)",
     scope: Scope::Both,
     get: |p| p.launch.q0,
     set: |p, v| p.launch.q0 = v,
 };
 
-/// Initial pitch acceleration ε0 = α̈(0).
+/// Initial pitch acceleration ε0 (α̈(0) on the line, α̈(0) + γ̈(0) on a path).
 pub const EPS0: Param = Param {
     name: "eps0",
     flag: "eps0",
@@ -335,7 +341,7 @@ pub const EPS0: Param = Param {
     unit: Unit::RadPerS2,
     range: Range::Finite,
     default: 0.0,
-    description: "Initial pitch acceleration d2(alpha)/dt2 at t = 0",
+    description: "Initial pitch acceleration at t = 0 (d2(alpha)/dt2 on the straight line; plus d2(gamma)/dt2 on a path)",
     scope: Scope::Both,
     get: |p| p.launch.eps0,
     set: |p, v| p.launch.eps0 = v,
@@ -649,6 +655,9 @@ pub struct TableParam {
     pub id: u32,
     /// The bundled table's file name (in the FMU's `resources/`).
     pub resource: &'static str,
+    /// The start value of the FMU variable (and the command line's default):
+    /// the bundled file, or empty where the table is optional.
+    pub start: &'static str,
     /// The bundled table's text.
     pub bundled: &'static str,
     /// What it is: the header and what a valid table covers.
@@ -661,6 +670,7 @@ pub const AERO_TABLE: TableParam = TableParam {
     flag: "aero",
     id: 1,
     resource: "aero.csv",
+    start: "aero.csv",
     bundled: EXAMPLE_AERO_CSV,
     description: "Aerodynamic table CSV (header mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq; Mach strictly increasing, at least 4 rows; outside its Mach range the end values are held): a path, absolute or relative to the resources folder (the working directory for the command line)",
 };
@@ -671,8 +681,20 @@ pub const MASS_TABLE: TableParam = TableParam {
     flag: "mass",
     id: 2,
     resource: "mass.csv",
+    start: "mass.csv",
     bundled: EXAMPLE_MASS_CSV,
     description: "Mass-properties table CSV (header t,J,xi; t strictly increasing, at least 4 rows, covering [0, t_a]): a path, absolute or relative to the resources folder (the working directory for the command line)",
+};
+
+/// The commanded path (optional: empty is the straight line at θ).
+pub const PATH_TABLE: TableParam = TableParam {
+    name: "pathTable",
+    flag: "path",
+    id: 3,
+    resource: "path.csv",
+    start: "",
+    bundled: EXAMPLE_PATH_CSV,
+    description: "Commanded path CSV (header s,theta: arc length in m from the start of the path at altitude h0, the first row at s = 0, and the path angle in rad, -90 deg < theta < 90 deg; s strictly increasing, at least 4 rows; splined, straight beyond the last row; overrides theta), or empty for the straight line at theta; path.csv in the resources is the example pitch-over",
 };
 
 /// The bundled aerodynamic table of the example rocket (not the paper's
@@ -680,9 +702,11 @@ pub const MASS_TABLE: TableParam = TableParam {
 pub const EXAMPLE_AERO_CSV: &str = include_str!("../../data/aero.csv");
 /// The bundled mass-properties table of the example rocket.
 pub const EXAMPLE_MASS_CSV: &str = include_str!("../../data/mass.csv");
+/// The example's curved path: a pitch-over from 25° to 15° over 8000 m.
+pub const EXAMPLE_PATH_CSV: &str = include_str!("../../data/path.csv");
 
-/// Both tables.
-pub const TABLES: [TableParam; 2] = [AERO_TABLE, MASS_TABLE];
+/// The three tables.
+pub const TABLES: [TableParam; 3] = [AERO_TABLE, MASS_TABLE, PATH_TABLE];
 
 // ----------------------------------------------------------- parameter groups
 
@@ -697,9 +721,9 @@ pub struct Launch {
     pub x0: f64,
     /// Initial speed V0, m/s.
     pub v0: f64,
-    /// Initial pitch rate q0 = α̇(0), rad/s.
+    /// Initial pitch rate q0 (α̇(0) on the line), rad/s.
     pub q0: f64,
-    /// Initial pitch acceleration ε0 = α̈(0), rad/s².
+    /// Initial pitch acceleration ε0 (α̈(0) on the line), rad/s².
     pub eps0: f64,
 }
 
@@ -1098,6 +1122,11 @@ mod tests {
             let s = u.symbol().unwrap();
             assert_eq!(u.base(), parse(s), "{s}");
             match u.display() {
+                // Curvature in deg/km, the rest rad -> deg.
+                Some(("deg/km", f)) => {
+                    assert_eq!(s, "rad/m");
+                    assert_eq!(f, 180.0 / std::f64::consts::PI * 1000.0);
+                }
                 Some((d, f)) => {
                     assert!(
                         s.starts_with("rad") && d == s.replacen("rad", "deg", 1),
@@ -1116,7 +1145,7 @@ mod tests {
         assert_eq!(
             symbols,
             [
-                "m", "m2", "m/s", "m/s2", "s", "kg", "N", "rad", "rad/s", "rad/s2"
+                "m", "m2", "m/s", "m/s2", "s", "kg", "N", "rad", "rad/s", "rad/s2", "rad/m"
             ]
         );
     }

@@ -22,6 +22,7 @@
 use crate::error::GuidanceError;
 use crate::grid;
 use crate::model::Model;
+use crate::path::Path;
 use crate::vehicle::Stage;
 use std::sync::Arc;
 
@@ -74,11 +75,14 @@ pub fn derivatives(
     ])
 }
 
-/// What the plant reports, relative to the commanded line.
+/// What the plant reports, relative to the commanded path.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outputs {
-    /// Distance along the line, m.
+    /// Distance along the path of the foot of the normal from the rocket
+    /// (the arc length s; along the line on the line), m.
     pub x: f64,
+    /// Horizontal distance from the start of the path, m.
+    pub downrange: f64,
     /// Speed, m/s.
     pub v: f64,
     /// Altitude, m.
@@ -89,7 +93,8 @@ pub struct Outputs {
     pub alpha: f64,
     /// Pitch rate, rad/s.
     pub q: f64,
-    /// Signed perpendicular distance from the line, positive above it, m.
+    /// Signed normal distance from the path, positive to the left of the
+    /// direction of flight (above a climbing path), m.
     pub deviation: f64,
 }
 
@@ -106,9 +111,9 @@ pub struct Plant {
 }
 
 impl Plant {
-    /// The rocket at t = 0 on the line at x0, speed V0, flight path θ, pitch
-    /// rate q0, and attitude θ + `alpha0` (the trimmed start the guidance
-    /// assumes: pass its α0).
+    /// The rocket at t = 0 on the path at x0, speed V0, flight path γ = θ(x0),
+    /// pitch rate q0, and attitude γ + `alpha0` (the trimmed start the
+    /// guidance assumes: pass its α0).
     pub fn new(
         model: Arc<Model>,
         thrust_factor: f64,
@@ -124,15 +129,9 @@ impl Plant {
         )?;
         require("dt", dt, dt > 0.0, "dt > 0 s")?;
         let l = model.launch;
-        let (_, c) = model.sin_cos_theta();
-        let y = [
-            l.x0 * c,
-            model.altitude(l.x0),
-            l.v0,
-            l.theta,
-            l.theta + alpha0,
-            l.q0,
-        ];
+        let (x, z) = model.path.position(l.x0);
+        let gamma = model.path.point(l.x0).gamma;
+        let y = [x, l.h0 + z, l.v0, gamma, gamma + alpha0, l.q0];
         Ok(Plant {
             model,
             thrust_factor,
@@ -164,20 +163,28 @@ impl Plant {
         Ok(())
     }
 
-    /// The outputs, relative to the line.
+    /// The outputs, relative to the path.
     pub fn outputs(&self) -> Outputs {
         let l = self.model.launch;
-        let (s, c) = self.model.sin_cos_theta();
         let [x, z, v, gamma, theta, q] = self.y;
-        let (dx, dz) = (x - l.x0 * c, z - self.model.altitude(l.x0));
+        let (along, deviation) = match &self.model.path {
+            // The line: relative to the start point, as before the paths.
+            Path::Line(line) => {
+                let (s, c) = (line.sin, line.cos);
+                let (dx, dz) = (x - l.x0 * c, z - self.model.altitude(l.x0));
+                (l.x0 + dx * c + dz * s, -dx * s + dz * c)
+            }
+            path => path.foot((x, z - l.h0)),
+        };
         Outputs {
-            x: l.x0 + dx * c + dz * s,
+            x: along,
+            downrange: x,
             v,
             h: z,
             gamma,
             alpha: theta - gamma,
             q,
-            deviation: -dx * s + dz * c,
+            deviation,
         }
     }
 

@@ -6,6 +6,9 @@
 //! * The **mass-properties table**: header exactly `t,J,xi`; time (s), pitch
 //!   moment of inertia about the centre of mass J (kg·m²) and the distance ξ (m)
 //!   from F to the centre of mass C, positive when F lies aft of C.
+//! * The **path table**: header exactly `s,theta`; arc length from the start
+//!   of the path (m, the first row at s = 0) and the path angle above the
+//!   horizontal (rad, −π/2 < θ < π/2); see [`crate::path`].
 //!
 //! Lines whose first character is `#` are comments; blank lines are skipped;
 //! cells may be padded with spaces; CRLF line ends and a UTF-8 byte-order mark
@@ -29,6 +32,8 @@ pub const AERO_HEADER: [&str; 9] = [
 ];
 /// Column names of the mass-properties table, in order.
 pub const MASS_HEADER: [&str; 3] = ["t", "J", "xi"];
+/// Column names of the path table, in order.
+pub const PATH_HEADER: [&str; 2] = ["s", "theta"];
 /// Fewest data rows a table may have (a not-a-knot spline needs four).
 pub const MIN_ROWS: usize = 4;
 /// Largest table file accepted, bytes.
@@ -107,6 +112,63 @@ pub fn parse_mass(text: &str, source: &str) -> Result<MassTable, TableError> {
         }
     }
     Ok(t.table)
+}
+
+/// A commanded path, columns [`PATH_HEADER`].
+pub type PathTable = Table<2>;
+
+/// Parses a path table from text; `source` names it in errors.
+pub fn parse_path(text: &str, source: &str) -> Result<PathTable, TableError> {
+    let t = parse(text, source, &PATH_HEADER)?;
+    path_rules(&t.table, |i| Some(t.lines[i]))?;
+    Ok(t.table)
+}
+
+/// Checks a path table that did not come from a file: the same rules as
+/// [`parse_path`].
+pub fn check_path(table: &PathTable) -> Result<(), TableError> {
+    validate(table, None, &PATH_HEADER)?;
+    path_rules(table, |_| None)
+}
+
+/// The path's own rules: the first row at s = 0, every angle inside
+/// (−90°, 90°). `line(i)` is row i's line in the file, if it has one.
+fn path_rules(table: &PathTable, line: impl Fn(usize) -> Option<u64>) -> Result<(), TableError> {
+    let err = |i: usize, col: usize, problem: String| TableError {
+        file: table.source.clone(),
+        line: line(i),
+        column: Some(PATH_HEADER[col].to_string()),
+        problem: match line(i) {
+            Some(_) => problem,
+            None => format!("row {}: {problem}", i + 1),
+        },
+    };
+    let s0 = table.rows[0][0];
+    if s0 != 0.0 {
+        return Err(err(
+            0,
+            0,
+            format!("the first row has s = {s0} m; a path starts at s = 0 (altitude h0)"),
+        ));
+    }
+    let limit = std::f64::consts::FRAC_PI_2;
+    if let Some(i) = table.rows.iter().position(|r| r[1].abs() >= limit) {
+        return Err(err(
+            i,
+            1,
+            format!(
+                "theta = {} rad ({:.3} deg) is outside (-90 deg, 90 deg)",
+                table.rows[i][1],
+                table.rows[i][1].to_degrees()
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Reads and parses a path table file.
+pub fn load_path(path: &Path) -> Result<PathTable, TableError> {
+    parse_path(&read(path)?, &path.display().to_string())
 }
 
 /// Reads and parses an aerodynamic table file.

@@ -15,7 +15,6 @@ fn every_point_satisfies_eq_12_and_the_force_balance() {
     let model = example_model(50_000.0, 1.0);
     let tr = run(&model, 1e-3, 25.0);
     assert!(tr.error.is_none());
-    let (_, cos_t) = model.sin_cos_theta();
     let tol = IterationOptions::default().tolerance;
     let dt = 1e-3;
     for s in tr.samples.iter().step_by(97) {
@@ -23,7 +22,7 @@ fn every_point_satisfies_eq_12_and_the_force_balance() {
         let k = model.conditions(s.t, s.x, s.v, s.stage).unwrap();
         // (1.b): T sin α + L − m g cos θ = 0, with L from α and β.
         let lift = k.qd * (s.alpha * k.aero.cla + s.beta * k.aero.clb);
-        let normal = s.thrust * s.alpha.sin() + lift - s.mass * model.g * cos_t;
+        let normal = s.thrust * s.alpha.sin() + lift - s.mass * model.g * k.path.cos;
         assert!(
             normal.abs() < 1e-6 * s.mass * model.g,
             "(1.b) residual {normal} N at t = {}",

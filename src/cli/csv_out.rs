@@ -1,13 +1,16 @@
-//! The run CSV: `t,x,h,V,mach,alpha,beta,q,thrust,mass,rho,a,iterations`, one row
-//! per internal step, SI units and radians, every number in the shortest form
-//! that reads back to the same `f64`.
+//! The run CSV: `t,x,h,V,mach,alpha,beta,q,thrust,mass,rho,a,iterations,gamma,kappa,downrange`,
+//! one row per internal step, SI units and radians (κ in rad/m), every number
+//! in the shortest form that reads back to the same `f64`. x is the distance
+//! along the path, q the pitch rate (α̇ + κV), γ the flight-path angle θ(x),
+//! downrange the horizontal distance from the start of the path.
 
 use rocket_guidance::guidance::Sample;
 use std::io::{self, Write};
 use std::path::Path;
 
 /// The header line.
-pub const HEADER: &str = "t,x,h,V,mach,alpha,beta,q,thrust,mass,rho,a,iterations";
+pub const HEADER: &str =
+    "t,x,h,V,mach,alpha,beta,q,thrust,mass,rho,a,iterations,gamma,kappa,downrange";
 
 /// Writes the samples to `w`.
 pub fn write(w: &mut impl Write, samples: &[Sample]) -> io::Result<()> {
@@ -17,7 +20,7 @@ pub fn write(w: &mut impl Write, samples: &[Sample]) -> io::Result<()> {
         // `{:?}` on f64 is the shortest representation that round-trips.
         writeln!(
             w,
-            "{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{}",
+            "{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{},{:?},{:?},{:?}",
             s.t,
             s.x,
             s.h,
@@ -30,7 +33,10 @@ pub fn write(w: &mut impl Write, samples: &[Sample]) -> io::Result<()> {
             s.mass,
             s.rho,
             s.a,
-            s.iterations
+            s.iterations,
+            s.gamma,
+            s.kappa,
+            s.downrange
         )?;
     }
     w.flush()

@@ -1,6 +1,6 @@
 //! The registry's parameters as command-line flags: one flag per Real
 //! parameter (`--thrust`, `--theta-deg`, …, named by the registry), the
-//! atmosphere and the two tables. Every numeric flag takes negative values the
+//! atmosphere and the three tables (`--aero`, `--mass`, `--path`). Every numeric flag takes negative values the
 //! usual way (`--theta-deg -30`). A flag not given leaves the registry's
 //! default, bit for bit.
 
@@ -21,6 +21,8 @@ pub struct ParamArgs {
     pub aero: Option<PathBuf>,
     /// `--mass FILE`.
     pub mass: Option<PathBuf>,
+    /// `--path FILE` (none: the straight line at `--theta-deg`).
+    pub path: Option<PathBuf>,
 }
 
 /// A number for display: at most 12 significant digits.
@@ -88,10 +90,17 @@ impl clap::Args for ParamArgs {
                 .long(t.flag)
                 .value_name("FILE")
                 .value_parser(value_parser!(PathBuf))
-                .help(format!(
-                    "{} [default: the bundled {}; FMU parameter {}]",
-                    t.description, t.resource, t.name
-                ))
+                .help(if t.start.is_empty() {
+                    format!(
+                        "{} [default: none; the example is data/{}; FMU parameter {}]",
+                        t.description, t.resource, t.name
+                    )
+                } else {
+                    format!(
+                        "{} [default: the bundled {}; FMU parameter {}]",
+                        t.description, t.resource, t.name
+                    )
+                })
         }))
     }
 
@@ -122,6 +131,7 @@ impl FromArgMatches for ParamArgs {
             params,
             aero: path(params::AERO_TABLE.flag),
             mass: path(params::MASS_TABLE.flag),
+            path: path(params::PATH_TABLE.flag),
         })
     }
 

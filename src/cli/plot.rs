@@ -1,5 +1,7 @@
 //! The paper's figures 6-10 (x, V, M, α, β over time, the three thrusts on each),
-//! as PNG and SVG. Angles are drawn in degrees (display units only).
+//! and those of the curved example (α, β, γ over time, the path in the
+//! vertical plane), as PNG and SVG. Angles are drawn in degrees (display
+//! units only).
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -15,42 +17,56 @@ const COLORS: [RGBColor; 3] = [
     RGBColor(0, 140, 70),
 ];
 
-/// One figure: file stem, title, axis label, and the quantity drawn.
+/// One figure: file stem, title, axis labels, and the quantities drawn.
 struct Figure {
     stem: &'static str,
     title: &'static str,
+    x_label: &'static str,
+    x: fn(&Sample) -> f64,
     label: &'static str,
     value: fn(&Sample) -> f64,
 }
+
+const T: (&str, fn(&Sample) -> f64) = ("t [s]", |s| s.t);
 
 const FIGURES: [Figure; 5] = [
     Figure {
         stem: "fig6_x",
         title: "Fig. 6: distance along the line",
+        x_label: T.0,
+        x: T.1,
         label: "x [m]",
         value: |s| s.x,
     },
     Figure {
         stem: "fig7_V",
         title: "Fig. 7: speed",
+        x_label: T.0,
+        x: T.1,
         label: "V [m/s]",
         value: |s| s.v,
     },
     Figure {
         stem: "fig8_mach",
         title: "Fig. 8: Mach number",
+        x_label: T.0,
+        x: T.1,
         label: "M [-]",
         value: |s| s.mach,
     },
     Figure {
         stem: "fig9_alpha",
         title: "Fig. 9: incidence",
+        x_label: T.0,
+        x: T.1,
         label: "alpha [deg]",
         value: |s| s.alpha.to_degrees(),
     },
     Figure {
         stem: "fig10_beta",
         title: "Fig. 10: canard deflection, the command law",
+        x_label: T.0,
+        x: T.1,
         label: "beta [deg]",
         value: |s| s.beta.to_degrees(),
     },
@@ -68,9 +84,58 @@ pub fn register_font() {
 /// Draws figures 6-10 into `dir` for the cases `(T0, trajectory)`; returns the
 /// files written.
 pub fn paper_figures(dir: &Path, cases: &[(f64, &Trajectory)]) -> Result<Vec<PathBuf>, String> {
+    figures(dir, &FIGURES, cases)
+}
+
+/// The curved example's figures: α, β, γ over time and the path in the
+/// vertical plane.
+pub fn path_figures(dir: &Path, cases: &[(f64, &Trajectory)]) -> Result<Vec<PathBuf>, String> {
+    figures(dir, &PATH_FIGURES, cases)
+}
+
+const PATH_FIGURES: [Figure; 4] = [
+    Figure {
+        stem: "path_alpha",
+        title: "Curved path: incidence",
+        x_label: T.0,
+        x: T.1,
+        label: "alpha [deg]",
+        value: |s| s.alpha.to_degrees(),
+    },
+    Figure {
+        stem: "path_beta",
+        title: "Curved path: canard deflection, the command law",
+        x_label: T.0,
+        x: T.1,
+        label: "beta [deg]",
+        value: |s| s.beta.to_degrees(),
+    },
+    Figure {
+        stem: "path_gamma",
+        title: "Curved path: flight-path angle gamma = theta(s)",
+        x_label: T.0,
+        x: T.1,
+        label: "gamma [deg]",
+        value: |s| s.gamma.to_degrees(),
+    },
+    Figure {
+        stem: "path_plane",
+        title: "Curved path in the vertical plane (pitch-over 25 -> 15 deg over 8 km)",
+        x_label: "downrange [m]",
+        x: |s| s.downrange,
+        label: "h [m]",
+        value: |s| s.h,
+    },
+];
+
+fn figures(
+    dir: &Path,
+    list: &[Figure],
+    cases: &[(f64, &Trajectory)],
+) -> Result<Vec<PathBuf>, String> {
     register_font();
     let mut written = Vec::new();
-    for fig in &FIGURES {
+    for fig in list {
         let png = dir.join(format!("{}.png", fig.stem));
         let svg = dir.join(format!("{}.svg", fig.stem));
         {
@@ -100,10 +165,12 @@ where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE)?;
-    let t_end = cases
+    let (x_lo, x_hi) = cases
         .iter()
-        .filter_map(|(_, tr)| tr.samples.last().map(|s| s.t))
-        .fold(0.0, f64::max);
+        .flat_map(|(_, tr)| tr.samples.iter().map(fig.x))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
     let (lo, hi) = cases
         .iter()
         .flat_map(|(_, tr)| tr.samples.iter().map(fig.value))
@@ -116,10 +183,10 @@ where
         .margin(16)
         .x_label_area_size(48)
         .y_label_area_size(78)
-        .build_cartesian_2d(0.0..t_end, (lo - pad)..(hi + pad))?;
+        .build_cartesian_2d(x_lo.min(0.0)..x_hi, (lo - pad)..(hi + pad))?;
     chart
         .configure_mesh()
-        .x_desc("t [s]")
+        .x_desc(fig.x_label)
         .y_desc(fig.label)
         .label_style(("sans-serif", 16))
         .light_line_style(RGBColor(235, 235, 235))
@@ -134,7 +201,7 @@ where
             .iter()
             .step_by(stride)
             .chain(tr.samples.last())
-            .map(|s| (s.t, (fig.value)(s)));
+            .map(|s| ((fig.x)(s), (fig.value)(s)));
         chart
             .draw_series(LineSeries::new(points, color.stroke_width(2)))?
             .label(format!("T0 = {:.0} N", thrust))

@@ -66,7 +66,7 @@ use std::sync::Arc;
 pub struct Sample {
     /// Time, s.
     pub t: f64,
-    /// Distance along the line, m.
+    /// Distance along the path, m.
     pub x: f64,
     /// Altitude, m.
     pub h: f64,
@@ -78,9 +78,9 @@ pub struct Sample {
     pub alpha: f64,
     /// Canard deflection β (the command), rad.
     pub beta: f64,
-    /// Pitch rate q = α̇, rad/s.
+    /// Pitch rate q = α̇ + κV (α̇ on the line), rad/s.
     pub q: f64,
-    /// Pitch acceleration ε = α̈, rad/s².
+    /// Pitch acceleration ε = α̈ + γ̈ (α̈ on the line), rad/s².
     pub eps: f64,
     /// Thrust, N.
     pub thrust: f64,
@@ -96,6 +96,12 @@ pub struct Sample {
     pub lambda: f64,
     /// Stage of the step that ended here (left limit at a breakpoint).
     pub stage: Stage,
+    /// Flight-path angle γ = θ(x), rad.
+    pub gamma: f64,
+    /// Curvature of the path κ = dθ/ds at x, 1/m.
+    pub kappa: f64,
+    /// Horizontal distance from the start of the path, m.
+    pub downrange: f64,
 }
 
 /// Counters over a run: work done and warnings.
@@ -168,6 +174,9 @@ pub struct State {
     pub count: u64,
     /// Start time t0, s.
     pub t0: f64,
+    /// α̇ and α̈ at t0: `q0 − κ V0` and `ε0 − γ̈(t0)` (q0 and ε0 on the line),
+    /// the startup data of the differences.
+    pub rates0: [f64; 2],
     /// The last point.
     pub sample: Sample,
     /// Counters.
@@ -177,9 +186,16 @@ pub struct State {
 impl State {
     /// Whether the solver can continue from this state (see [`Guidance::restore`]).
     pub fn check(&self) -> Result<(), String> {
-        let finite = [self.t, self.x, self.v, self.t0]
-            .iter()
-            .all(|v| v.is_finite());
+        let finite = [
+            self.t,
+            self.x,
+            self.v,
+            self.t0,
+            self.rates0[0],
+            self.rates0[1],
+        ]
+        .iter()
+        .all(|v| v.is_finite());
         if !finite || self.v <= 0.0 {
             return Err(format!(
                 "t = {}, x = {}, V = {}, t0 = {} must be finite with V > 0",
@@ -331,6 +347,40 @@ pub fn rk_gill_step(
     ))
 }
 
+/// The path's share of the body's pitch rate and acceleration at a point,
+/// `(γ̇, γ̈) = (κ V, κ' V² + κ V̇)`, with V̇ at incidence `alpha`; `None`
+/// where the path is straight (κ = κ' = 0: the line, and a curve beyond its
+/// last row), so that the straight line's arithmetic is the paper's to the bit.
+///
+/// **Approximation** (in the step): V̇ at the new point depends on α_i, not
+/// yet known when the map is built; it is taken at the predicted α (the
+/// extrapolation the Runge-Kutta stages use, error O(Δt³)), which puts an
+/// error `κ ∂V̇/∂α · O(Δt³)` into γ̈, far below the O(Δt²) of the differences.
+#[inline]
+pub(crate) fn path_rates(model: &Model, k: &Conditions, alpha: f64) -> Option<(f64, f64)> {
+    let p = &k.path;
+    if p.kappa == 0.0 && p.dkappa == 0.0 {
+        return None;
+    }
+    let v_dot = model.v_dot(k, alpha);
+    Some((p.kappa * k.v, p.dkappa * (k.v * k.v) + p.kappa * v_dot))
+}
+
+/// The differences of the body's pitch rate and acceleration, `q = α̇ + γ̇`,
+/// `ε = α̈ + γ̈`, from those of α (14): the same weights b1, c1, the path's
+/// rates added to b2, c2. Eq. (12') with these is (12) term for term.
+#[inline]
+pub(crate) fn body(diff: &Differences, rates: Option<(f64, f64)>) -> Differences {
+    match rates {
+        None => *diff,
+        Some((gd, gdd)) => Differences {
+            b2: diff.b2 + gd,
+            c2: diff.c2 + gdd,
+            ..*diff
+        },
+    }
+}
+
 /// The initial incidence α0 (24)-(27) and the conditions at t0.
 pub(crate) fn initial_point(
     model: &Model,
@@ -340,6 +390,8 @@ pub(crate) fn initial_point(
     let l = &model.launch;
     let stage = model.vehicle.stage_at(t0);
     let k = model.conditions(t0, l.x0, l.v0, stage)?;
+    // q0 and ε0 are the body's pitch rate and acceleration: the body form
+    // of the differences at t0 (α̇ = q0 − κV on a curve).
     let fp = FixedPoint::new(&k, &Differences::initial(l.q0, l.eps0));
     // Starting from 0, the first iterate is (27): (E0 − F0)/(D0 + A0 − B0).
     let sol = law::solve(&fp, 0.0, t0, opts)?;
@@ -373,6 +425,9 @@ pub(crate) fn sample(
         iterations: it,
         lambda,
         stage: k.stage,
+        gamma: k.path.gamma,
+        kappa: k.path.kappa,
+        downrange: k.downrange,
     }
 }
 
@@ -384,6 +439,11 @@ impl Guidance {
         let t0 = 0.0;
         let (k, sol, beta) = initial_point(&model, t0, &options.iteration)?;
         let l = model.launch;
+        // α̇(t0), α̈(t0) from the body's q0, ε0.
+        let rates0 = match path_rates(&model, &k, sol.alpha) {
+            None => [l.q0, l.eps0],
+            Some((gd, gdd)) => [l.q0 - gd, l.eps0 - gdd],
+        };
         let mut diagnostics = Diagnostics::default();
         diagnostics.record(&k, sol.iterations, sol.lambda);
         let s = sample(
@@ -408,6 +468,7 @@ impl Guidance {
                 },
                 count: 1,
                 t0,
+                rates0,
                 sample: s,
                 diagnostics,
             },
@@ -516,15 +577,15 @@ impl Guidance {
     /// α predicted at `t` from the history (before α_i is known).
     fn predict(&self, t: f64) -> f64 {
         let s = &self.state;
-        let l = &self.model.launch;
+        let [q0, eps0] = s.rates0;
         match s.count {
             1 => {
                 let tau = t - s.t0;
-                s.hist_alpha[0] + l.q0 * tau + 0.5 * l.eps0 * tau * tau
+                s.hist_alpha[0] + q0 * tau + 0.5 * eps0 * tau * tau
             }
             2 => {
                 let data = self.startup_data(None);
-                let vals = [s.hist_alpha[1], l.q0, l.eps0, s.hist_alpha[0]];
+                let vals = [s.hist_alpha[1], q0, eps0, s.hist_alpha[0]];
                 let w = confluent_weights(&data[..4], t, 0, s.hist_t[0] - s.t0)
                     .expect("distinct startup times");
                 (0..4).map(|j| w[j] * vals[j]).sum()
@@ -561,11 +622,11 @@ impl Guidance {
     /// an arbitrary time from the same data (for the corrector).
     fn differences(&self, t_new: f64) -> Differences {
         let s = &self.state;
-        let l = &self.model.launch;
+        let [q0, eps0] = s.rates0;
         if s.count <= 2 {
             let n = 3 + s.count as usize; // 4 data at step 1, 5 at step 2
             let data = self.startup_data(Some(t_new));
-            let mut known = [s.hist_alpha[s.count as usize - 1], l.q0, l.eps0, 0.0];
+            let mut known = [s.hist_alpha[s.count as usize - 1], q0, eps0, 0.0];
             if s.count == 2 {
                 known[3] = s.hist_alpha[0];
             }
@@ -599,11 +660,11 @@ impl Guidance {
     /// history: the data set of the α̈ formula (corrector pass).
     fn interpolate(&self, t: f64, t_new: f64, alpha_new: f64) -> f64 {
         let s = &self.state;
-        let l = &self.model.launch;
+        let [q0, eps0] = s.rates0;
         if s.count <= 2 {
             let n = 3 + s.count as usize;
             let data = self.startup_data(Some(t_new));
-            let mut vals = [s.hist_alpha[s.count as usize - 1], l.q0, l.eps0, 0.0, 0.0];
+            let mut vals = [s.hist_alpha[s.count as usize - 1], q0, eps0, 0.0, 0.0];
             if s.count == 2 {
                 vals[3] = s.hist_alpha[0];
             }
@@ -646,7 +707,10 @@ impl Guidance {
         let mut hints = self.hints;
         let (x1, v1) = rk_gill_step(model, stage, (t0, x0, v0), h, alphas, start, &mut hints)?;
         let mut k = model.conditions_hinted(t_new, x1, v1, stage, &mut hints)?;
-        let (mut sol, mut sc) = law::solve_from(&FixedPoint::new(&k, &diff), sc_prev, t_new, it)?;
+        // The body's rates: α's differences plus the path's γ̇, γ̈ (V̇ at the
+        // predicted α, see [`path_rates`]).
+        let mut pitch = body(&diff, path_rates(model, &k, alphas.2));
+        let (mut sol, mut sc) = law::solve_from(&FixedPoint::new(&k, &pitch), sc_prev, t_new, it)?;
         let mut iterations = sol.iterations;
         if self.options.corrector {
             let alphas = (
@@ -656,12 +720,13 @@ impl Guidance {
             );
             let (x1, v1) = rk_gill_step(model, stage, (t0, x0, v0), h, alphas, start, &mut hints)?;
             k = model.conditions_hinted(t_new, x1, v1, stage, &mut hints)?;
-            (sol, sc) = law::solve_from(&FixedPoint::new(&k, &diff), sc, t_new, it)?;
+            pitch = body(&diff, path_rates(model, &k, sol.alpha));
+            (sol, sc) = law::solve_from(&FixedPoint::new(&k, &pitch), sc, t_new, it)?;
             iterations += sol.iterations;
         }
         let alpha = sol.alpha;
         debug_assert_eq!(sc.angle, alpha);
-        let (q, eps) = (diff.rate(alpha), diff.accel(alpha));
+        let (q, eps) = (pitch.rate(alpha), pitch.accel(alpha));
         let beta = law::beta_sc(&k, &sc, q, eps)?;
 
         let st = &mut self.state;

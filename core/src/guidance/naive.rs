@@ -10,6 +10,10 @@
 //! pitch oscillation's frequency grows like 1/√C_L^β, and explicit RK4 is
 //! stable only for ωΔt ≲ 2.8) and undefined when it is zero. This is the
 //! formulation the paper's method avoids; it is here to show why.
+//!
+//! On a curved path the same with (12'): G* is G*_κ (in the conditions), the
+//! damping term sees the body's pitch rate q + κV, and α̈ = ε − γ̈ with
+//! `γ̈ = κ' V² + κ V̇`; the state's q is α̇.
 
 use super::law;
 use super::{Diagnostics, SolverOptions, Trajectory, initial_point, sample};
@@ -33,11 +37,13 @@ fn alpha_ddot(model: &Model, stage: Stage, t: f64, y: [f64; 4]) -> Result<[f64; 
     }
     let (sin, cos) = alpha.sin_cos();
     let force = k.g_star - k.t_star * sin - alpha * c.cla;
-    let acc =
-        (force * (c.cmb - k.xi_bar * c.clb * cos) / c.clb + alpha * c.cma + k.l_2v * q * c.cmq
-            - k.xi_bar * (alpha * c.cla * cos + k.cd(alpha) * sin))
-            / k.j_star;
-    Ok([v, model.v_dot(&k, alpha), q, acc])
+    let (gd, gdd) = super::path_rates(model, &k, alpha).unwrap_or((0.0, 0.0));
+    let eps = (force * (c.cmb - k.xi_bar * c.clb * cos) / c.clb
+        + alpha * c.cma
+        + k.l_2v * (q + gd) * c.cmq
+        - k.xi_bar * (alpha * c.cla * cos + k.cd(alpha) * sin))
+        / k.j_star;
+    Ok([v, model.v_dot(&k, alpha), q, eps - gdd])
 }
 
 /// Runs the naive method from t = 0 to `t_final` on the same grid as the
@@ -51,7 +57,9 @@ pub fn run(model: &Model, options: &SolverOptions, t_final: f64) -> Trajectory {
         let l = model.launch;
         let (k0, sol, beta0) = initial_point(model, 0.0, &options.iteration)?;
         samples.push(sample(&k0, sol.alpha, beta0, l.q0, l.eps0, 0, 0.0));
-        let (mut t, mut y) = (0.0, [l.x0, l.v0, sol.alpha, l.q0]);
+        // The state's rate is α̇: the body's q0 less the path's κV0.
+        let gd0 = super::path_rates(model, &k0, sol.alpha).map_or(0.0, |r| r.0);
+        let (mut t, mut y) = (0.0, [l.x0, l.v0, sol.alpha, l.q0 - gd0]);
         while let Some(stretch) =
             grid::next_stretch(&model.vehicle, t, t_final, options.dt, options.refinement)
         {
@@ -80,8 +88,10 @@ pub fn run(model: &Model, options: &SolverOptions, t_final: f64) -> Trajectory {
                     });
                 }
                 let k = model.conditions(t, y[0], y[1], stage)?;
-                let beta = law::beta(&k, alpha, y[3], dy[3])?;
-                samples.push(sample(&k, alpha, beta, y[3], dy[3], 0, 0.0));
+                let (gd, gdd) = super::path_rates(model, &k, alpha).unwrap_or((0.0, 0.0));
+                let (q, eps) = (y[3] + gd, dy[3] + gdd);
+                let beta = law::beta(&k, alpha, q, eps)?;
+                samples.push(sample(&k, alpha, beta, q, eps, 0, 0.0));
                 diagnostics.steps += 1;
             }
         }

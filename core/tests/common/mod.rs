@@ -20,6 +20,25 @@ pub fn example_model(thrust: f64, clb_scale: f64) -> Arc<Model> {
     Arc::new(Model::paper_example_with(thrust, factors).unwrap())
 }
 
+/// The example path (data/path.csv: a pitch-over from 25° to 15° over 8 km).
+pub fn example_path() -> rocket_guidance::path::Path {
+    let t = rocket_guidance::tables::parse_path(
+        rocket_guidance::params::EXAMPLE_PATH_CSV,
+        "data/path.csv",
+    )
+    .expect("the bundled path is valid");
+    rocket_guidance::path::Path::from_table(&t).expect("the bundled path is valid")
+}
+
+/// The example model with thrust `thrust` and the C_L^β column scaled, on
+/// the example's curved path.
+pub fn curved_model(thrust: f64, clb_scale: f64) -> Arc<Model> {
+    let (aero, mass) = rocket_guidance::model::example_tables();
+    let mut p = rocket_guidance::params::Parameters::paper_example(thrust);
+    p.factors.clb = clb_scale;
+    Arc::new(p.build_on(&aero, &mass, example_path()).unwrap())
+}
+
 /// The paper's method on `model` to `t_final` with step `dt`.
 pub fn run(model: &Arc<Model>, dt: f64, t_final: f64) -> Trajectory {
     let opts = SolverOptions {

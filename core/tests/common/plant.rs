@@ -7,6 +7,10 @@
 //! independent, high-order integrator, the `ode_solvers` crate's DOP853
 //! (Dormand-Prince 8(5,3)), driven by β(t), the command computed by the solver,
 //! splined (not-a-knot cubic) through its grid values within each stage.
+//!
+//! The distance from the path is measured with a geometry computed here
+//! ([`RefPath`]), not with the library's position pieces and foot: only the
+//! path's definition θ(s) (the spline through the table) is shared.
 
 use ode_solvers::{Dop853, System, Vector6};
 use rocket_guidance::guidance::Trajectory;
@@ -34,18 +38,101 @@ impl System<f64, Vector6<f64>> for Rocket<'_> {
     }
 }
 
+/// The path's geometry, independently of `rocket_guidance::path`'s position
+/// pieces and foot: C(s) = ∫ (cos θ, sin θ) ds by composite 6-point
+/// Gauss-Legendre on cells of [`RefPath::CELL`] m over the library's θ(s),
+/// and the foot of the normal by bisection on `g(s) = (P − C(s))·T(s)`.
+pub struct RefPath<'a> {
+    path: &'a rocket_guidance::path::Path,
+    /// C at the cell ends k·CELL.
+    nodes: Vec<(f64, f64)>,
+}
+
+impl<'a> RefPath<'a> {
+    /// Cell length, m.
+    pub const CELL: f64 = 2.0;
+
+    /// The geometry over [0, s_max].
+    pub fn new(path: &'a rocket_guidance::path::Path, s_max: f64) -> Self {
+        let n = (s_max / Self::CELL).ceil() as usize + 1;
+        let mut nodes = vec![(0.0, 0.0)];
+        for k in 0..n {
+            let (x, z) = nodes[k];
+            let (dx, dz) = Self::integral(path, k as f64 * Self::CELL, (k + 1) as f64 * Self::CELL);
+            nodes.push((x + dx, z + dz));
+        }
+        RefPath { path, nodes }
+    }
+
+    fn integral(path: &rocket_guidance::path::Path, a: f64, b: f64) -> (f64, f64) {
+        const GL: [(f64, f64); 6] = [
+            (-0.932_469_514_203_152, 0.171_324_492_379_170_35),
+            (-0.661_209_386_466_264_5, 0.360_761_573_048_138_6),
+            (-0.238_619_186_083_196_9, 0.467_913_934_572_691),
+            (0.238_619_186_083_196_9, 0.467_913_934_572_691),
+            (0.661_209_386_466_264_5, 0.360_761_573_048_138_6),
+            (0.932_469_514_203_152, 0.171_324_492_379_170_35),
+        ];
+        let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
+        let (mut x, mut z) = (0.0, 0.0);
+        for (xi, w) in GL {
+            let (s, c) = path.point(m + h * xi).gamma.sin_cos();
+            x += w * c;
+            z += w * s;
+        }
+        (h * x, h * z)
+    }
+
+    /// C(s), relative to the start of the path (0 ≤ s ≤ s_max).
+    pub fn c(&self, s: f64) -> (f64, f64) {
+        assert!(s >= 0.0, "s = {s} before the path");
+        let k = ((s / Self::CELL) as usize).min(self.nodes.len() - 2);
+        let (x, z) = self.nodes[k];
+        let (dx, dz) = Self::integral(self.path, k as f64 * Self::CELL, s);
+        (x + dx, z + dz)
+    }
+
+    /// (g, d) at s: the tangential and the normal component of P − C(s).
+    fn components(&self, (px, pz): (f64, f64), s: f64) -> (f64, f64) {
+        let (cx, cz) = self.c(s);
+        let (sn, cs) = self.path.point(s).gamma.sin_cos();
+        let (dx, dz) = (px - cx, pz - cz);
+        (dx * cs + dz * sn, -dx * sn + dz * cs)
+    }
+
+    /// The foot of the normal from P (relative to the start of the path)
+    /// within `guess ± 20 m`: (s, signed normal distance, positive to the left).
+    pub fn foot(&self, p: (f64, f64), guess: f64) -> (f64, f64) {
+        let (mut a, mut b) = ((guess - 20.0).max(0.0), guess + 20.0);
+        assert!(
+            self.components(p, a).0 >= 0.0 && self.components(p, b).0 <= 0.0,
+            "no foot within 20 m of s = {guess}"
+        );
+        for _ in 0..80 {
+            let m = 0.5 * (a + b);
+            if self.components(p, m).0 >= 0.0 {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        let s = 0.5 * (a + b);
+        (s, self.components(p, s).1)
+    }
+}
+
 /// What the forward simulation found.
 #[derive(Debug, Clone, Copy)]
 pub struct Flight {
-    /// Largest |perpendicular distance from the line|, m.
+    /// Largest |normal distance from the path|, m.
     pub max_deviation: f64,
-    /// Largest |γ − θ|, rad.
+    /// Largest |γ − θ(s)| at the foot of the normal, rad.
     pub max_gamma_error: f64,
     /// Largest |α_plant − α_guidance| at the grid points, rad.
     pub max_alpha_error: f64,
     /// Largest |V_plant − V_guidance|, m/s.
     pub max_speed_error: f64,
-    /// Largest |distance along the line − x_guidance|, m.
+    /// Largest |arc length of the foot − x_guidance|, m.
     pub max_along_error: f64,
     /// DOP853 function evaluations.
     pub evaluations: u64,
@@ -55,16 +142,12 @@ pub struct Flight {
 /// `model`, comparing with the guidance at every grid point.
 pub fn fly(model: &Model, tr: &Trajectory) -> Flight {
     let l = model.launch;
-    let (sin_t, cos_t) = (l.theta.sin(), l.theta.cos());
+    let s_max = tr.samples.last().map_or(0.0, |s| s.x) + 100.0;
+    let geometry = RefPath::new(&model.path, s_max);
     let s0 = &tr.samples[0];
-    let mut y = Vector6::new(
-        l.x0 * cos_t,
-        model.altitude(l.x0),
-        l.v0,
-        l.theta,
-        l.theta + s0.alpha,
-        l.q0,
-    );
+    let (x0, z0) = geometry.c(l.x0);
+    let gamma0 = model.path.point(l.x0).gamma;
+    let mut y = Vector6::new(x0, l.h0 + z0, l.v0, gamma0, gamma0 + s0.alpha, l.q0);
     let mut out = Flight {
         max_deviation: 0.0,
         max_gamma_error: 0.0,
@@ -118,11 +201,10 @@ pub fn fly(model: &Model, tr: &Trajectory) -> Flight {
             let stats = solver.integrate().expect("DOP853 integrates the flight");
             out.evaluations += stats.num_eval as u64;
             y = *solver.y_out().last().expect("an end point");
-            let dev = -(y[0] - l.x0 * cos_t) * sin_t + (y[1] - model.altitude(l.x0)) * cos_t;
-            let along =
-                l.x0 + (y[0] - l.x0 * cos_t) * cos_t + (y[1] - model.altitude(l.x0)) * sin_t;
+            let (along, dev) = geometry.foot((y[0], y[1] - l.h0), g.x);
             out.max_deviation = out.max_deviation.max(dev.abs());
-            out.max_gamma_error = out.max_gamma_error.max((y[3] - l.theta).abs());
+            let theta = model.path.point(along).gamma;
+            out.max_gamma_error = out.max_gamma_error.max((y[3] - theta).abs());
             out.max_alpha_error = out.max_alpha_error.max((y[4] - y[3] - g.alpha).abs());
             out.max_speed_error = out.max_speed_error.max((y[2] - g.v).abs());
             out.max_along_error = out.max_along_error.max((along - g.x).abs());

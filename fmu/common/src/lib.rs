@@ -9,7 +9,7 @@
 use fmi2_slave::description::{Causality::*, Enumeration, Kind, Unit, Variability::*, Variable};
 use rocket_guidance::atmosphere::Atmosphere;
 use rocket_guidance::params::{self, ATMOSPHERE, Param, Parameters, REAL, Scope, TABLES};
-use rocket_guidance::tables::{self, AeroTable, MassTable, Table};
+use rocket_guidance::tables::{self, AeroTable, MassTable, PathTable, Table};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -46,6 +46,7 @@ pub mod vr {
     pub const ATMOSPHERE: u32 = p::ATMOSPHERE.id;
     pub const AERO_TABLE: u32 = p::AERO_TABLE.id;
     pub const MASS_TABLE: u32 = p::MASS_TABLE.id;
+    pub const PATH_TABLE: u32 = p::PATH_TABLE.id;
 }
 
 /// A Real with a unit.
@@ -173,7 +174,7 @@ pub const fn parameters<const N: usize>(scope: Scope) -> [Variable; N] {
             t.name,
             t.id,
             Kind::String {
-                start: Some(t.resource),
+                start: Some(t.start),
             },
             t.description,
         );
@@ -250,14 +251,17 @@ pub struct Rocket {
     pub aero_table: String,
     /// massTable.
     pub mass_table: String,
+    /// pathTable (empty: the straight line at theta).
+    pub path_table: String,
 }
 
 impl Default for Rocket {
     fn default() -> Self {
         Rocket {
             params: Parameters::default(),
-            aero_table: params::AERO_TABLE.resource.into(),
-            mass_table: params::MASS_TABLE.resource.into(),
+            aero_table: params::AERO_TABLE.start.into(),
+            mass_table: params::MASS_TABLE.start.into(),
+            path_table: params::PATH_TABLE.start.into(),
         }
     }
 }
@@ -307,6 +311,7 @@ impl Rocket {
         match r {
             vr::AERO_TABLE => Some(&self.aero_table),
             vr::MASS_TABLE => Some(&self.mass_table),
+            vr::PATH_TABLE => Some(&self.path_table),
             _ => None,
         }
     }
@@ -316,6 +321,7 @@ impl Rocket {
         match r {
             vr::AERO_TABLE => self.aero_table = v.to_string(),
             vr::MASS_TABLE => self.mass_table = v.to_string(),
+            vr::PATH_TABLE => self.path_table = v.to_string(),
             _ => return false,
         }
         true
@@ -330,6 +336,84 @@ impl Rocket {
         let mass = tables::load_mass(&resolve(resources, m.name, &self.mass_table)?)
             .map_err(|e| format!("{}: {e}", m.name))?;
         Ok((aero, mass))
+    }
+
+    /// Loads the three tables (the path only if one is given: empty is the
+    /// straight line).
+    pub fn load(&self, resources: Option<&Path>) -> Result<Tables, String> {
+        let (aero, mass) = self.load_tables(resources)?;
+        let p = &params::PATH_TABLE;
+        let path = if self.path_table.is_empty() {
+            None
+        } else {
+            Some(
+                tables::load_path(&resolve(resources, p.name, &self.path_table)?)
+                    .map_err(|e| format!("{}: {e}", p.name))?,
+            )
+        };
+        Ok(Tables { aero, mass, path })
+    }
+
+    /// The model of these parameters on the given tables; errors name the
+    /// parameter or the table.
+    pub fn build(&self, t: &Tables) -> Result<rocket_guidance::model::Model, String> {
+        let path = match &t.path {
+            None => rocket_guidance::path::Path::line(self.params.launch.theta),
+            Some(t) => rocket_guidance::path::Path::from_table(t)
+                .map_err(|e| format!("{}: {e}", params::PATH_TABLE.name))?,
+        };
+        self.params
+            .build_on(&t.aero, &t.mass, path)
+            .map_err(|e| e.to_string())
+    }
+}
+
+/// The tables an instance was built on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tables {
+    /// The aerodynamic table.
+    pub aero: AeroTable,
+    /// The mass-properties table.
+    pub mass: MassTable,
+    /// The path table, if the path is not the straight line.
+    pub path: Option<PathTable>,
+}
+
+/// [`Tables`] as plain data, for serialized states.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct SavedTables {
+    aero: (String, Vec<Vec<f64>>),
+    mass: (String, Vec<Vec<f64>>),
+    path: Option<(String, Vec<Vec<f64>>)>,
+}
+
+impl Tables {
+    /// As plain data.
+    pub fn save(&self) -> SavedTables {
+        SavedTables {
+            aero: table_out(&self.aero),
+            mass: table_out(&self.mass),
+            path: self.path.as_ref().map(table_out),
+        }
+    }
+
+    /// From plain data, each table checked as a file would be (a state from
+    /// outside is untrusted input).
+    pub fn restore(t: SavedTables) -> Result<Self, String> {
+        Ok(Tables {
+            aero: aero_in(t.aero)?,
+            mass: mass_in(t.mass)?,
+            path: t.path.map(path_in).transpose()?,
+        })
+    }
+
+    /// Where each table came from, for the log.
+    pub fn sources(&self) -> String {
+        let mut s = format!("{}, {}", self.aero.source, self.mass.source);
+        if let Some(p) = &self.path {
+            s += &format!(", {}", p.source);
+        }
+        s
     }
 }
 
@@ -366,6 +450,13 @@ pub fn aero_in(t: (String, Vec<Vec<f64>>)) -> Result<AeroTable, String> {
     Ok(t)
 }
 
+/// The inverse of [`table_out`] for a path table, checked as a file would be.
+pub fn path_in(t: (String, Vec<Vec<f64>>)) -> Result<PathTable, String> {
+    let t = table_in(t)?;
+    tables::check_path(&t).map_err(|e| format!("the saved path table is invalid: {e}"))?;
+    Ok(t)
+}
+
 /// The inverse of [`table_out`] for a mass table, checked as a file would be.
 pub fn mass_in(t: (String, Vec<Vec<f64>>)) -> Result<MassTable, String> {
     let t = table_in(t)?;
@@ -384,7 +475,7 @@ fn table_in<const N: usize>((source, rows): (String, Vec<Vec<f64>>)) -> Result<T
 }
 
 /// The bundled tables, for packaging into `resources/`: (file name, text).
-pub fn bundled_tables() -> [(&'static str, &'static str); 2] {
+pub fn bundled_tables() -> [(&'static str, &'static str); TABLES.len()] {
     TABLES.map(|t| (t.resource, t.bundled))
 }
 
@@ -447,8 +538,10 @@ mod tests {
                 }
             }
         }
-        assert_eq!(G.len(), REAL.len() + 3);
-        assert_eq!(B.len(), REAL.len() + 2);
+        // The Real parameters in scope, the atmosphere and the three tables.
+        assert_eq!(G.len(), REAL.len() + 1 + TABLES.len());
+        let both = REAL.iter().filter(|p| p.scope == Scope::Both).count();
+        assert_eq!(B.len(), both + 1 + TABLES.len());
         let a = G.iter().find(|v| v.name == "atmosphere").unwrap();
         assert_eq!(a.vr, ATMOSPHERE.id);
         for t in &TABLES {
@@ -458,7 +551,7 @@ mod tests {
                 (
                     t.id,
                     Kind::String {
-                        start: Some(t.resource)
+                        start: Some(t.start)
                     }
                 )
             );

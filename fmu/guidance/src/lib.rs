@@ -23,9 +23,8 @@ mod variables;
 
 use fmi2_slave::{Log, Model, StepOutcome, types::fmi2Status};
 pub use rocket_fmu_common::bundled_tables;
-use rocket_fmu_common::{Rocket, aero_in, decode, encode, mass_in, table_out};
+use rocket_fmu_common::{Rocket, SavedTables, Tables, decode, encode};
 use rocket_guidance::guidance::{Guidance, State};
-use rocket_guidance::tables::{AeroTable, MassTable};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
@@ -75,7 +74,7 @@ impl StateSource {
 #[derive(Debug, Clone)]
 struct Run {
     solver: Guidance,
-    tables: Arc<(AeroTable, MassTable)>,
+    tables: Arc<Tables>,
     /// FMU time of ignition (the experiment's start), s.
     start_time: f64,
     /// Mach-clamp points already reported.
@@ -106,8 +105,7 @@ struct Saved {
 
 #[derive(Serialize, Deserialize)]
 struct SavedRun {
-    aero: (String, Vec<Vec<f64>>),
-    mass: (String, Vec<Vec<f64>>),
+    tables: SavedTables,
     state: State,
     start_time: f64,
     clamps_reported: u64,
@@ -120,17 +118,17 @@ impl RocketGuidance {
     }
 
     /// The solver on the parameters and the given tables.
-    fn new_solver(&self, aero: &AeroTable, mass: &MassTable) -> Result<Guidance, String> {
-        let params = &self.rocket.params;
-        let model = params.build(aero, mass).map_err(|e| e.to_string())?;
-        Guidance::new(Arc::new(model), params.solver).map_err(|e| format!("initial incidence: {e}"))
+    fn new_solver(&self, tables: &Tables) -> Result<Guidance, String> {
+        let model = self.rocket.build(tables)?;
+        Guidance::new(Arc::new(model), self.rocket.params.solver)
+            .map_err(|e| format!("initial incidence: {e}"))
     }
 
     fn build(&self, start_time: f64, resources: Option<&Path>) -> Result<Run, String> {
-        let (aero, mass) = self.rocket.load_tables(resources)?;
+        let tables = self.rocket.load(resources)?;
         Ok(Run {
-            solver: self.new_solver(&aero, &mass)?,
-            tables: Arc::new((aero, mass)),
+            solver: self.new_solver(&tables)?,
+            tables: Arc::new(tables),
             start_time,
             clamps_reported: 0,
         })
@@ -254,6 +252,9 @@ impl Model for RocketGuidance {
             vr::Q => out(|s| s.q, p.launch.q0),
             vr::THRUST => out(|s| s.thrust, p.vehicle.thrust),
             vr::MASS => out(|s| s.mass, p.vehicle.m0),
+            vr::GAMMA => out(|s| s.gamma, p.launch.theta),
+            vr::KAPPA => out(|s| s.kappa, 0.0),
+            vr::DOWNRANGE => out(|s| s.downrange, p.launch.x0 * p.launch.theta.cos()),
             _ => f64::NAN,
         }
     }
@@ -315,8 +316,11 @@ impl Model for RocketGuidance {
                 fmi2Status::fmi2OK,
                 "logSolver",
                 &format!(
-                    "initialized on {} and {}: alpha0 = {} rad, beta0 = {} rad ({} iterations)",
-                    run.tables.0.source, run.tables.1.source, s.alpha, s.beta, s.iterations
+                    "initialized on {}: alpha0 = {} rad, beta0 = {} rad ({} iterations)",
+                    run.tables.sources(),
+                    s.alpha,
+                    s.beta,
+                    s.iterations
                 ),
             );
         }
@@ -361,8 +365,7 @@ impl Model for RocketGuidance {
             x_in: self.x_in,
             v_in: self.v_in,
             run: self.run.as_ref().map(|r| SavedRun {
-                aero: table_out(&r.tables.0),
-                mass: table_out(&r.tables.1),
+                tables: r.tables.save(),
                 state: *r.solver.state(),
                 start_time: r.start_time,
                 clamps_reported: r.clamps_reported,
@@ -381,15 +384,14 @@ impl Model for RocketGuidance {
             run: None,
         };
         if let Some(r) = saved.run {
-            let aero: AeroTable = aero_in(r.aero)?;
-            let mass: MassTable = mass_in(r.mass)?;
+            let tables = Tables::restore(r.tables)?;
             let mut solver = m
-                .new_solver(&aero, &mass)
+                .new_solver(&tables)
                 .map_err(|e| format!("the saved parameters are invalid: {e}"))?;
             solver.restore(r.state).map_err(|e| e.to_string())?;
             m.run = Some(Run {
                 solver,
-                tables: Arc::new((aero, mass)),
+                tables: Arc::new(tables),
                 start_time: r.start_time,
                 clamps_reported: r.clamps_reported,
             });

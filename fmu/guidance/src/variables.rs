@@ -27,13 +27,16 @@ pub mod vr {
     pub const Q: u32 = 36;
     pub const THRUST: u32 = 37;
     pub const MASS: u32 = 38;
+    pub const GAMMA: u32 = 50;
+    pub const KAPPA: u32 = 51;
+    pub const DOWNRANGE: u32 = 52;
     // Integer and Enumeration
     pub const STATE_SOURCE: u32 = 2;
     pub const ITERATIONS: u32 = 30;
     pub const STAGE: u32 = 31;
 }
 
-const OWN: [Variable; 14] = [
+const OWN: [Variable; 17] = [
     Variable {
         name: "stateSource",
         vr: vr::STATE_SOURCE,
@@ -49,7 +52,7 @@ const OWN: [Variable; 14] = [
         "x_in",
         vr::X_IN,
         real(Some(0.0), "m"),
-        "Measured distance along the line, used only when stateSource = measured",
+        "Measured distance along the path (RocketPlant's x), used only when stateSource = measured",
     ),
     input(
         "V_in",
@@ -67,11 +70,21 @@ const OWN: [Variable; 14] = [
         "beta",
         vr::BETA,
         of_unit(None, Unit::Rad),
-        "Canard deflection that keeps the rocket on the line: the command",
+        "Canard deflection that keeps the rocket on the path: the command",
     ),
     output("V", vr::V, real(None, "m/s"), "Speed"),
-    output("x", vr::X, real(None, "m"), "Distance along the line"),
-    output("h", vr::H, real(None, "m"), "Altitude h0 + x sin(theta)"),
+    output(
+        "x",
+        vr::X,
+        real(None, "m"),
+        "Distance along the path (arc length from its start)",
+    ),
+    output(
+        "h",
+        vr::H,
+        real(None, "m"),
+        "Altitude (h0 + x sin(theta) on the straight line)",
+    ),
     output(
         "mach",
         vr::MACH,
@@ -86,7 +99,7 @@ const OWN: [Variable; 14] = [
         "q",
         vr::Q,
         of_unit(None, Unit::RadPerS),
-        "Pitch rate d(alpha)/dt",
+        "Pitch rate d(alpha)/dt + d(gamma)/dt (d(alpha)/dt on the straight line)",
     ),
     output(
         "thrust",
@@ -95,6 +108,24 @@ const OWN: [Variable; 14] = [
         "Thrust (at a breakpoint, the left limit)",
     ),
     output("mass", vr::MASS, real(None, "kg"), "Mass"),
+    output(
+        "gamma",
+        vr::GAMMA,
+        of_unit(None, Unit::Rad),
+        "Flight-path angle above the horizontal: the path's angle theta(x)",
+    ),
+    output(
+        "kappa",
+        vr::KAPPA,
+        of_unit(None, Unit::RadPerM),
+        "Curvature of the path at x, d(theta)/ds, positive turning upward (0 on the straight line)",
+    ),
+    output(
+        "downrange",
+        vr::DOWNRANGE,
+        real(None, "m"),
+        "Horizontal distance from the start of the path",
+    ),
     output(
         "iterations",
         vr::ITERATIONS,

@@ -139,6 +139,7 @@ fn published_value_references_are_kept() {
         ("atmosphere", 1),
         ("aeroTable", 1),
         ("massTable", 2),
+        ("pathTable", 3),
         ("alphaTolerance", 16),
         ("stateSource", 2),
         ("x_in", 20),
@@ -152,6 +153,9 @@ fn published_value_references_are_kept() {
         ("q", 36),
         ("thrust", 37),
         ("mass", 38),
+        ("gamma", 50),
+        ("kappa", 51),
+        ("downrange", 52),
         ("iterations", 30),
         ("stage", 31),
     ];

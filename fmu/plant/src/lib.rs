@@ -11,9 +11,13 @@
 //!   RK4 in substeps no larger than `dt`, landing on t_a − t_tr and t_a.
 //! * `thrustFactor` scales the thrust (the mass flow is unchanged): a mismatch
 //!   between the guidance's model and the "real" rocket.
-//! * Start: on the line at x0 with speed V0, flight path θ, pitch rate q0, and
-//!   the attitude θ + α0 where α0 is the trimmed incidence of the *nominal*
-//!   rocket (eqs. 24-27 with thrustFactor = 1): the launch the guidance assumes.
+//! * Start: on the commanded path (`pathTable`, or the line at θ) at x0 with
+//!   speed V0, flight path γ = θ(x0), pitch rate q0, and the attitude γ + α0
+//!   where α0 is the trimmed incidence of the *nominal* rocket (eqs. 24-27
+//!   with thrustFactor = 1): the launch the guidance assumes.
+//! * `deviation` is the signed normal distance from the path (positive to the
+//!   left of the direction of flight, above a climbing path), `pathDistance`
+//!   (and `x`) the arc length of the foot of that normal.
 //! * Time counts from ignition at the experiment's start time.
 
 #![deny(unsafe_code)]
@@ -24,13 +28,12 @@ const SCOPE: rocket_guidance::params::Scope = rocket_guidance::params::Scope::Bo
 use fmi2_slave::description::{Enumeration, GuidCache, Kind, ModelInfo, Variable};
 use fmi2_slave::{Log, Model, StepOutcome};
 use rocket_fmu_common::{
-    ATMOSPHERE_ENUM, Rocket, UNITS, aero_in, concat, decode, encode, input, mass_in, of_unit,
-    output, param, parameter_count, parameters, real, table_out,
+    ATMOSPHERE_ENUM, Rocket, SavedTables, Tables, UNITS, concat, decode, encode, input, of_unit,
+    output, param, parameter_count, parameters, real,
 };
 use rocket_guidance::guidance::Guidance;
 use rocket_guidance::params::{Scope, Unit};
 use rocket_guidance::plant::Plant;
-use rocket_guidance::tables::{AeroTable, MassTable};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
@@ -50,9 +53,11 @@ pub mod vr {
     pub const ALPHA: u32 = 34;
     pub const Q: u32 = 35;
     pub const DEVIATION: u32 = 36;
+    pub const PATH_DISTANCE: u32 = 37;
+    pub const DOWNRANGE: u32 = 38;
 }
 
-const OWN: [Variable; 9] = [
+const OWN: [Variable; 11] = [
     param(
         "thrustFactor",
         vr::THRUST_FACTOR,
@@ -73,7 +78,7 @@ const OWN: [Variable; 9] = [
         "x",
         vr::X,
         real(None, "m"),
-        "Distance along the commanded line",
+        "Distance along the commanded path of the foot of the normal from the rocket (= pathDistance; the guidance's x_in)",
     ),
     output("V", vr::V, real(None, "m/s"), "Speed"),
     output("h", vr::H, real(None, "m"), "Altitude"),
@@ -94,7 +99,19 @@ const OWN: [Variable; 9] = [
         "deviation",
         vr::DEVIATION,
         real(None, "m"),
-        "Signed perpendicular distance from the commanded line, positive above it",
+        "Signed normal distance from the commanded path, positive to the left of the direction of flight (above a climbing path)",
+    ),
+    output(
+        "pathDistance",
+        vr::PATH_DISTANCE,
+        real(None, "m"),
+        "Arc length along the commanded path of the foot of the normal from the rocket",
+    ),
+    output(
+        "downrange",
+        vr::DOWNRANGE,
+        real(None, "m"),
+        "Horizontal distance from the start of the path",
     ),
 ];
 
@@ -130,8 +147,10 @@ gamma, pitch attitude theta_b, pitch rate q; alpha = theta_b - gamma) written fr
 along the body axis and the same aerodynamic, mass, thrust and atmosphere models as RocketGuidance. The canard deflection
 <code>beta</code> is held constant over each <code>fmi2DoStep</code> (zero-order hold); the step is integrated by classical RK4 in
 substeps no larger than <code>dt</code>, landing on the thrust breakpoints. <code>thrustFactor</code> scales the thrust.
-The rocket starts on the line at x0 with speed V0, flight path theta, pitch rate q0 and the trimmed incidence of the nominal
-rocket. <code>deviation</code> is the signed perpendicular distance from the commanded line (positive above it).
+The rocket starts on the commanded path (<code>pathTable</code>, or the line at theta) at x0 with speed V0, flight path
+gamma = theta(x0), pitch rate q0 and the trimmed incidence of the nominal rocket. <code>deviation</code> is the signed normal
+distance from the path (positive to the left of the direction of flight, above a climbing path), <code>pathDistance</code>
+the arc length of its foot.
 Approximations: flat Earth, constant g, no jet damping, aerodynamics linear in alpha and beta.</p>"#,
     guid_cache: GuidCache::new(),
 };
@@ -139,7 +158,7 @@ Approximations: flat Earth, constant g, no jet damping, aerodynamics linear in a
 #[derive(Debug, Clone)]
 struct Run {
     plant: Plant,
-    tables: Arc<(AeroTable, MassTable)>,
+    tables: Arc<Tables>,
     start_time: f64,
 }
 
@@ -163,17 +182,16 @@ struct Saved {
 
 #[derive(Serialize, Deserialize)]
 struct SavedRun {
-    aero: (String, Vec<Vec<f64>>),
-    mass: (String, Vec<Vec<f64>>),
+    tables: SavedTables,
     t: f64,
     y: [f64; 6],
     start_time: f64,
 }
 
 impl RocketPlant {
-    fn build(&self, aero: AeroTable, mass: MassTable, start_time: f64) -> Result<Run, String> {
+    fn build(&self, tables: Tables, start_time: f64) -> Result<Run, String> {
         let params = self.rocket.params;
-        let model = Arc::new(params.build(&aero, &mass).map_err(|e| e.to_string())?);
+        let model = Arc::new(self.rocket.build(&tables)?);
         // The nominal rocket's trimmed incidence at t = 0 (thrustFactor = 1).
         let alpha0 = Guidance::new(model.clone(), params.solver)
             .map_err(|e| format!("initial incidence: {e}"))?
@@ -183,7 +201,7 @@ impl RocketPlant {
             .map_err(|e| e.to_string())?;
         Ok(Run {
             plant,
-            tables: Arc::new((aero, mass)),
+            tables: Arc::new(tables),
             start_time,
         })
     }
@@ -219,6 +237,8 @@ impl Model for RocketPlant {
             vr::ALPHA => o.map_or(0.0, |o| o.alpha),
             vr::Q => o.map_or(l.q0, |o| o.q),
             vr::DEVIATION => o.map_or(0.0, |o| o.deviation),
+            vr::PATH_DISTANCE => o.map_or(l.x0, |o| o.x),
+            vr::DOWNRANGE => o.map_or(l.x0 * l.theta.cos(), |o| o.downrange),
             _ => f64::NAN,
         }
     }
@@ -255,8 +275,8 @@ impl Model for RocketPlant {
         resources: Option<&Path>,
         _log: &impl Log,
     ) -> Result<(), String> {
-        let (aero, mass) = self.rocket.load_tables(resources)?;
-        self.run = Some(self.build(aero, mass, start_time)?);
+        let tables = self.rocket.load(resources)?;
+        self.run = Some(self.build(tables, start_time)?);
         Ok(())
     }
 
@@ -303,8 +323,7 @@ impl Model for RocketPlant {
             thrust_factor: self.thrust_factor,
             beta: self.beta,
             run: self.run.as_ref().map(|r| SavedRun {
-                aero: table_out(&r.tables.0),
-                mass: table_out(&r.tables.1),
+                tables: r.tables.save(),
                 t: r.plant.time(),
                 y: *r.plant.state(),
                 start_time: r.start_time,
@@ -322,7 +341,7 @@ impl Model for RocketPlant {
             run: None,
         };
         if let Some(r) = s.run {
-            let mut run = m.build(aero_in(r.aero)?, mass_in(r.mass)?, r.start_time)?;
+            let mut run = m.build(Tables::restore(r.tables)?, r.start_time)?;
             run.plant.restore(r.t, r.y).map_err(|e| e.to_string())?;
             m.run = Some(run);
         }

@@ -181,6 +181,7 @@ fn published_value_references_are_kept() {
         ("atmosphere", 1),
         ("aeroTable", 1),
         ("massTable", 2),
+        ("pathTable", 3),
         ("thrustFactor", 16),
         ("beta", 20),
         ("x", 30),
@@ -190,6 +191,8 @@ fn published_value_references_are_kept() {
         ("alpha", 34),
         ("q", 35),
         ("deviation", 36),
+        ("pathDistance", 37),
+        ("downrange", 38),
     ];
     for (name, vr) in published {
         let v = INFO.variables.iter().find(|v| v.name == *name);
