@@ -60,11 +60,11 @@ class Unit:
 
 
 def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0,
-                     zero_first_input=False):
+                     zero_first_input=False, path_table=""):
     """The closed loop on a Python master; returns a dict of arrays over time.
     With zero_first_input, the plant's beta is 0 during the first step, as on
     fmpy's SSP master (whose connectors start at 0 and are applied after each step)."""
-    shared = {"T0": thrust}
+    shared = {"T0": thrust, "pathTable": path_table}
     g = Unit(GUIDANCE, "guidance", {**shared, "stateSource": 2 if measured else 1})
     p = Unit(PLANT, "plant", {**shared, "thrustFactor": thrust_factor})
     g.initialize(stop_time)

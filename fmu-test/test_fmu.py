@@ -126,6 +126,28 @@ def test_custom_tables_through_aero_and_mass_table(fmu_path, cli_run, tmp_path):
     assert np.max(np.abs(res["beta"] - default["beta"])) > 1e-3  # the table was really used
 
 
+def test_curved_path_equals_the_cli_and_a_constant_path_is_the_line(fmu_path, cli_run, tmp_path):
+    """pathTable = the bundled path.csv against the CLI's --path data/path.csv;
+    and a constant-angle table, with Windows line ends, against no table: the
+    same numbers to the bit."""
+    names = OUTPUTS + ["gamma", "kappa", "downrange"]
+    res = simulate_fmu(fmu_path, start_values={"pathTable": "path.csv"}, stop_time=10.0,
+                       output_interval=1e-3, output=names)
+    cli = cli_run(t_final=10.0, path=str(Path(__file__).parent.parent / "data" / "path.csv"))
+    compare(res, cli)
+    for name in ["gamma", "kappa", "downrange"]:
+        assert np.max(np.abs(res[name] - cli[name])) <= 1e-10 * np.max(np.abs(cli[name])), name
+    assert np.min(res["kappa"]) < -3e-5
+    flat = tmp_path / "flat.csv"
+    theta = repr(float(np.radians(15.0)))
+    flat.write_bytes(("s,theta\r\n" + "".join(f"{s},{theta}\r\n" for s in (0, 10, 20, 40000))).encode())
+    a = simulate_fmu(fmu_path, start_values={"pathTable": str(flat)}, stop_time=5.0, output_interval=1e-3,
+                     output=names)
+    b = simulate_fmu(fmu_path, stop_time=5.0, output_interval=1e-3, output=names)
+    for name in names:
+        assert np.array_equal(a[name], b[name]), name
+
+
 def test_communication_steps_of_varying_size(fmu_path, cli_run):
     """A hand-written master loop on FMU2Slave with steps cycling through 0.4,
     1, 2.5 and 4 ms (dt = 1 ms: the larger ones are split into equal internal

@@ -63,3 +63,21 @@ def test_the_loop_stays_near_the_line_and_a_thrust_error_does_not(master):
     assert np.max(np.abs(master[False]["deviation"])) < 0.02
     off = rocketsim.closed_loop_fmpy(stop_time=STOP, thrust_factor=1.05)
     assert np.max(np.abs(off["deviation"])) > 10 * np.max(np.abs(master[False]["deviation"]))
+
+
+def test_the_loop_flies_the_curved_path():
+    """Both units on the bundled example path (pathTable = path.csv, a
+    pitch-over from 25 to 15 deg over 8 km): the plant's deviation is the
+    normal distance from the path, and at H = 1 ms it stays at centimetres.
+    The held beta lags the command by half a step, as on the line, but beta
+    changes faster on the pitch-over (from +2.3 to -4 deg in 4 s): measured
+    18.5 mm against the line's 3.8 mm over these 3 s. Flown with the mean of
+    the command over each step it is 1.3e-5 m (fmu/plant/tests/plant.rs):
+    the lag, not the law, is what the closed-loop issue removes."""
+    curved = rocketsim.closed_loop_fmpy(stop_time=STOP, path_table="path.csv")
+    line = rocketsim.closed_loop_fmpy(stop_time=STOP)
+    worst = np.max(np.abs(curved["deviation"]))
+    assert worst < 0.05, worst
+    assert worst > np.max(np.abs(line["deviation"]))
+    # It flew a different path: x along it differs from the line's.
+    assert np.max(np.abs(curved["alpha"] - line["alpha"])) > 1e-3

@@ -562,3 +562,203 @@ fn second_derivatives(x: &[f64], y: &[f64]) -> Vec<f64> {
     m[0] = ((h0 + h1) * m[1] - h0 * m[2]) / h1;
     m
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn curve(rows: &[(f64, f64)]) -> Path {
+        let t = PathTable {
+            source: "t".into(),
+            rows: rows.iter().map(|&(s, th)| [s, th]).collect(),
+        };
+        Path::from_table(&t).unwrap()
+    }
+
+    /// A wavy pitch-up on uneven rows (large turns per interval).
+    fn wavy() -> Path {
+        let rows: Vec<(f64, f64)> = (0..12)
+            .map(|i| {
+                let s = 400.0 * i as f64 + 30.0 * (i as f64).sqrt();
+                (s, 0.3 + 0.4 * (s / 1500.0).sin())
+            })
+            .collect();
+        curve(&rows)
+    }
+
+    /// ∫ f over [a, b] by adaptive Simpson, to `tol`.
+    fn simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
+        fn rec(
+            f: &dyn Fn(f64) -> f64,
+            a: f64,
+            b: f64,
+            fa: f64,
+            fm: f64,
+            fb: f64,
+            whole: f64,
+            tol: f64,
+            depth: u32,
+        ) -> f64 {
+            let m = 0.5 * (a + b);
+            let (lm, rm) = (0.5 * (a + m), 0.5 * (m + b));
+            let (flm, frm) = (f(lm), f(rm));
+            let left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
+            let right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
+            if depth == 0 || (left + right - whole).abs() <= 15.0 * tol {
+                return left + right + (left + right - whole) / 15.0;
+            }
+            rec(f, a, m, fa, flm, fm, left, tol / 2.0, depth - 1)
+                + rec(f, m, b, fm, frm, fb, right, tol / 2.0, depth - 1)
+        }
+        let (fa, fm, fb) = (f(a), f(0.5 * (a + b)), f(b));
+        rec(
+            f,
+            a,
+            b,
+            fa,
+            fm,
+            fb,
+            (b - a) / 6.0 * (fa + 4.0 * fm + fb),
+            tol,
+            40,
+        )
+    }
+
+    /// The position is the integral of the tangent: against adaptive
+    /// Simpson quadrature of cos θ, sin θ, inside and beyond the table.
+    #[test]
+    fn the_position_is_the_integral_of_the_tangent() {
+        let p = wavy();
+        for k in 0..60 {
+            let s = 97.3 * k as f64;
+            let x = simpson(&|u| p.point(u).gamma.cos(), 0.0, s, 1e-13);
+            let z = simpson(&|u| p.point(u).gamma.sin(), 0.0, s, 1e-13);
+            let (px, pz) = p.position(s);
+            assert!(
+                (px - x).abs() < 1e-9 && (pz - z).abs() < 1e-9,
+                "s = {s}: ({px}, {pz}) vs ({x}, {z})"
+            );
+        }
+    }
+
+    /// The rows are interpolated; θ, κ and κ' are continuous at every knot,
+    /// including the added one and the end, where κ = κ' = 0 joins the
+    /// straight continuation; the straight part has the last angle.
+    #[test]
+    fn the_spline_interpolates_and_is_c2_into_the_straight_end() {
+        let p = wavy();
+        let Path::Curve(c) = &p else {
+            panic!("a curve")
+        };
+        for r in &c.rows {
+            assert!((p.point(r[0]).gamma - r[1]).abs() < 1e-14, "row {r:?}");
+        }
+        // Each piece's right end against the next piece's left end.
+        for i in 0..c.pieces.len() - 1 {
+            let h = c.knots[i + 1] - c.knots[i];
+            let (t0, k0, d0) = c.theta(i, h);
+            let (t1, k1, d1) = c.theta(i + 1, 0.0);
+            assert!((t0 - t1).abs() < 1e-14, "theta at knot {}", i + 1);
+            assert!(
+                (k0 - k1).abs() < 1e-16,
+                "kappa at knot {}: {k0} {k1}",
+                i + 1
+            );
+            assert!(
+                (d0 - d1).abs() < 1e-17,
+                "kappa' at knot {}: {d0} {d1}",
+                i + 1
+            );
+        }
+        let end = *c.knots.last().unwrap();
+        let at = p.point(end);
+        assert!(at.kappa.abs() < 1e-15 && at.dkappa.abs() < 1e-15, "{at:?}");
+        let beyond = p.point(end + 500.0);
+        assert_eq!(
+            (beyond.gamma, beyond.kappa, beyond.dkappa),
+            (c.rows.last().unwrap()[1], 0.0, 0.0)
+        );
+        // Straight beyond the end: positions on the last tangent.
+        let (x0, z0) = p.position(end);
+        let (x1, z1) = p.position(end + 500.0);
+        assert!(((x1 - x0) - 500.0 * beyond.cos).abs() < 1e-9);
+        assert!(((z1 - z0) - 500.0 * beyond.sin).abs() < 1e-9);
+        // Before the start: the line at θ(0).
+        let (xb, zb) = p.position(-10.0);
+        let t0 = c.rows[0][1];
+        assert!((xb + 10.0 * t0.cos()).abs() < 1e-12 && (zb + 10.0 * t0.sin()).abs() < 1e-12);
+    }
+
+    /// The hinted and the plain look-ups agree to the bit, forward and back.
+    #[test]
+    fn hinted_lookups_equal_plain_ones() {
+        let p = wavy();
+        let mut hint = 0;
+        for k in (0..500).chain((0..500).rev()) {
+            let s = 11.7 * k as f64 - 50.0;
+            assert_eq!(p.point_hinted(s, &mut hint), p.point(s));
+            assert_eq!(p.position_hinted(s, &mut hint), p.position(s));
+            let (z, sin) = p.z_sin_hinted(s, &mut hint);
+            assert_eq!((z, sin), (p.position(s).1, p.point(s).sin), "s = {s}");
+        }
+    }
+
+    /// The foot of the normal: a point put at a known normal offset from a
+    /// known s is found there, with its signed distance (positive to the
+    /// left), on the curve, before it, beyond it, and on the line.
+    #[test]
+    fn the_foot_of_the_normal_is_found() {
+        for p in [wavy(), Path::line(0.4)] {
+            for k in 0..40 {
+                let s = -100.0 + 131.0 * k as f64;
+                for d in [-30.0, -0.001, 0.0, 0.5, 25.0] {
+                    let (cx, cz) = p.position(s);
+                    let pt = p.point(s);
+                    let q = (cx - d * pt.sin, cz + d * pt.cos);
+                    let (fs, fd) = p.foot(q);
+                    assert!(
+                        (fs - s).abs() < 1e-8 && (fd - d).abs() < 1e-8,
+                        "s = {s}, d = {d}: ({fs}, {fd})"
+                    );
+                }
+            }
+        }
+    }
+
+    /// A spline that swings past ±90° between valid rows is refused, naming
+    /// the rows; a constant table is the line; the rows' rules hold for
+    /// tables that did not come from a file.
+    #[test]
+    fn bad_paths_are_refused() {
+        let t = PathTable {
+            source: "swing.csv".into(),
+            rows: vec![
+                [0.0, 0.0],
+                [100.0, 1.5],
+                [200.0, 1.55],
+                [300.0, 0.0],
+                [400.0, 0.0],
+            ],
+        };
+        let e = Path::from_table(&t).unwrap_err();
+        assert!(
+            e.to_string().contains("swing.csv")
+                && e.to_string().contains("outside (-90 deg, 90 deg)"),
+            "{e}"
+        );
+        assert!(curve(&[(0.0, 0.2), (10.0, 0.2), (20.0, 0.2), (30.0, 0.2)]).is_line());
+        for rows in [
+            vec![[0.0, 0.1], [1.0, 0.1], [2.0, 0.2]],
+            vec![[0.0, 0.1], [1.0, 0.1], [1.0, 0.2], [3.0, 0.2]],
+            vec![[1.0, 0.1], [2.0, 0.1], [3.0, 0.2], [4.0, 0.2]],
+            vec![[0.0, 0.1], [1.0, -1.6], [3.0, 0.2], [4.0, 0.2]],
+            vec![[0.0, 0.1], [1.0, f64::NAN], [3.0, 0.2], [4.0, 0.2]],
+        ] {
+            let t = PathTable {
+                source: "saved".into(),
+                rows,
+            };
+            assert!(Path::from_table(&t).is_err(), "{:?}", t.rows);
+        }
+    }
+}

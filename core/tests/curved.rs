@@ -290,7 +290,7 @@ fn a_curvature_too_tight_stops_with_the_time_and_the_reason() {
     };
     println!("too tight: stopped at t = {t} s, alpha = {alpha} rad");
     assert!(t > 0.0 && t < 2.5 && alpha.abs() >= limit);
-    assert_eq!(tr.samples.last().unwrap().t < t, true);
+    assert!(tr.samples.last().unwrap().t < t);
     assert!(tr.samples.len() > 1);
 }
 

@@ -116,14 +116,10 @@ pub fn fmu() -> Result<Vec<PathBuf>, String> {
         add("modelDescription.xml", &xml)?;
         // The cdylib, renamed to the model identifier.
         add(&format!("binaries/linux64/{}.so", u.id), &binary)?;
-        add(
-            "resources/aero.csv",
-            rocket_guidance::model::EXAMPLE_AERO_CSV.as_bytes(),
-        )?;
-        add(
-            "resources/mass.csv",
-            rocket_guidance::model::EXAMPLE_MASS_CSV.as_bytes(),
-        )?;
+        // The bundled tables: aero.csv, mass.csv, and the example path.csv.
+        for t in rocket_guidance::params::TABLES {
+            add(&format!("resources/{}", t.resource), t.bundled.as_bytes())?;
+        }
         add("documentation/index.html", doc.as_bytes())?;
         z.finish().map_err(|e| e.to_string())?;
         out_paths.push(out);

@@ -595,3 +595,151 @@ fn time_counts_from_ignition_at_the_start_time() {
         100.0 + 2999.0 * 1e-3 + 1e-3
     );
 }
+
+/// `pathTable`: the bundled example path gives the library's curved run to
+/// the bit; a constant-angle table gives the line's, to the bit; bad tables
+/// are refused at initialization naming the file, the line and the column;
+/// a curvature too tight to fly is a discard at the last good point.
+#[test]
+fn the_path_table() {
+    use rocket_guidance::path::Path;
+    let (aero, mass) = rocket_guidance::model::example_tables();
+    let p = Parameters::paper_example(23_000.0);
+    let table = rocket_guidance::tables::parse_path(
+        rocket_guidance::params::EXAMPLE_PATH_CSV,
+        "data/path.csv",
+    )
+    .unwrap();
+    let model = p
+        .build_on(&aero, &mass, Path::from_table(&table).unwrap())
+        .unwrap();
+    let lib = Guidance::new(Arc::new(model), SolverOptions::default())
+        .unwrap()
+        .run(2.6);
+    let all = [
+        vr::ALPHA,
+        vr::BETA,
+        vr::V,
+        vr::X,
+        vr::H,
+        vr::Q,
+        vr::GAMMA,
+        vr::KAPPA,
+        vr::DOWNRANGE,
+    ];
+    let curved = instance("curved");
+    assert_eq!(curved.set_string(&[vr::PATH_TABLE], &["path.csv"]), fmi2OK);
+    assert_eq!(
+        curved.initialize(0.0, None),
+        fmi2OK,
+        "{:?}",
+        curved.messages()
+    );
+    for w in lib.samples.windows(2) {
+        assert_eq!(curved.do_step(w[0].t, w[1].t - w[0].t), fmi2OK);
+        let s = &w[1];
+        assert_eq!(
+            curved.get_real(&all).unwrap(),
+            vec![
+                s.alpha,
+                s.beta,
+                s.v,
+                s.x,
+                s.h,
+                s.q,
+                s.gamma,
+                s.kappa,
+                s.downrange
+            ]
+        );
+    }
+    assert!(lib.samples.last().unwrap().kappa < -1e-5);
+
+    let dir = std::env::temp_dir().join(format!("rg paths {}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let theta = 15f64.to_radians();
+    let flat = dir.join("flat path.csv");
+    std::fs::write(
+        &flat,
+        format!("s,theta\r\n0,{theta:?}\r\n100,{theta:?}\r\n200,{theta:?}\r\n9000,{theta:?}\r\n"),
+    )
+    .unwrap();
+    let (a, b) = (instance("flat"), instance("line"));
+    assert_eq!(
+        a.set_string(&[vr::PATH_TABLE], &[flat.to_str().unwrap()]),
+        fmi2OK
+    );
+    assert_eq!(a.initialize(0.0, None), fmi2OK, "{:?}", a.messages());
+    assert_eq!(b.initialize(0.0, None), fmi2OK);
+    for k in 0..200 {
+        let t = k as f64 * 0.01;
+        assert_eq!((a.do_step(t, 0.01), b.do_step(t, 0.01)), (fmi2OK, fmi2OK));
+        assert_eq!(
+            a.get_real(&all).unwrap(),
+            b.get_real(&all).unwrap(),
+            "t = {t}"
+        );
+    }
+
+    for (text, needle) in [
+        ("s,theta\n0,0.2\n100,0.3\n200,0.3\n", "has 3 data rows"),
+        (
+            "s,theta\n0,0.2\n100,0.2\n50,0.3\n300,0.3\n",
+            "line 4, column 's'",
+        ),
+        (
+            "s,theta\n0,0.2\n100,-1.6\n200,0.3\n300,0.3\n",
+            "line 3, column 'theta'",
+        ),
+    ] {
+        let bad = dir.join("bad path.csv");
+        std::fs::write(&bad, text).unwrap();
+        let i = instance("bad path");
+        assert_eq!(
+            i.set_string(&[vr::PATH_TABLE], &[bad.to_str().unwrap()]),
+            fmi2OK
+        );
+        assert_eq!(i.initialize(0.0, None), fmi2Error);
+        let m = i.messages();
+        assert!(
+            m.iter().any(|(s, _, t)| *s == fmi2Error
+                && t.contains("pathTable")
+                && t.contains("bad path.csv")
+                && t.contains(needle)),
+            "{needle}: {m:?}"
+        );
+    }
+
+    let tight = dir.join("tight.csv");
+    std::fs::write(
+        &tight,
+        "s,theta\n0,0.35\n250,0.4\n500,0.6\n750,0.9\n1000,1.0\n",
+    )
+    .unwrap();
+    let i = instance("tight");
+    assert_eq!(
+        i.set_string(&[vr::PATH_TABLE], &[tight.to_str().unwrap()]),
+        fmi2OK
+    );
+    assert_eq!(i.initialize(0.0, None), fmi2OK);
+    let mut t = 0.0;
+    let status = loop {
+        let s = i.do_step(t, 0.1);
+        if s != fmi2OK {
+            break s;
+        }
+        t += 0.1;
+        assert!(t < 3.0, "no discard");
+    };
+    assert_eq!(status, fmi2Discard);
+    let last = i.last_successful_time().unwrap();
+    assert!(last > t && last < t + 0.1);
+    let m = i.messages();
+    assert!(
+        m.iter().any(|(s, c, text)| *s == fmi2Discard
+            && c == "logStatusDiscard"
+            && text.contains("leaves the validity range")),
+        "{m:?}"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
+}

@@ -86,6 +86,72 @@ fn flown_with_the_guidance_command_it_stays_near_the_line() {
     i.free_state(s);
 }
 
+/// On the example's curved path (pathTable = path.csv), fed the guidance's
+/// command for that path, the plant stays on the path: its deviation (the
+/// signed normal distance) stays small, pathDistance is the guidance's x,
+/// gamma is the path's angle; a state restored continues bit for bit.
+#[test]
+fn on_the_curved_path_it_stays_on_the_path() {
+    let (aero, mass) = example_tables();
+    let p = Parameters::paper_example(23_000.0);
+    let table = rocket_guidance::tables::parse_path(
+        rocket_guidance::params::EXAMPLE_PATH_CSV,
+        "data/path.csv",
+    )
+    .unwrap();
+    let path = rocket_guidance::path::Path::from_table(&table).unwrap();
+    let tr = Guidance::new(
+        Arc::new(p.build_on(&aero, &mass, path).unwrap()),
+        SolverOptions::default(),
+    )
+    .unwrap()
+    .run(25.0);
+    let i = instance(false);
+    assert_eq!(i.set_string(&[vr::PATH_TABLE], &["path.csv"]), fmi2OK);
+    assert_eq!(i.initialize(0.0, Some(25.0)), fmi2OK, "{:?}", i.messages());
+    let out = [
+        vr::DEVIATION,
+        vr::PATH_DISTANCE,
+        vr::X,
+        vr::GAMMA,
+        vr::DOWNRANGE,
+        vr::H,
+    ];
+    let (mut worst, mut worst_s, mut worst_gamma) = (0.0f64, 0.0f64, 0.0f64);
+    let mut saved = None;
+    for (k, w) in tr.samples.windows(2).enumerate() {
+        assert_eq!(
+            i.set_real(&[vr::BETA], &[0.5 * (w[0].beta + w[1].beta)]),
+            fmi2OK
+        );
+        assert_eq!(i.do_step(w[0].t, w[1].t - w[0].t), fmi2OK);
+        let o = i.get_real(&out).unwrap();
+        assert_eq!(o[1], o[2], "x is pathDistance");
+        worst = worst.max(o[0].abs());
+        worst_s = worst_s.max((o[1] - w[1].x).abs());
+        worst_gamma = worst_gamma.max((o[3] - w[1].gamma).abs());
+        if k == 5000 {
+            saved = Some((i.get_state().unwrap(), k));
+        }
+    }
+    println!(
+        "curved: max |deviation| {worst:.3e} m, max |pathDistance - x| {worst_s:.3e} m, max |gamma - theta| {worst_gamma:.3e} rad"
+    );
+    // Measured 1.3e-5 m (the midpoint hold; the line's test is the same).
+    assert!(worst < 1e-3, "deviation {worst} m");
+    assert!(worst_s < 1e-3 && worst_gamma < 1e-6);
+    // Rollback to t = 5 s and fly the same inputs again: identical outputs.
+    let end = i.get_real(&out).unwrap();
+    let (state, k0) = saved.unwrap();
+    assert_eq!(i.set_state(&state), fmi2OK);
+    for w in tr.samples.windows(2).skip(k0 + 1) {
+        i.set_real(&[vr::BETA], &[0.5 * (w[0].beta + w[1].beta)]);
+        assert_eq!(i.do_step(w[0].t, w[1].t - w[0].t), fmi2OK);
+    }
+    assert_eq!(i.get_real(&out).unwrap(), end);
+    i.free_state(state);
+}
+
 #[test]
 fn a_wrong_thrust_leaves_the_line() {
     let i = instance(false);
