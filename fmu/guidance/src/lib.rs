@@ -10,7 +10,7 @@
 //!
 //! Measured state (`stateSource = measured`): at the start of every
 //! `fmi2DoStep` the solver's distance x and speed V are replaced by the inputs
-//! `x_in` (m along the line) and `V_in` (m/s); the α history (and so α̇, α̈
+//! `x_in` (m along the path: RocketPlant's `x`) and `V_in` (m/s); the α history (and so α̇, α̈
 //! through the backward differences) is the solver's own. Nothing else is
 //! taken from the inputs. With `stateSource = internal` the inputs are ignored.
 

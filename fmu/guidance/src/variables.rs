@@ -160,7 +160,7 @@ const VARIABLES: [Variable; PARAMETERS.len() + OWN.len()] = concat(PARAMETERS, O
 /// The unit's description.
 pub static INFO: ModelInfo = ModelInfo {
     model_identifier: "RocketGuidance",
-    description: "Command law of a canard rocket on a straight line through the atmosphere (A. Codoban's method): \
+    description: "Command law of a canard rocket on a straight line (A. Codoban's method) or a curved path through the atmosphere: \
 the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast",
     version: env!("CARGO_PKG_VERSION"),
     log_categories: &[
@@ -212,8 +212,11 @@ exactly on the thrust breakpoints t_a - t_tr and t_a. The outputs at t = startTi
 <h2>Conventions</h2>
 <ul>
 <li>SI units; angles in rad (display unit deg). Time counts from ignition at the experiment's start time.</li>
-<li>x is the distance along the commanded line, tilted theta above the horizontal; h = h0 + x sin(theta).</li>
-<li>alpha: from the velocity to the body axis; beta: canard deflection; both nose-up positive. q = d(alpha)/dt.</li>
+<li>x is the distance along the commanded path: the line tilted theta above the horizontal (h = h0 + x sin(theta)), or the
+arc length of the path of <code>pathTable</code>, whose angle is gamma = theta(x) and curvature kappa = d(theta)/ds (positive turning up).</li>
+<li>alpha: from the velocity to the body axis; beta: canard deflection; both nose-up positive. q is the pitch rate,
+d(alpha)/dt + kappa V (d(alpha)/dt on the line); q0 and eps0 are the initial pitch rate and acceleration.</li>
+<li>A curvature the rocket cannot fly makes alpha leave |alpha| &lt; 0.2 rad: a discard, as below.</li>
 <li>Moments about the fixed body point F; xi (mass table) is the distance from F to the centre of mass, positive when F lies aft of it.</li>
 <li>stateSource = measured: at the start of each step the solver's x and V are replaced by x_in and V_in; the alpha history is the solver's own.</li>
 <li>A step the solver cannot finish (alpha leaving |alpha| &lt; 0.2 rad, no convergence) returns fmi2Discard; the unit stays at its last good
@@ -222,4 +225,7 @@ internal point, which fmi2GetRealStatus(fmi2LastSuccessfulTime) reports.</li>
 <h2>Tables</h2>
 <p><code>aeroTable</code> (header <code>mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq</code>) and <code>massTable</code> (header
 <code>t,J,xi</code>) are paths, absolute or relative to the resources folder; the bundled <code>resources/aero.csv</code> and
-<code>resources/mass.csv</code> describe a notional rocket, not the paper's (its figures are lost).</p>"#;
+<code>resources/mass.csv</code> describe a notional rocket, not the paper's (its figures are lost). <code>pathTable</code>
+(header <code>s,theta</code>: arc length in m from the start of the path at altitude h0, the first row at s = 0, and the
+path angle in rad; at least 4 rows) is empty for the straight line at theta; the bundled <code>resources/path.csv</code> is a
+pitch-over from 25 to 15 deg over 8 km. The path is the cubic spline through the rows, straight beyond the last.</p>"#;
