@@ -156,11 +156,24 @@ impl Model {
         self.launch.h0 + self.path.position(x).1
     }
 
-    /// The altitude and sin γ at x.
+    /// The altitude and sin γ at x (what a Runge-Kutta stage needs).
     #[inline(always)]
     fn altitude_sin(&self, x: f64, hint: &mut usize) -> (f64, f64) {
         let (z, sin) = self.path.z_sin_hinted(x, hint);
         (self.launch.h0 + z, sin)
+    }
+
+    /// The altitude, the path's angle and curvature, and the downrange
+    /// distance at x, from one look-up (on the line: eq. (8) and θ).
+    #[inline(always)]
+    fn geometry(&self, x: f64, hint: &mut usize) -> (f64, PathPoint, f64) {
+        match &self.path {
+            Path::Line(l) => (self.launch.h0 + x * l.sin, l.point(), x * l.cos),
+            Path::Curve(c) => {
+                let (px, pz) = c.position(x, hint);
+                (self.launch.h0 + pz, c.point(x, hint), px)
+            }
+        }
     }
 
     /// The look-ups at (t, x, V) under the law of `stage`.
@@ -186,9 +199,9 @@ impl Model {
         stage: Stage,
         hints: &mut Hints,
     ) -> Result<Conditions, GuidanceError> {
-        let (h, _, air) = self.air(t, x, v, None, hints)?;
-        let path = self.path.point_hinted(x, &mut hints.path);
-        let downrange = self.path.position_hinted(x, &mut hints.path).0;
+        check_speed(t, v)?;
+        let (h, path, downrange) = self.geometry(x, &mut hints.path);
+        let air = self.air(t, h, None, hints)?;
         let (mach, qd) = self.mach_qd(&air, v);
         let (aero, clamp) = self.aero.coeffs_hinted(mach, &mut hints.aero);
         let veh = self.vehicle.at_hinted(t, stage, &mut hints.mass);
@@ -222,23 +235,16 @@ impl Model {
         })
     }
 
-    /// The altitude, sin γ and the air at (x, V), after checking V > 0 (the
-    /// checks of every look-up); near `reference` (altitude, density) when
+    /// The air at altitude h; near `reference` (altitude, density) when
     /// given (see [`Atmosphere::near`]).
     #[inline(always)]
     fn air(
         &self,
         t: f64,
-        x: f64,
-        v: f64,
+        h: f64,
         reference: Option<(f64, f64)>,
         hints: &mut Hints,
-    ) -> Result<(f64, f64, AirState), GuidanceError> {
-        if v.is_nan() || v <= 0.0 {
-            crate::cold::rare();
-            return Err(GuidanceError::NonPositiveSpeed { t, v });
-        }
-        let (h, sin_gamma) = self.altitude_sin(x, &mut hints.path);
+    ) -> Result<AirState, GuidanceError> {
         let near = reference.and_then(|r| self.atmosphere.near(h, r, hints.atmosphere));
         let air = match near {
             Some(air) => air,
@@ -247,7 +253,7 @@ impl Model {
                 .at_hinted(h, &mut hints.atmosphere)
                 .map_err(|source| GuidanceError::Altitude { t, source })?,
         };
-        Ok((h, sin_gamma, air))
+        Ok(air)
     }
 
     /// The Mach number V/a and qd = ½ρV²S, grouped so that V enters last:
@@ -283,7 +289,9 @@ impl Model {
         reference: Option<(f64, f64)>,
         hints: &mut Hints,
     ) -> Result<f64, GuidanceError> {
-        let (_, sin_gamma, air) = self.air(t, x, v, reference, hints)?;
+        check_speed(t, v)?;
+        let (h, sin_gamma) = self.altitude_sin(x, &mut hints.path);
+        let air = self.air(t, h, reference, hints)?;
         let (mach, qd) = self.mach_qd(&air, v);
         let ([cd0, kd, cdfd], _) = self.aero.drag_hinted(mach, &mut hints.aero);
         let (mass, thrust) = self.vehicle.mass_thrust(t, stage);
@@ -339,6 +347,16 @@ impl Model {
         (thrust * cos_alpha - qd * (cd_zero + kd * alpha * alpha)) * (1.0 / mass)
             - self.g * sin_gamma
     }
+}
+
+/// V > 0, the check of every look-up.
+#[inline(always)]
+fn check_speed(t: f64, v: f64) -> Result<(), GuidanceError> {
+    if v.is_nan() || v <= 0.0 {
+        crate::cold::rare();
+        return Err(GuidanceError::NonPositiveSpeed { t, v });
+    }
+    Ok(())
 }
 
 /// The drag coefficient at zero incidence under `stage`: C_D0, plus the base

@@ -76,7 +76,9 @@ impl Line {
         }
     }
 
-    fn point(&self) -> PathPoint {
+    /// The line's angle, κ = κ' = 0.
+    #[inline]
+    pub(crate) fn point(&self) -> PathPoint {
         PathPoint {
             gamma: self.theta,
             sin: self.sin,
@@ -393,7 +395,8 @@ impl Curve {
         s >= 0.0 && s <= self.end_point[0]
     }
 
-    fn point(&self, s: f64, hint: &mut usize) -> PathPoint {
+    #[inline]
+    pub(crate) fn point(&self, s: f64, hint: &mut usize) -> PathPoint {
         if !self.inside(s) {
             return if s < 0.0 { self.start } else { self.end }.point();
         }
@@ -409,7 +412,8 @@ impl Curve {
         }
     }
 
-    fn position(&self, s: f64, hint: &mut usize) -> (f64, f64) {
+    #[inline]
+    pub(crate) fn position(&self, s: f64, hint: &mut usize) -> (f64, f64) {
         if s < 0.0 || s.is_nan() {
             return (s * self.start.cos, s * self.start.sin);
         }
@@ -588,40 +592,40 @@ mod tests {
 
     /// ∫ f over [a, b] by adaptive Simpson, to `tol`.
     fn simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
-        fn rec(
-            f: &dyn Fn(f64) -> f64,
-            a: f64,
-            b: f64,
-            fa: f64,
-            fm: f64,
-            fb: f64,
+        /// One interval: its ends and midpoint with their values, its
+        /// Simpson estimate.
+        struct Piece {
+            a: (f64, f64),
+            m: (f64, f64),
+            b: (f64, f64),
             whole: f64,
-            tol: f64,
-            depth: u32,
-        ) -> f64 {
-            let m = 0.5 * (a + b);
-            let (lm, rm) = (0.5 * (a + m), 0.5 * (m + b));
-            let (flm, frm) = (f(lm), f(rm));
-            let left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
-            let right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
-            if depth == 0 || (left + right - whole).abs() <= 15.0 * tol {
-                return left + right + (left + right - whole) / 15.0;
+        }
+        fn rec(f: &dyn Fn(f64) -> f64, p: Piece, tol: f64, depth: u32) -> f64 {
+            let half = |a: (f64, f64), b: (f64, f64)| {
+                let m = 0.5 * (a.0 + b.0);
+                let fm = f(m);
+                Piece {
+                    a,
+                    m: (m, fm),
+                    b,
+                    whole: (b.0 - a.0) / 6.0 * (a.1 + 4.0 * fm + b.1),
+                }
+            };
+            let (l, r) = (half(p.a, p.m), half(p.m, p.b));
+            let sum = l.whole + r.whole;
+            if depth == 0 || (sum - p.whole).abs() <= 15.0 * tol {
+                return sum + (sum - p.whole) / 15.0;
             }
-            rec(f, a, m, fa, flm, fm, left, tol / 2.0, depth - 1)
-                + rec(f, m, b, fm, frm, fb, right, tol / 2.0, depth - 1)
+            rec(f, l, tol / 2.0, depth - 1) + rec(f, r, tol / 2.0, depth - 1)
         }
         let (fa, fm, fb) = (f(a), f(0.5 * (a + b)), f(b));
-        rec(
-            f,
-            a,
-            b,
-            fa,
-            fm,
-            fb,
-            (b - a) / 6.0 * (fa + 4.0 * fm + fb),
-            tol,
-            40,
-        )
+        let p = Piece {
+            a: (a, fa),
+            m: (0.5 * (a + b), fm),
+            b: (b, fb),
+            whole: (b - a) / 6.0 * (fa + 4.0 * fm + fb),
+        };
+        rec(f, p, tol, 40)
     }
 
     /// The position is the integral of the tangent: against adaptive
