@@ -60,10 +60,12 @@ class Unit:
 
 
 def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0,
-                     zero_first_input=False, path_table=""):
+                     zero_first_input=False, path_table="", hold=False):
     """The closed loop on a Python master; returns a dict of arrays over time.
     With zero_first_input, the plant's beta is 0 during the first step, as on
-    fmpy's SSP master (whose connectors start at 0 and are applied after each step)."""
+    fmpy's SSP master (whose connectors start at 0 and are applied after each step).
+    With hold, the plant is given RocketGuidance's beta_hold (the mean of the
+    command over the coming step) instead of beta."""
     shared = {"T0": thrust, "pathTable": path_table}
     g = Unit(GUIDANCE, "guidance", {**shared, "stateSource": 2 if measured else 1})
     p = Unit(PLANT, "plant", {**shared, "thrustFactor": thrust_factor})
@@ -81,7 +83,8 @@ def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.
     for k in range(n):
         t = k * step
         # Connections at the communication point, then both step (Jacobi).
-        p.set("beta", 0.0 if (zero_first_input and k == 0) else g.get("beta")[0])
+        command = g.get("beta_hold" if hold else "beta")[0]
+        p.set("beta", 0.0 if (zero_first_input and k == 0) else command)
         if measured:
             x, v = p.get("x", "V")
             g.set("x_in", x)
@@ -207,7 +210,7 @@ def closed_loop_ssp_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_fact
         return {"time": np.arange(n + 1) * step, "deviation": dev}
 
 
-def closed_loop_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0):
+def closed_loop_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0, hold=False):
     """The closed loop on libcosimpy (the Open Simulation Platform's libcosim)."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
@@ -222,7 +225,7 @@ def closed_loop_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1
     ex.real_initial_value(pi, pvr["T0"], thrust)
     ex.real_initial_value(pi, pvr["thrustFactor"], thrust_factor)
     ex.integer_initial_value(gi, gvr["stateSource"], 2 if measured else 1)
-    assert ex.connect_real_variables(gi, gvr["beta"], pi, pvr["beta"]) == 0
+    assert ex.connect_real_variables(gi, gvr["beta_hold" if hold else "beta"], pi, pvr["beta"]) == 0
     if measured:
         assert ex.connect_real_variables(pi, pvr["x"], gi, gvr["x_in"]) == 0
         assert ex.connect_real_variables(pi, pvr["V"], gi, gvr["V_in"]) == 0

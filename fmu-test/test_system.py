@@ -81,3 +81,27 @@ def test_the_loop_flies_the_curved_path():
     assert worst > np.max(np.abs(line["deviation"]))
     # It flew a different path: x along it differs from the line's.
     assert np.max(np.abs(curved["alpha"] - line["alpha"])) > 1e-3
+
+
+@pytest.mark.parametrize("thrust", [23000.0, 50000.0, 100000.0])
+def test_beta_hold_keeps_the_plant_on_the_line(thrust):
+    """For masters that hold inputs over a step (this one, fmpy's, libcosim):
+    connecting RocketGuidance's beta_hold instead of beta. Over 25 s, perfect
+    model: targets 1e-4 m at H = 1 ms and 1e-3 m at 10 ms (measured 2.0e-5,
+    4.0e-5, 8.6e-5 m at 1 ms and 2.0e-5, 4.0e-5, 9.0e-5 m at 10 ms); beta held
+    instead misses both (3.3e-2 m and 0.33 m at 23 kN)."""
+    for step, bound in [(1e-3, 1e-4), (1e-2, 1e-3)]:
+        held = rocketsim.closed_loop_fmpy(thrust=thrust, step=step, hold=True)
+        plain = rocketsim.closed_loop_fmpy(thrust=thrust, step=step)
+        assert np.max(np.abs(held["deviation"])) <= bound, (step, np.max(np.abs(held["deviation"])))
+        assert np.max(np.abs(plain["deviation"])) > bound, (step, np.max(np.abs(plain["deviation"])))
+
+
+def test_beta_hold_through_libcosimpy():
+    """The same through libcosim (its own fixed-step master, which holds the
+    connected value over each step): H = 10 ms, 25 s; measured 2.0e-5 m with
+    beta_hold against 0.33 m with beta."""
+    held = rocketsim.closed_loop_cosim(step=1e-2, hold=True)
+    plain = rocketsim.closed_loop_cosim(step=1e-2)
+    assert np.max(np.abs(held["deviation"])) <= 1e-3
+    assert np.max(np.abs(plain["deviation"])) > 1e-3

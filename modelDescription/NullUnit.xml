@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NullUnit" guid="{19ea091e-2e66-2c38-572f-892e447127f1}" description="Does no work: y = u (a benchmark floor)" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NullUnit" guid="{b1a98ab0-5f4b-234d-de41-f7c83323ab89}" description="Does no work: y = u (a benchmark floor)" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NullUnit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <LogCategories>
     <Category name="logStatusError" description="Errors"/>
@@ -22,7 +22,7 @@
       <Unknown index="2" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="2"/>
+      <Unknown index="2" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -110,7 +110,6 @@ struct Sub {
 /// A curved path: the spline of θ(s), the position pieces, the straight end.
 #[derive(Debug, Clone)]
 pub struct Curve {
-    source: String,
     rows: Vec<[f64; 2]>,
     knots: Vec<f64>,
     /// θ on each knot interval: `[a, b, c, d]`, θ = a + b u + c u² + d u³.
@@ -145,17 +144,6 @@ impl Path {
     /// Whether this is the straight line.
     pub fn is_line(&self) -> bool {
         matches!(self, Path::Line(_))
-    }
-
-    /// The table the curve came from (None for the line).
-    pub fn table(&self) -> Option<PathTable> {
-        match self {
-            Path::Line(_) => None,
-            Path::Curve(c) => Some(PathTable {
-                source: c.source.clone(),
-                rows: c.rows.clone(),
-            }),
-        }
     }
 
     /// Angle and curvature at arc length `s`.
@@ -253,7 +241,6 @@ impl Curve {
             })
             .collect();
         let mut c = Curve {
-            source: table.source.clone(),
             rows,
             knots,
             pieces,
@@ -751,6 +738,7 @@ mod tests {
             "{e}"
         );
         assert!(curve(&[(0.0, 0.2), (10.0, 0.2), (20.0, 0.2), (30.0, 0.2)]).is_line());
+        assert!(!wavy().is_line());
         for rows in [
             vec![[0.0, 0.1], [1.0, 0.1], [2.0, 0.2]],
             vec![[0.0, 0.1], [1.0, 0.1], [1.0, 0.2], [3.0, 0.2]],

@@ -470,24 +470,37 @@ impl ModelInfo {
             }
             w.write_event(Event::End(BytesEnd::new("ModelVariables")))?;
 
-            // Outputs have no direct feedthrough from the inputs: an output at
-            // the end of a step depends on the inputs at the step's start only.
+            // The real dependencies, so that an importer sees no algebraic
+            // loop where there is none:
+            // * Outputs: no direct feedthrough from the inputs: an output at
+            //   a communication point depends on the inputs set before the
+            //   step that ended there, not on those set after it (empty list).
+            // * InitialUnknowns: the outputs at initialization are computed
+            //   from the parameters alone (the inputs are read at each step,
+            //   not at initialization): the parameters' indices.
             w.write_event(Event::Start(BytesStart::new("ModelStructure")))?;
-            let outputs: Vec<usize> = self
-                .variables
+            let indices = |c: Causality| -> Vec<usize> {
+                self.variables
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, v)| v.causality == c)
+                    .map(|(i, _)| i + 1)
+                    .collect()
+            };
+            let outputs = indices(Causality::Output);
+            let parameters = indices(Causality::Parameter)
                 .iter()
-                .enumerate()
-                .filter(|(_, v)| v.causality == Causality::Output)
-                .map(|(i, _)| i + 1)
-                .collect();
-            for section in ["Outputs", "InitialUnknowns"] {
+                .map(|i| i.to_string())
+                .collect::<Vec<_>>()
+                .join(" ");
+            for (section, dependencies) in
+                [("Outputs", ""), ("InitialUnknowns", parameters.as_str())]
+            {
                 w.write_event(Event::Start(BytesStart::new(section)))?;
                 for i in &outputs {
                     let mut u = BytesStart::new("Unknown");
                     u.push_attribute(("index", i.to_string().as_str()));
-                    if section == "Outputs" {
-                        u.push_attribute(("dependencies", ""));
-                    }
+                    u.push_attribute(("dependencies", dependencies));
                     w.write_event(Event::Empty(u))?;
                 }
                 w.write_event(Event::End(BytesEnd::new(section)))?;

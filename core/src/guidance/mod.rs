@@ -240,6 +240,78 @@ impl State {
 /// state restored anywhere continues bit for bit.
 pub const REANCHOR_STEPS: u64 = 64;
 
+/// What the command β delivers over an interval `[t0, t0 + duration]`: its
+/// integral and its first moment about the end. A zero-order hold of the
+/// value `integral / duration` (the mean) gives the rocket the same impulse
+/// `∫ β dt` as the command; the moment is what the hold's timing within the
+/// interval changes (RocketGuidance's `beta_hold` pays both back over the
+/// next steps). From the solver's points with β linear between them
+/// (**approximation**: the trapezoid rule, error `duration Δt² max|β̈| / 12`).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Impulse {
+    /// Length of the interval, s.
+    pub duration: f64,
+    /// `∫ β dt`, rad·s.
+    pub integral: f64,
+    /// `∫ (t0 + duration − t) β dt`, rad·s².
+    pub moment: f64,
+}
+
+impl Impulse {
+    /// The mean of β over the interval (β itself when it has no length).
+    pub fn mean(&self, beta: f64) -> f64 {
+        if self.duration > 0.0 {
+            self.integral / self.duration
+        } else {
+            beta
+        }
+    }
+}
+
+/// Accumulates an [`Impulse`] from the points of a run.
+#[derive(Debug, Clone, Copy)]
+pub struct ImpulseMeter {
+    t0: f64,
+    t: f64,
+    beta: f64,
+    integral: f64,
+    /// `∫ (t − t0) β dt`.
+    weighted: f64,
+}
+
+impl ImpulseMeter {
+    /// Starts at the point (t0, β0).
+    pub fn new(t0: f64, beta0: f64) -> Self {
+        ImpulseMeter {
+            t0,
+            t: t0,
+            beta: beta0,
+            integral: 0.0,
+            weighted: 0.0,
+        }
+    }
+
+    /// The next point; β linear from the last one (exact integrals of the
+    /// linear pieces).
+    pub fn add(&mut self, t: f64, beta: f64) {
+        let (a, b) = (self.t - self.t0, t - self.t0);
+        let w = t - self.t;
+        self.integral += 0.5 * w * (self.beta + beta);
+        self.weighted += w / 6.0 * (a * (2.0 * self.beta + beta) + b * (self.beta + 2.0 * beta));
+        (self.t, self.beta) = (t, beta);
+    }
+
+    /// The impulse from t0 to the last point.
+    pub fn finish(&self) -> Impulse {
+        let duration = self.t - self.t0;
+        Impulse {
+            duration,
+            integral: self.integral,
+            moment: duration * self.integral - self.weighted,
+        }
+    }
+}
+
 /// The solver: a shared model and its own state.
 #[derive(Debug, Clone)]
 pub struct Guidance {
@@ -563,6 +635,16 @@ impl Guidance {
         Ok(())
     }
 
+    /// Looks `h` seconds ahead without moving: the command's [`Impulse`]
+    /// over `[t, t + h]` and the solver at its end (a clone stepped there,
+    /// the same numbers as stepping this one).
+    pub fn look_ahead(&self, h: f64) -> Result<(Impulse, Guidance), GuidanceError> {
+        let mut ahead = self.clone();
+        let mut meter = ImpulseMeter::new(self.state.t, self.state.sample.beta);
+        ahead.step_to(self.state.t + h, |s| meter.add(s.t, s.beta))?;
+        Ok((meter.finish(), ahead))
+    }
+
     /// Runs from the current point to `t_final`, keeping every point.
     pub fn run(&mut self, t_final: f64) -> Trajectory {
         let mut samples = vec![self.state.sample];
@@ -750,6 +832,53 @@ impl Guidance {
 mod tests {
     use super::*;
     use crate::cold::shortcuts::{self, HINT, NEAR, REUSE};
+
+    /// The meter integrates piecewise-linear β exactly: on uneven points of a
+    /// linear function, the integral and the moment about the end are the
+    /// closed forms.
+    #[test]
+    fn the_impulse_meter_is_exact_for_linear_beta() {
+        let (t0, b0, slope) = (3.7, 0.02, -0.15);
+        let beta = |t: f64| b0 + slope * (t - t0);
+        let mut m = ImpulseMeter::new(t0, beta(t0));
+        let mut t = t0;
+        for w in [0.001, 0.0003, 0.002, 0.0017, 0.0005] {
+            t += w;
+            m.add(t, beta(t));
+        }
+        let imp = m.finish();
+        let d = t - t0;
+        let integral = b0 * d + slope * d * d / 2.0;
+        // ∫ (t0 + d − τ)(b0 + slope (τ − t0)) dτ = b0 d²/2 + slope d³/6.
+        let moment = b0 * d * d / 2.0 + slope * d * d * d / 6.0;
+        assert!((imp.duration - d).abs() < 1e-15);
+        assert!((imp.integral - integral).abs() < 1e-17, "{imp:?}");
+        assert!((imp.moment - moment).abs() < 1e-19, "{imp:?} vs {moment}");
+        assert_eq!(imp.mean(0.5), imp.integral / imp.duration);
+        assert_eq!(ImpulseMeter::new(1.0, 0.25).finish().mean(0.25), 0.25);
+    }
+
+    /// Looking ahead moves nothing, and ends where stepping ends, to the bit.
+    #[test]
+    fn looking_ahead_equals_stepping() {
+        let model = Arc::new(Model::paper_example(50_000.0).unwrap());
+        let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
+        g.step_to(2.595, |_| {}).unwrap();
+        let before = *g.state();
+        // Across the tail-off breakpoint at 2.6 s.
+        let (imp, ahead) = g.look_ahead(0.02).unwrap();
+        assert_eq!(*g.state(), before);
+        let mut betas = vec![(g.current().t, g.current().beta)];
+        g.step_to(2.615, |s| betas.push((s.t, s.beta))).unwrap();
+        assert_eq!(ahead.state(), g.state());
+        let trapezoid: f64 = betas
+            .windows(2)
+            .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
+            .sum();
+        assert!((imp.integral - trapezoid).abs() < 1e-15);
+        assert!((imp.duration - 0.02).abs() < 1e-12);
+        assert!(imp.mean(0.0) > 0.0);
+    }
 
     /// The performance shortcuts engage on the example's path: the inner
     /// Runge-Kutta stages take the density by the series from the step's

@@ -24,7 +24,7 @@ mod variables;
 use fmi2_slave::{Log, Model, StepOutcome, types::fmi2Status};
 pub use rocket_fmu_common::bundled_tables;
 use rocket_fmu_common::{Rocket, SavedTables, Tables, decode, encode};
-use rocket_guidance::guidance::{Guidance, State};
+use rocket_guidance::guidance::{Guidance, Impulse, ImpulseMeter, State};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
@@ -79,6 +79,17 @@ struct Run {
     start_time: f64,
     /// Mach-clamp points already reported.
     clamps_reported: u64,
+    /// `beta_hold`: the mean of β over the next communication step, plus
+    /// what is owed (see [`hold`]).
+    hold: f64,
+    /// What the held values have not yet delivered of the command, over the
+    /// steps so far: `[∫ (β − b) dt, ∫ (t − τ)(β − b) dτ]` (b the held
+    /// value), rad·s and rad·s².
+    owed: [f64; 2],
+    /// The solver at the end of that step, as the look-ahead left it: the
+    /// next `fmi2DoStep` to exactly there (internal state) takes it instead
+    /// of computing the same points again.
+    ahead: Option<(f64, Impulse, Guidance)>,
 }
 
 /// One RocketGuidance instance. (The resources folder is the instance's,
@@ -87,6 +98,8 @@ struct Run {
 pub struct RocketGuidance {
     rocket: Rocket,
     state_source: StateSource,
+    /// `holdStep`: the step `beta_hold` assumes (0: the last one's).
+    hold_step: f64,
     x_in: f64,
     v_in: f64,
     run: Option<Run>,
@@ -98,6 +111,7 @@ pub struct RocketGuidance {
 struct Saved {
     rocket: Rocket,
     state_source: StateSource,
+    hold_step: f64,
     x_in: f64,
     v_in: f64,
     run: Option<SavedRun>,
@@ -109,6 +123,8 @@ struct SavedRun {
     state: State,
     start_time: f64,
     clamps_reported: u64,
+    hold: f64,
+    owed: [f64; 2],
 }
 
 impl RocketGuidance {
@@ -126,12 +142,24 @@ impl RocketGuidance {
 
     fn build(&self, start_time: f64, resources: Option<&Path>) -> Result<Run, String> {
         let tables = self.rocket.load(resources)?;
-        Ok(Run {
+        let mut run = Run {
             solver: self.new_solver(&tables)?,
             tables: Arc::new(tables),
             start_time,
             clamps_reported: 0,
-        })
+            hold: 0.0,
+            owed: [0.0; 2],
+            ahead: None,
+        };
+        // Before the first step its size is unknown: holdStep, or the
+        // default experiment's step.
+        let h = if self.hold_step > 0.0 {
+            self.hold_step
+        } else {
+            INFO.default_experiment.2
+        };
+        look_ahead(&mut run, h);
+        Ok(run)
     }
 
     fn measured(&self) -> bool {
@@ -186,6 +214,39 @@ fn discarded(run: &Run, e: rocket_guidance::GuidanceError) -> StepOutcome {
     }
 }
 
+/// `beta_hold` for the next `h` seconds from the solver's current point,
+/// and the look-ahead kept for the next step: `(end time, impulse, solver
+/// there)`. Where the solver cannot get there (the next step will be a
+/// discard), the command itself is held.
+fn look_ahead(run: &mut Run, h: f64) {
+    match run.solver.look_ahead(h) {
+        Ok((impulse, ahead)) => {
+            run.hold = hold(impulse.mean(run.solver.current().beta), run.owed, h);
+            run.ahead = Some((run.solver.current().t + h, impulse, ahead));
+        }
+        Err(_) => {
+            run.hold = run.solver.current().beta;
+            run.ahead = None;
+        }
+    }
+}
+
+/// The value to hold over the next step of size `h`: the command's mean
+/// there, plus what is owed. Holding the mean gives each step the command's
+/// impulse `∫ β dt`; what a step of another size than assumed leaves
+/// (`owed[0]`), and the timing error of holding a constant (`owed[1]`, the
+/// first moment: a constant delivers its impulse at the step's middle, the
+/// command where it is), would otherwise add up: through the pitch
+/// dynamics, a moment error is an attitude error that the lift turns into a
+/// drift from the path. `u h = 1.5 owed[0] + owed[1]/h` pays both back in
+/// two steps: the error map `(o0, o1/h) → ((1 − k0) o0 − k1 o1/h,
+/// (1 − k0/2) o0 + (1 − k1/2) o1/h)` of the owed quantities after a step with
+/// `u h = k0 o0 + k1 o1/h` has both eigenvalues 0 for k0 = 1.5, k1 = 1
+/// (dead-beat).
+fn hold(mean: f64, owed: [f64; 2], h: f64) -> f64 {
+    mean + (1.5 * owed[0] + owed[1] / h) / h
+}
+
 /// The Real outputs in value-reference order, `alpha` (vr::ALPHA) to `mass`
 /// (vr::MASS).
 fn outputs(s: &rocket_guidance::guidance::Sample) -> [f64; 9] {
@@ -217,6 +278,7 @@ impl Model for RocketGuidance {
         RocketGuidance {
             rocket,
             state_source: StateSource::Internal,
+            hold_step: 0.0,
             x_in: p.launch.x0,
             v_in: p.launch.v0,
             run: None,
@@ -241,6 +303,8 @@ impl Model for RocketGuidance {
         match r {
             vr::X_IN => self.x_in,
             vr::V_IN => self.v_in,
+            vr::HOLD_STEP => self.hold_step,
+            vr::BETA_HOLD => self.run.as_ref().map_or(0.0, |r| r.hold),
             // Outputs: before fmi2ExitInitializationMode, the launch values
             // where they are parameters and 0 where they are computed.
             vr::ALPHA => out(|s| s.alpha, 0.0),
@@ -283,6 +347,7 @@ impl Model for RocketGuidance {
         match r {
             vr::X_IN => self.x_in = v,
             vr::V_IN => self.v_in = v,
+            vr::HOLD_STEP => self.hold_step = v,
             _ => {}
         }
     }
@@ -309,6 +374,12 @@ impl Model for RocketGuidance {
         resources: Option<&Path>,
         log: &impl Log,
     ) -> Result<(), String> {
+        if !(self.hold_step.is_finite() && self.hold_step >= 0.0) {
+            return Err(format!(
+                "parameter holdStep = {} is invalid: expected a finite step >= 0 s (0: the last communication step's size)",
+                self.hold_step
+            ));
+        }
         let run = self.build(start_time, resources)?;
         if log.enabled("logSolver") {
             let s = run.solver.current();
@@ -343,7 +414,22 @@ impl Model for RocketGuidance {
             };
         }
         let target = t + h - run.start_time;
-        let result = run.solver.step_to(target, |_| {});
+        // The look-ahead computed these very points if it went to exactly
+        // this target from this state (internal state only: a measured x and
+        // V change the start).
+        // The command's impulse over the step, for what beta_hold owes.
+        let from = *run.solver.current();
+        let (result, impulse) = match run.ahead.take() {
+            Some((end, impulse, ahead)) if !measured && end == target => {
+                run.solver = ahead;
+                (Ok(()), impulse)
+            }
+            _ => {
+                let mut meter = ImpulseMeter::new(from.t, from.beta);
+                let r = run.solver.step_to(target, |s| meter.add(s.t, s.beta));
+                (r, meter.finish())
+            }
+        };
         let d = &run.solver.state().diagnostics;
         let clamps = d.mach_below + d.mach_above;
         if clamps > run.clamps_reported {
@@ -353,7 +439,21 @@ impl Model for RocketGuidance {
             log_step(run, log);
         }
         match result {
-            Ok(()) => StepOutcome::Done,
+            Ok(()) => {
+                // The master held the beta_hold given before this step.
+                let (b, d) = (run.hold, impulse.duration);
+                run.owed = [
+                    run.owed[0] + impulse.integral - b * d,
+                    run.owed[1] + run.owed[0] * d + impulse.moment - b * d * d / 2.0,
+                ];
+                let next = if self.hold_step > 0.0 {
+                    self.hold_step
+                } else {
+                    h
+                };
+                look_ahead(run, next);
+                StepOutcome::Done
+            }
             Err(e) => discarded(run, e),
         }
     }
@@ -362,6 +462,7 @@ impl Model for RocketGuidance {
         let saved = Saved {
             rocket: self.rocket.clone(),
             state_source: self.state_source,
+            hold_step: self.hold_step,
             x_in: self.x_in,
             v_in: self.v_in,
             run: self.run.as_ref().map(|r| SavedRun {
@@ -369,6 +470,8 @@ impl Model for RocketGuidance {
                 state: *r.solver.state(),
                 start_time: r.start_time,
                 clamps_reported: r.clamps_reported,
+                hold: r.hold,
+                owed: r.owed,
             }),
         };
         encode(&saved)
@@ -379,6 +482,7 @@ impl Model for RocketGuidance {
         let mut m = RocketGuidance {
             rocket: saved.rocket,
             state_source: saved.state_source,
+            hold_step: saved.hold_step,
             x_in: saved.x_in,
             v_in: saved.v_in,
             run: None,
@@ -394,6 +498,11 @@ impl Model for RocketGuidance {
                 tables: Arc::new(tables),
                 start_time: r.start_time,
                 clamps_reported: r.clamps_reported,
+                hold: r.hold,
+                owed: r.owed,
+                // Not saved: the next step computes its points afresh (the
+                // same numbers).
+                ahead: None,
             });
         }
         Ok(m)

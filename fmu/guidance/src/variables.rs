@@ -17,6 +17,8 @@ pub mod vr {
     // Real inputs
     pub const X_IN: u32 = 20;
     pub const V_IN: u32 = 21;
+    // Real parameter of the unit
+    pub const HOLD_STEP: u32 = 19;
     // Real outputs
     pub const ALPHA: u32 = 30;
     pub const BETA: u32 = 31;
@@ -30,13 +32,14 @@ pub mod vr {
     pub const GAMMA: u32 = 50;
     pub const KAPPA: u32 = 51;
     pub const DOWNRANGE: u32 = 52;
+    pub const BETA_HOLD: u32 = 53;
     // Integer and Enumeration
     pub const STATE_SOURCE: u32 = 2;
     pub const ITERATIONS: u32 = 30;
     pub const STAGE: u32 = 31;
 }
 
-const OWN: [Variable; 17] = [
+const OWN: [Variable; 19] = [
     Variable {
         name: "stateSource",
         vr: vr::STATE_SOURCE,
@@ -120,6 +123,24 @@ const OWN: [Variable; 17] = [
         of_unit(None, Unit::RadPerM),
         "Curvature of the path at x, d(theta)/ds, positive turning upward (0 on the straight line)",
     ),
+    output(
+        "beta_hold",
+        vr::BETA_HOLD,
+        of_unit(None, Unit::Rad),
+        "For masters that hold inputs over a step: the mean of the command beta over the next communication step (of size holdStep, or the last step's), from the solver's own look-ahead; hold this at the plant",
+    ),
+    Variable {
+        name: "holdStep",
+        vr: vr::HOLD_STEP,
+        description: "The communication step beta_hold averages over, s (>= 0; 0: the size of the last fmi2DoStep, and before the first one the default experiment's step)",
+        causality: Parameter,
+        variability: Fixed,
+        kind: Kind::Real {
+            start: Some(0.0),
+            unit: Some("s"),
+            display_unit: None,
+        },
+    },
     output(
         "downrange",
         vr::DOWNRANGE,

@@ -743,3 +743,85 @@ fn the_path_table() {
     );
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// `beta_hold`: held over each step, it delivers the command's impulse
+/// `∫ β dt` and its first moment (the double integral), which holding
+/// `beta` does not: checked against the library's own points. The
+/// look-ahead reused by the next step gives the same numbers as stepping
+/// afresh (a state round trip drops it); a bad `holdStep` is refused by name.
+#[test]
+fn beta_hold_delivers_the_commands_impulse() {
+    use rocket_guidance::guidance::ImpulseMeter;
+    let (aero, mass) = rocket_guidance::model::example_tables();
+    let p = Parameters::paper_example(23_000.0);
+    let mut lib = Guidance::new(
+        Arc::new(p.build(&aero, &mass).unwrap()),
+        SolverOptions::default(),
+    )
+    .unwrap();
+    let h = 0.01;
+    let a = instance("hold");
+    assert_eq!(a.set_real(&[vr::HOLD_STEP], &[h]), fmi2OK);
+    assert_eq!(a.initialize(0.0, None), fmi2OK);
+    let b = instance("hold, afresh");
+    assert_eq!(b.set_real(&[vr::HOLD_STEP], &[h]), fmi2OK);
+    assert_eq!(b.initialize(0.0, None), fmi2OK);
+    let out = [vr::BETA, vr::BETA_HOLD, vr::ALPHA, vr::V, vr::X];
+    // Owed [∫ (β − b), ∫∫ (β − b)] for b = beta_hold and for b = beta.
+    let (mut hold, mut plain) = ([0.0f64; 2], [0.0f64; 2]);
+    let (mut worst_hold, mut worst_plain) = ([0.0f64; 2], [0.0f64; 2]);
+    for k in 0..300 {
+        let t = k as f64 * h;
+        let from = *lib.current();
+        let mut m = ImpulseMeter::new(from.t, from.beta);
+        lib.step_to(t + h, |s| m.add(s.t, s.beta)).unwrap();
+        let imp = m.finish();
+        let v = a.get_real(&out).unwrap();
+        assert_eq!(v[0], from.beta);
+        assert_eq!(v, b.get_real(&out).unwrap(), "t = {t}");
+        for (o, held, worst) in [
+            (&mut hold, v[1], &mut worst_hold),
+            (&mut plain, v[0], &mut worst_plain),
+        ] {
+            let d = imp.duration;
+            *o = [
+                o[0] + imp.integral - held * d,
+                o[1] + o[0] * d + imp.moment - held * d * d / 2.0,
+            ];
+            for i in 0..2 {
+                worst[i] = worst[i].max(o[i].abs());
+            }
+        }
+        assert_eq!(a.do_step(t, h), fmi2OK);
+        let s = b.get_state().unwrap();
+        let bytes = b.serialize(&s).unwrap();
+        b.free_state(s);
+        let s = b.deserialize(&bytes).unwrap();
+        assert_eq!(b.set_state(&s), fmi2OK);
+        b.free_state(s);
+        assert_eq!(b.do_step(t, h), fmi2OK);
+    }
+    println!("owed over 3 s at 10 ms: beta_hold {worst_hold:?}, beta {worst_plain:?}");
+    // Held: what is owed stays at about one step's moment error (measured
+    // 1.1e-7 rad s and 1.5e-9 rad s², at the tail-off); holding β falls
+    // behind by half a step of the command's change, more each step
+    // (8.8e-5, 1.4e-4).
+    assert!(
+        worst_hold[0] < 1e-6 && worst_hold[1] < 1e-8,
+        "{worst_hold:?}"
+    );
+    assert!(
+        worst_plain[0] > 1e-5 && worst_plain[1] > 1e-5,
+        "{worst_plain:?}"
+    );
+    let i = instance("bad hold");
+    assert_eq!(i.set_real(&[vr::HOLD_STEP], &[-1.0]), fmi2OK);
+    assert_eq!(i.initialize(0.0, None), fmi2Error);
+    assert!(
+        i.messages()
+            .iter()
+            .any(|(_, _, t)| t.contains("holdStep = -1")),
+        "{:?}",
+        i.messages()
+    );
+}

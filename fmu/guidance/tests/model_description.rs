@@ -156,6 +156,8 @@ fn published_value_references_are_kept() {
         ("gamma", 50),
         ("kappa", 51),
         ("downrange", 52),
+        ("beta_hold", 53),
+        ("holdStep", 19),
         ("iterations", 30),
         ("stage", 31),
     ];
@@ -164,4 +166,49 @@ fn published_value_references_are_kept() {
         assert_eq!(v.map(|v| v.vr), Some(*vr), "{name}");
     }
     assert_eq!(INFO.variables.len(), published.len());
+}
+
+/// ModelStructure: the outputs have no direct feedthrough (dependencies=""),
+/// and at initialization they depend on the parameters only, not on the
+/// inputs (so the measured loop, plant x and V into x_in and V_in, is no
+/// algebraic loop for an importer).
+#[test]
+fn the_model_structure_declares_the_real_dependencies() {
+    use fmi2_slave::description::Causality;
+    let xml = INFO.model_description();
+    let index = |c: Causality| -> Vec<usize> {
+        INFO.variables
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == c)
+            .map(|(i, _)| i + 1)
+            .collect()
+    };
+    let section = |name: &str| {
+        let a = xml.find(&format!("<{name}>")).unwrap();
+        let b = xml.find(&format!("</{name}>")).unwrap();
+        xml[a..b].to_string()
+    };
+    let params: Vec<String> = index(Causality::Parameter)
+        .iter()
+        .map(|i| i.to_string())
+        .collect();
+    let inputs = index(Causality::Input);
+    assert!(!inputs.is_empty());
+    for (name, deps) in [
+        ("Outputs", String::new()),
+        ("InitialUnknowns", params.join(" ")),
+    ] {
+        let s = section(name);
+        for o in index(Causality::Output) {
+            let want = format!("<Unknown index=\"{o}\" dependencies=\"{deps}\"/>");
+            assert!(s.contains(&want), "{name}: {want}");
+        }
+        for i in &inputs {
+            assert!(
+                !deps.split(' ').any(|d| d == i.to_string()),
+                "{name} depends on input {i}"
+            );
+        }
+    }
 }

@@ -11,17 +11,28 @@ use fmi2_host::{Fmu, in_process};
 use fmi2_slave::types::fmi2Status::fmi2OK;
 use rocket_guidance_fmu::vr;
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 struct Counting;
 
-static COUNTING: AtomicBool = AtomicBool::new(false);
+thread_local! {
+    /// Counting on this thread only: the test harness's own threads may
+    /// allocate meanwhile (its main thread waiting on a channel does, now and
+    /// then, on a loaded machine), which is not the unit's doing.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
 static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
+
+fn counting() -> bool {
+    // `try_with`: during thread teardown the slot may be gone.
+    COUNTING.try_with(Cell::get).unwrap_or(false)
+}
 
 // SAFETY: forwards to the system allocator; only counts.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
+        if counting() {
             ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
         }
         unsafe { System.alloc(l) }
@@ -30,7 +41,7 @@ unsafe impl GlobalAlloc for Counting {
         unsafe { System.dealloc(p, l) }
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
+        if counting() {
             ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
         }
         unsafe { System.realloc(p, l, n) }
@@ -57,7 +68,7 @@ fn do_step_and_get_real_allocate_nothing() {
     let vrs = [vr::ALPHA, vr::BETA, vr::V];
     let mut out = [0.0; 3];
     ALLOCATIONS.store(0, Ordering::SeqCst);
-    COUNTING.store(true, Ordering::SeqCst);
+    COUNTING.with(|c| c.set(true));
     for k in 0..25_000 {
         // SAFETY: a live instance, arrays of the right length.
         let (s1, s2) = unsafe {
@@ -68,7 +79,7 @@ fn do_step_and_get_real_allocate_nothing() {
         };
         assert!(s1 == fmi2OK && s2 == fmi2OK);
     }
-    COUNTING.store(false, Ordering::SeqCst);
+    COUNTING.with(|c| c.set(false));
     assert_eq!(
         ALLOCATIONS.load(Ordering::SeqCst),
         0,
@@ -78,8 +89,8 @@ fn do_step_and_get_real_allocate_nothing() {
     // The counter has teeth: the same step with the solver trace on allocates.
     // SAFETY: a live instance; NULL categories with n = 0 means all.
     unsafe { assert_eq!((a.fmi2SetDebugLogging)(i.c, 1, 0, std::ptr::null()), fmi2OK) };
-    COUNTING.store(true, Ordering::SeqCst);
+    COUNTING.with(|c| c.set(true));
     assert_eq!(i.do_step(25.0, 1e-3), fmi2OK);
-    COUNTING.store(false, Ordering::SeqCst);
+    COUNTING.with(|c| c.set(false));
     assert!(ALLOCATIONS.load(Ordering::SeqCst) > 0);
 }
