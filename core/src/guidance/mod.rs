@@ -858,6 +858,28 @@ mod tests {
         assert_eq!(ImpulseMeter::new(1.0, 0.25).finish().mean(0.25), 0.25);
     }
 
+    /// The path's rates: none where the path is straight, γ̇ = κV and
+    /// γ̈ = κ'V² + κV̇ where either κ or κ' is not zero (a point where the
+    /// curvature passes through zero still has its γ̈).
+    #[test]
+    fn the_path_rates_are_those_of_the_path() {
+        let model = Model::paper_example(50_000.0).unwrap();
+        let mut k = model.conditions(0.5, 400.0, 950.0, Stage::Powered).unwrap();
+        assert_eq!(path_rates(&model, &k, 0.01), None);
+        let v_dot = model.v_dot(&k, 0.01);
+        k.path.kappa = 0.0;
+        k.path.dkappa = 2e-9;
+        assert_eq!(
+            path_rates(&model, &k, 0.01),
+            Some((0.0, 2e-9 * (950.0 * 950.0)))
+        );
+        k.path.kappa = -3e-5;
+        k.path.dkappa = 0.0;
+        let (gd, gdd) = path_rates(&model, &k, 0.01).unwrap();
+        assert_eq!(gd, -3e-5 * 950.0);
+        assert!((gdd - (-3e-5 * v_dot)).abs() <= 1e-18, "{gdd}");
+    }
+
     /// Looking ahead moves nothing, and ends where stepping ends, to the bit.
     #[test]
     fn looking_ahead_equals_stepping() {
