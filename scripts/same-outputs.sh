@@ -15,7 +15,8 @@
 # A CSV whose header gained columns (the curved path's gamma, kappa,
 # downrange, pathDistance) is compared on the base's columns, by name, each
 # cell byte for byte, and the added columns are listed.
-# Compared within 2 %: the instructions of one 25-s run of the example
+# Compared within 2 % (or INSTRUCTIONS_TOLERANCE, a fraction, when a change
+# adds work on purpose): the instructions of one 25-s run of the example
 # (valgrind callgrind on the one_run example, whole process).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -87,11 +88,11 @@ done
 echo "$n CSV files compared byte for byte"
 ib=$(cat "$work/base/instructions")
 ih=$(cat "$work/head/instructions")
-python3 - "$ib" "$ih" <<'PY' || fail=1
+python3 - "$ib" "$ih" "${INSTRUCTIONS_TOLERANCE:-0.02}" <<'PY' || fail=1
 import sys
-b, h = int(sys.argv[1]), int(sys.argv[2])
+b, h, tol = int(sys.argv[1]), int(sys.argv[2]), float(sys.argv[3])
 r = h / b - 1
-print(f"instructions of one 25-s run: base {b}, head {h}: {r:+.3%} ({(h - b) / 25000:+.1f} per step)")
-sys.exit(0 if abs(r) <= 0.02 else 1)
+print(f"instructions of one 25-s run: base {b}, head {h}: {r:+.3%} ({(h - b) / 25000:+.1f} per step; tolerance {tol:.1%})")
+sys.exit(0 if abs(r) <= tol else 1)
 PY
 if [ "$fail" = 0 ]; then echo "same outputs"; else echo "OUTPUTS DIFFER"; exit 1; fi
