@@ -98,7 +98,7 @@ pub struct Sample {
     pub stage: Stage,
     /// Flight-path angle γ = θ(x), rad.
     pub gamma: f64,
-    /// Curvature of the path κ = dθ/ds at x, 1/m.
+    /// Curvature of the path κ = dθ/ds at x, rad/m (positive turning up).
     pub kappa: f64,
     /// Horizontal distance from the start of the path, m.
     pub downrange: f64,
@@ -198,8 +198,8 @@ impl State {
         .all(|v| v.is_finite());
         if !finite || self.v <= 0.0 {
             return Err(format!(
-                "t = {}, x = {}, V = {}, t0 = {} must be finite with V > 0",
-                self.t, self.x, self.v, self.t0
+                "t = {}, x = {}, V = {}, t0 = {}, the rates at t0 {:?} must be finite with V > 0",
+                self.t, self.x, self.v, self.t0, self.rates0
             ));
         }
         if self.count == 0 {
