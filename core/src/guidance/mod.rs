@@ -880,6 +880,23 @@ mod tests {
         assert!((gdd - (-3e-5 * v_dot)).abs() <= 1e-18, "{gdd}");
     }
 
+    /// The body's differences: α's, with the path's γ̇ and γ̈ added to the
+    /// known parts; α's own where the path is straight.
+    #[test]
+    fn the_body_differences_add_the_path_rates() {
+        let d = Differences {
+            b1: 1500.0,
+            b2: -0.25,
+            c1: 2e6,
+            c2: 3.5,
+        };
+        assert_eq!(body(&d, None), d);
+        let b = body(&d, Some((0.01, -0.002)));
+        assert_eq!((b.b1, b.c1), (d.b1, d.c1));
+        assert_eq!((b.b2, b.c2), (-0.25 + 0.01, 3.5 - 0.002));
+        assert_eq!(b.rate(0.1), d.rate(0.1) + 0.01);
+    }
+
     /// Looking ahead moves nothing, and ends where stepping ends, to the bit.
     #[test]
     fn looking_ahead_equals_stepping() {
