@@ -803,11 +803,12 @@ fn beta_hold_delivers_the_commands_impulse() {
     }
     println!("owed over 3 s at 10 ms: beta_hold {worst_hold:?}, beta {worst_plain:?}");
     // Held: what is owed stays at about one step's moment error (measured
-    // 1.1e-7 rad s and 1.5e-9 rad s², at the tail-off); holding β falls
+    // 1.1e-7 rad s and 1.5e-9 rad s², at the tail-off; without the moment's
+    // payback 5.9e-9 rad s², a mutant caught by this bound); holding β falls
     // behind by half a step of the command's change, more each step
     // (8.8e-5, 1.4e-4).
     assert!(
-        worst_hold[0] < 1e-6 && worst_hold[1] < 1e-8,
+        worst_hold[0] < 1e-6 && worst_hold[1] < 3e-9,
         "{worst_hold:?}"
     );
     assert!(
