@@ -464,13 +464,12 @@ impl Curve {
         let (mut a, mut b) = (self.sub_s[lo], self.sub_s[hi]);
         let mut s = a;
         for _ in 0..60 {
-            let (along, _, kappa_s) = g(s);
+            let (along, normal, kappa_s) = g(s);
             if along >= 0.0 {
                 a = a.max(s);
             } else {
                 b = b.min(s);
             }
-            let (_, normal, _) = g(s);
             let slope = 1.0 - kappa_s * normal;
             let mut next = s + along / slope;
             if !(next > a && next < b && slope > 0.0) {
