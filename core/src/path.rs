@@ -514,7 +514,7 @@ fn quintic(h: f64, f0: [f64; 3], f1: [f64; 3]) -> [f64; 6] {
 /// Second derivatives of the cubic spline through `(x_i, y_i)` (n ≥ 5)
 /// with the not-a-knot condition at `x_1` and the clamped end
 /// `S'(x_{n−1}) = 0`: the tridiagonal system of the continuity of S' at the
-/// interior knots, by the Thomas algorithm.
+/// interior knots ([`crate::spline::thomas`]).
 fn second_derivatives(x: &[f64], y: &[f64]) -> Vec<f64> {
     let n = y.len();
     let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
@@ -539,16 +539,8 @@ fn second_derivatives(x: &[f64], y: &[f64]) -> Vec<f64> {
     sub[k - 1] = hl;
     diag[k - 1] = 2.0 * hl;
     r[k - 1] = -6.0 * delta[n - 2];
-    for j in 1..k {
-        let w = sub[j] / diag[j - 1];
-        diag[j] -= w * sup[j - 1];
-        r[j] -= w * r[j - 1];
-    }
     let mut m = vec![0.0; n];
-    m[k] = r[k - 1] / diag[k - 1];
-    for j in (0..k - 1).rev() {
-        m[j + 1] = (r[j] - sup[j] * m[j + 2]) / diag[j];
-    }
+    crate::spline::thomas(&sub, &mut diag, &sup, &mut r, &mut m[1..=k]);
     m[0] = ((h0 + h1) * m[1] - h0 * m[2]) / h1;
     m
 }

@@ -166,20 +166,28 @@ fn second_derivatives(h: &[f64], y: &[f64]) -> Vec<f64> {
     let (a, b) = (h[n - 2], h[n - 3]);
     diag[k - 1] += a * (a + b) / b;
     sub[k - 1] -= a * a / b;
-    // Thomas algorithm (k ≥ 2). Row 0's sub and row k−1's sup are outside.
+    let mut m = vec![0.0; n];
+    thomas(&sub, &mut diag, &sup, &mut r, &mut m[1..=k]);
+    m[0] = ((h0 + h1) * m[1] - h0 * m[2]) / h1;
+    m[n - 1] = ((a + b) * m[n - 2] - a * m[n - 3]) / b;
+    m
+}
+
+/// Solves the tridiagonal system `sub[j] x[j−1] + diag[j] x[j] + sup[j] x[j+1]
+/// = r[j]`, j = 0…k−1 (row 0's `sub` and row k−1's `sup` unused), by the
+/// Thomas algorithm, into `x` (k ≥ 2; `diag` and `r` are overwritten). For
+/// the diagonally dominant systems of the splines here.
+pub(crate) fn thomas(sub: &[f64], diag: &mut [f64], sup: &[f64], r: &mut [f64], x: &mut [f64]) {
+    let k = diag.len();
     for j in 1..k {
         let w = sub[j] / diag[j - 1];
         diag[j] -= w * sup[j - 1];
         r[j] -= w * r[j - 1];
     }
-    let mut m = vec![0.0; n];
-    m[k] = r[k - 1] / diag[k - 1];
+    x[k - 1] = r[k - 1] / diag[k - 1];
     for j in (0..k - 1).rev() {
-        m[j + 1] = (r[j] - sup[j] * m[j + 2]) / diag[j];
+        x[j] = (r[j] - sup[j] * x[j + 1]) / diag[j];
     }
-    m[0] = ((h0 + h1) * m[1] - h0 * m[2]) / h1;
-    m[n - 1] = ((a + b) * m[n - 2] - a * m[n - 3]) / b;
-    m
 }
 
 #[cfg(test)]
