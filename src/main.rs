@@ -296,7 +296,19 @@ fn solve(model: &Arc<Model>, options: SolverOptions, t_final: f64) -> Result<Tra
 
 use rocket_guidance::model::Model;
 
-fn run_example(out: &Path, dt: f64) -> Result<(), Failure> {
+/// A case of the example: thrust, trajectory, solve time.
+type Case = (f64, Trajectory, std::time::Duration);
+/// A figure set: draws the cases into a directory, returns the files.
+type Figures = fn(&Path, &[(f64, &Trajectory)]) -> Result<Vec<PathBuf>, String>;
+
+/// The example's three thrusts on `path` (the line at θ when `None`), each
+/// written to `out/T<thrust>.csv`; `label` prefixes the errors.
+fn example_cases(
+    out: &Path,
+    dt: f64,
+    path: Option<&rocket_guidance::path::Path>,
+    label: &str,
+) -> Result<Vec<Case>, Failure> {
     std::fs::create_dir_all(out)
         .map_err(|e| input_error(format!("cannot create {}: {e}", out.display())))?;
     let (aero, mass) = model::example_tables();
@@ -304,77 +316,38 @@ fn run_example(out: &Path, dt: f64) -> Result<(), Failure> {
     for thrust in [23_000.0, 50_000.0, 100_000.0] {
         let mut params = Parameters::paper_example(thrust);
         params.solver.dt = dt;
-        let model = Arc::new(params.build(&aero, &mass).map_err(parameter_error)?);
+        let built = match path {
+            None => params.build(&aero, &mass),
+            Some(p) => params.build_on(&aero, &mass, p.clone()),
+        };
+        let model = Arc::new(built.map_err(parameter_error)?);
         let started = std::time::Instant::now();
         let tr = solve(&model, params.solver, 25.0)?;
         let elapsed = started.elapsed();
         for w in tr.diagnostics.warnings(&model) {
-            eprintln!("warning (T0 = {thrust} N): {w}");
+            eprintln!("warning ({label}T0 = {thrust} N): {w}");
         }
-        let path = out.join(format!("T{thrust:.0}.csv"));
-        csv_out::write_file(&path, &tr.samples).map_err(input_error)?;
-        if let Some(e) = &tr.error {
-            return Err(Failure {
-                code: 1,
-                message: format!("T0 = {thrust} N: {e}"),
-            });
-        }
-        cases.push((thrust, tr, elapsed));
-    }
-    let figures = plot::paper_figures(
-        out,
-        &cases.iter().map(|(t, tr, _)| (*t, tr)).collect::<Vec<_>>(),
-    )
-    .map_err(|e| input_error(format!("cannot draw the figures: {e}")))?;
-    println!("{}", summary(&cases));
-    println!(
-        "wrote {} CSVs and {} figures to {}",
-        cases.len(),
-        figures.len(),
-        out.display()
-    );
-    run_curved_example(&out.join("curved"), dt)
-}
-
-/// The curved example: the three thrusts on data/path.csv (a pitch-over from
-/// 25° to 15° over 8 km, then the paper's line), CSVs and figures.
-fn run_curved_example(out: &Path, dt: f64) -> Result<(), Failure> {
-    use rocket_guidance::params::{EXAMPLE_PATH_CSV, PATH_TABLE};
-    std::fs::create_dir_all(out)
-        .map_err(|e| input_error(format!("cannot create {}: {e}", out.display())))?;
-    let (aero, mass) = model::example_tables();
-    let table = tables::parse_path(EXAMPLE_PATH_CSV, &format!("data/{}", PATH_TABLE.resource))
-        .map_err(input_error)?;
-    let path = rocket_guidance::path::Path::from_table(&table).map_err(input_error)?;
-    let mut cases = Vec::new();
-    for thrust in [23_000.0, 50_000.0, 100_000.0] {
-        let mut params = Parameters::paper_example(thrust);
-        params.solver.dt = dt;
-        let model = Arc::new(
-            params
-                .build_on(&aero, &mass, path.clone())
-                .map_err(parameter_error)?,
-        );
-        let started = std::time::Instant::now();
-        let tr = solve(&model, params.solver, 25.0)?;
-        let elapsed = started.elapsed();
         let file = out.join(format!("T{thrust:.0}.csv"));
         csv_out::write_file(&file, &tr.samples).map_err(input_error)?;
         if let Some(e) = &tr.error {
             return Err(Failure {
                 code: 1,
-                message: format!("curved path, T0 = {thrust} N: {e}"),
+                message: format!("{label}T0 = {thrust} N: {e}"),
             });
         }
         cases.push((thrust, tr, elapsed));
     }
-    let figures = plot::path_figures(
+    Ok(cases)
+}
+
+/// The figures drawn by `draw` for the cases, and the summary.
+fn report(out: &Path, cases: &[Case], draw: Figures) -> Result<(), Failure> {
+    let figures = draw(
         out,
         &cases.iter().map(|(t, tr, _)| (*t, tr)).collect::<Vec<_>>(),
     )
     .map_err(|e| input_error(format!("cannot draw the figures: {e}")))?;
-    println!("curved path (data/path.csv):");
-    println!("{}", summary(&cases));
+    println!("{}", summary(cases));
     println!(
         "wrote {} CSVs and {} figures to {}",
         cases.len(),
@@ -384,7 +357,25 @@ fn run_curved_example(out: &Path, dt: f64) -> Result<(), Failure> {
     Ok(())
 }
 
-fn summary(cases: &[(f64, Trajectory, std::time::Duration)]) -> String {
+fn run_example(out: &Path, dt: f64) -> Result<(), Failure> {
+    let cases = example_cases(out, dt, None, "")?;
+    report(out, &cases, plot::paper_figures)?;
+    run_curved_example(&out.join("curved"), dt)
+}
+
+/// The curved example: the three thrusts on data/path.csv (a pitch-over from
+/// 25° to 15° over 8 km, then the paper's line), CSVs and figures.
+fn run_curved_example(out: &Path, dt: f64) -> Result<(), Failure> {
+    use rocket_guidance::params::{EXAMPLE_PATH_CSV, PATH_TABLE};
+    let table = tables::parse_path(EXAMPLE_PATH_CSV, &format!("data/{}", PATH_TABLE.resource))
+        .map_err(input_error)?;
+    let path = rocket_guidance::path::Path::from_table(&table).map_err(input_error)?;
+    let cases = example_cases(out, dt, Some(&path), "curved path, ")?;
+    println!("curved path (data/path.csv):");
+    report(out, &cases, plot::path_figures)
+}
+
+fn summary(cases: &[Case]) -> String {
     use std::fmt::Write;
     let mut s = String::new();
     let _ = writeln!(
