@@ -418,14 +418,14 @@ impl Model for RocketGuidance {
         // this target from this state (internal state only: a measured x and
         // V change the start).
         // The command's impulse over the step, for what beta_hold owes.
-        let from = *run.solver.current();
+        let (t_from, beta_from) = (run.solver.current().t, run.solver.current().beta);
         let (result, impulse) = match run.ahead.take() {
             Some((end, impulse, ahead)) if !measured && end == target => {
                 run.solver = ahead;
                 (Ok(()), impulse)
             }
             _ => {
-                let mut meter = ImpulseMeter::new(from.t, from.beta);
+                let mut meter = ImpulseMeter::new(t_from, beta_from);
                 let r = run.solver.step_to(target, |s| meter.add(s.t, s.beta));
                 (r, meter.finish())
             }
