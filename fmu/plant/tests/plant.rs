@@ -13,13 +13,20 @@ fn so() -> std::path::PathBuf {
     exe.parent().unwrap().join("librocket_plant_fmu.so")
 }
 
+/// The bundled tables in a resources folder, written once per process: the
+/// tests run in threads, and rewriting a file while another test's unit reads
+/// it gave that unit a truncated table now and then.
 fn resources() -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("rg plant {}/resources", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    for (n, t) in rocket_plant_fmu::bundled_tables() {
-        std::fs::write(d.join(n), t).unwrap();
-    }
-    d
+    static DIR: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let d = std::env::temp_dir().join(format!("rg plant {}/resources", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        for (n, t) in rocket_plant_fmu::bundled_tables() {
+            std::fs::write(d.join(n), t).unwrap();
+        }
+        d
+    })
+    .clone()
 }
 
 /// An instance of the dlopened unit with the bundled tables.
