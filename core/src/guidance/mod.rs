@@ -46,6 +46,7 @@ pub mod halving;
 pub mod law;
 pub mod naive;
 pub mod sincos;
+pub mod steer;
 
 use crate::error::GuidanceError;
 use crate::grid;
@@ -60,6 +61,7 @@ use law::{Differences, FixedPoint, IterationOptions};
 use serde::{Deserialize, Serialize};
 use sincos::SinCos;
 use std::sync::Arc;
+use steer::{LineFeedback, Measurement, Steering};
 
 /// The solution at one point of the grid (SI units, radians).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -181,6 +183,9 @@ pub struct State {
     pub sample: Sample,
     /// Counters.
     pub diagnostics: Diagnostics,
+    /// The loop on the measured deviation ([`steer`]; off until
+    /// [`Guidance::steer`] is first called).
+    pub steer: Steering,
 }
 
 impl State {
@@ -219,6 +224,7 @@ impl State {
         if self.count <= 2 && self.hist_t[k - 1] != self.t0 {
             return Err("the startup history does not begin at t0".into());
         }
+        self.steer.check()?;
         // The carried sine and cosine: those of the last α, to well within
         // what the angle addition drifts between re-anchorings (~1e-14).
         let (sin, cos) = self.hist_alpha[0].sin_cos();
@@ -438,6 +444,43 @@ pub(crate) fn path_rates(model: &Model, k: &Conditions, alpha: f64) -> Option<(f
     Some((p.kappa * k.v, p.dkappa * (k.v * k.v) + p.kappa * v_dot))
 }
 
+/// The law's conditions on the steered trajectory ([`steer`]): the flight
+/// path angle `θ(x) + δγ` (gravity's share of G*_κ and of V̇), the
+/// curvature `κ + u_f / V²`. The path's κ' is kept: the loop's share of γ̈
+/// is added by [`steered_rates`].
+#[inline]
+pub(crate) fn steered(model: &Model, k: &Conditions, uf: f64, dgamma: f64) -> Conditions {
+    let mut s = *k;
+    let v2 = k.v * k.v;
+    s.path.gamma = k.path.gamma + dgamma;
+    (s.path.sin, s.path.cos) = s.path.gamma.sin_cos();
+    s.path.kappa = k.path.kappa + uf / v2;
+    s.g_star = (s.veh.mass * model.g * s.path.cos + s.veh.mass * s.path.kappa * v2) / s.qd;
+    s
+}
+
+/// `(γ̇, γ̈)` on the steered trajectory: `γ̇ = κV + u_f/V` (= the steered
+/// κ times V), `γ̈ = κ'V² + κV̇ + u̇_f/V − u_f V̇/V²`, written with the
+/// steered κ as `κ'V² + κ_s V̇ + u̇_f/V − 2 u_f V̇/V²` (V̇ at `alpha`, as in
+/// [`path_rates`]). Without steering, [`path_rates`].
+#[inline]
+pub(crate) fn steered_rates(
+    model: &Model,
+    k: &Conditions,
+    alpha: f64,
+    accel: Option<(f64, f64)>,
+) -> Option<(f64, f64)> {
+    let Some((uf, ufd)) = accel else {
+        return path_rates(model, k, alpha);
+    };
+    let (v, p) = (k.v, &k.path);
+    let v_dot = model.v_dot(k, alpha);
+    Some((
+        p.kappa * v,
+        p.dkappa * (v * v) + p.kappa * v_dot + ufd / v - 2.0 * uf * v_dot / (v * v),
+    ))
+}
+
 /// The differences of the body's pitch rate and acceleration, `q = α̇ + γ̇`,
 /// `ε = α̈ + γ̈`, from those of α (14): the same weights b1, c1, the path's
 /// rates added to b2, c2. Eq. (12') with these is (12) term for term.
@@ -543,6 +586,7 @@ impl Guidance {
                 rates0,
                 sample: s,
                 diagnostics,
+                steer: Steering::default(),
             },
             model,
             options,
@@ -595,6 +639,53 @@ impl Guidance {
         self.state.x = x;
         self.state.v = v;
         Ok(())
+    }
+
+    /// Closes the loop on the measured deviation at the current point
+    /// ([`steer`]): the command `u = −(k_p d + k_d ḋ + k_i ∫d)` with
+    /// `ḋ = V sin(γ_m − θ(x_m))` (V the solver's), held until the next call;
+    /// then `∫d += d · dt` (dt the coming communication step). Returns u,
+    /// m/s². Refused, changing nothing, unless the measurement is finite and
+    /// the design valid.
+    pub fn steer(
+        &mut self,
+        design: &LineFeedback,
+        m: Measurement,
+        dt: f64,
+    ) -> Result<f64, GuidanceError> {
+        use crate::error::require;
+        design.validate()?;
+        require(
+            "deviation_in",
+            m.deviation,
+            true,
+            "a measured deviation in m",
+        )?;
+        require(
+            "gamma_in",
+            m.gamma,
+            true,
+            "a measured flight-path angle in rad",
+        )?;
+        require("x_in", m.x, true, "a measured distance along the path in m")?;
+        require("dt", dt, dt >= 0.0, "a communication step >= 0 s")?;
+        let g = design.gains();
+        let theta = self.model.path.point(m.x).gamma;
+        let d_dot = self.state.v * (m.gamma - theta).sin();
+        let s = &mut self.state.steer;
+        let u = -(g.kp * m.deviation + g.kd * d_dot + g.ki * s.integral);
+        s.on = true;
+        s.rate = design.filter_rate();
+        s.command = u;
+        s.integral += m.deviation * dt;
+        Ok(u)
+    }
+
+    /// The loop's share of the curvature flown at the current point,
+    /// `u_f / V²` (rad/m; 0 before the loop is closed).
+    pub fn feedback_curvature(&self) -> f64 {
+        let s = &self.state;
+        s.steer.filter[2] / (s.v * s.v)
     }
 
     /// Advances to `target` (s) with steps no larger than Δt that land on the
@@ -787,12 +878,34 @@ impl Guidance {
         let alphas = (sc_prev, self.predict(t_mid), self.predict(t_new));
         let start = self.last.as_ref();
         let mut hints = self.hints;
+        // The loop's filter over the step (exact), when steering.
+        let steer = self.state.steer;
+        let filter = steer
+            .on
+            .then(|| (steer.filter_at(0.5 * h), steer.filter_at(h)));
+        // The law's conditions: the path's, or the steered trajectory's
+        // (the Runge-Kutta stages keep the path's: `last` stays unsteered).
+        let law_conditions = |k: &Conditions| -> (Conditions, Option<(f64, f64)>, f64) {
+            match filter {
+                None => (*k, None, 0.0),
+                Some((mid, end)) => {
+                    // δγ̇ = u_f / V by Simpson's rule, V at the middle the
+                    // mean of its ends.
+                    let u0 = steer.filter[2];
+                    let dgamma = steer.dgamma
+                        + h / 6.0 * (u0 / v0 + 8.0 * mid[2] / (v0 + k.v) + end[2] / k.v);
+                    let accel = steer.accel(&end);
+                    (steered(model, k, accel.0, dgamma), Some(accel), dgamma)
+                }
+            }
+        };
         let (x1, v1) = rk_gill_step(model, stage, (t0, x0, v0), h, alphas, start, &mut hints)?;
         let mut k = model.conditions_hinted(t_new, x1, v1, stage, &mut hints)?;
+        let (mut ks, mut accel, mut dgamma) = law_conditions(&k);
         // The body's rates: α's differences plus the path's γ̇, γ̈ (V̇ at the
         // predicted α, see [`path_rates`]).
-        let mut pitch = body(&diff, path_rates(model, &k, alphas.2));
-        let (mut sol, mut sc) = law::solve_from(&FixedPoint::new(&k, &pitch), sc_prev, t_new, it)?;
+        let mut pitch = body(&diff, steered_rates(model, &ks, alphas.2, accel));
+        let (mut sol, mut sc) = law::solve_from(&FixedPoint::new(&ks, &pitch), sc_prev, t_new, it)?;
         let mut iterations = sol.iterations;
         if self.options.corrector {
             let alphas = (
@@ -802,14 +915,15 @@ impl Guidance {
             );
             let (x1, v1) = rk_gill_step(model, stage, (t0, x0, v0), h, alphas, start, &mut hints)?;
             k = model.conditions_hinted(t_new, x1, v1, stage, &mut hints)?;
-            pitch = body(&diff, path_rates(model, &k, sol.alpha));
-            (sol, sc) = law::solve_from(&FixedPoint::new(&k, &pitch), sc, t_new, it)?;
+            (ks, accel, dgamma) = law_conditions(&k);
+            pitch = body(&diff, steered_rates(model, &ks, sol.alpha, accel));
+            (sol, sc) = law::solve_from(&FixedPoint::new(&ks, &pitch), sc, t_new, it)?;
             iterations += sol.iterations;
         }
         let alpha = sol.alpha;
         debug_assert_eq!(sc.angle, alpha);
         let (q, eps) = (pitch.rate(alpha), pitch.accel(alpha));
-        let beta = law::beta_sc(&k, &sc, q, eps)?;
+        let beta = law::beta_sc(&ks, &sc, q, eps)?;
 
         let st = &mut self.state;
         st.t = t_new;
@@ -819,7 +933,11 @@ impl Guidance {
         st.hist_alpha = [alpha, hist_alpha[0], hist_alpha[1]];
         st.sin_cos = [sc.sin, sc.cos];
         st.count += 1;
-        st.sample = sample(&k, alpha, beta, q, eps, iterations, sol.lambda);
+        st.sample = sample(&ks, alpha, beta, q, eps, iterations, sol.lambda);
+        if let Some((_, end)) = filter {
+            st.steer.filter = end;
+            st.steer.dgamma = dgamma;
+        }
         st.diagnostics.steps += 1;
         st.diagnostics.record(&k, iterations, sol.lambda);
         self.last = Some(k);
