@@ -60,15 +60,18 @@ class Unit:
 
 
 def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0,
-                     zero_first_input=False, path_table="", hold=False):
+                     zero_first_input=False, path_table="", hold=False, feedback=False, plant_start=None):
     """The closed loop on a Python master; returns a dict of arrays over time.
     With zero_first_input, the plant's beta is 0 during the first step, as on
     fmpy's SSP master (whose connectors start at 0 and are applied after each step).
     With hold, the plant is given RocketGuidance's beta_hold (the mean of the
-    command over the coming step) instead of beta."""
+    command over the coming step) instead of beta. With feedback, the guidance
+    closes its loop on the plant's deviation, gamma and x (lineFeedback = on).
+    plant_start: more start values of the plant (its model errors)."""
     shared = {"T0": thrust, "pathTable": path_table}
-    g = Unit(GUIDANCE, "guidance", {**shared, "stateSource": 2 if measured else 1})
-    p = Unit(PLANT, "plant", {**shared, "thrustFactor": thrust_factor})
+    g = Unit(GUIDANCE, "guidance", {**shared, "stateSource": 2 if measured else 1,
+                                    "lineFeedback": 2 if feedback else 1})
+    p = Unit(PLANT, "plant", {**shared, "thrustFactor": thrust_factor, **(plant_start or {})})
     g.initialize(stop_time)
     p.initialize(stop_time)
     n = int(round(stop_time / step))
@@ -85,10 +88,12 @@ def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.
         # Connections at the communication point, then both step (Jacobi).
         command = g.get("beta_hold" if hold else "beta")[0]
         p.set("beta", 0.0 if (zero_first_input and k == 0) else command)
-        if measured:
-            x, v = p.get("x", "V")
+        if measured or feedback:
+            x, v, dev, gamma = p.get("x", "V", "deviation", "gamma")
             g.set("x_in", x)
             g.set("V_in", v)
+            g.set("deviation_in", dev)
+            g.set("gamma_in", gamma)
         g.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
         p.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
         record(k + 1, (k + 1) * step)
@@ -191,7 +196,10 @@ def closed_loop_ssp(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0
 
 def closed_loop_ssp_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0):
     """The same SSP package through libcosimpy (CosimExecution.from_ssp_file,
-    which reads the SSD's ParameterBindings)."""
+    which reads the SSD's ParameterBindings, but not those of Enumeration
+    variables, which it ignores: stateSource stays internal there)."""
+    if measured:
+        raise ValueError("libcosim ignores Enumeration variables: it cannot set stateSource = measured")
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     with tempfile.TemporaryDirectory() as d:
@@ -210,8 +218,10 @@ def closed_loop_ssp_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_fact
         return {"time": np.arange(n + 1) * step, "deviation": dev}
 
 
-def closed_loop_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0, hold=False):
-    """The closed loop on libcosimpy (the Open Simulation Platform's libcosim)."""
+def closed_loop_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0, hold=False,
+                      feedback=False, plant_start=None):
+    """The closed loop on libcosimpy (the Open Simulation Platform's libcosim);
+    hold, feedback and plant_start as in closed_loop_fmpy."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
@@ -224,11 +234,20 @@ def closed_loop_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1
     ex.real_initial_value(gi, gvr["T0"], thrust)
     ex.real_initial_value(pi, pvr["T0"], thrust)
     ex.real_initial_value(pi, pvr["thrustFactor"], thrust_factor)
-    ex.integer_initial_value(gi, gvr["stateSource"], 2 if measured else 1)
+    if measured or feedback:
+        # libcosim (0.0.6, and ecos) ignores Enumeration variables: it cannot
+        # set stateSource or lineFeedback (see test_system.py).
+        assert ex.integer_initial_value(gi, gvr["stateSource"], 2 if measured else 1)
+        assert ex.integer_initial_value(gi, gvr["lineFeedback"], 2 if feedback else 1)
+    for name, value in (plant_start or {}).items():
+        assert ex.real_initial_value(pi, pvr[name], value)
     assert ex.connect_real_variables(gi, gvr["beta_hold" if hold else "beta"], pi, pvr["beta"]) == 0
-    if measured:
+    if measured or feedback:
         assert ex.connect_real_variables(pi, pvr["x"], gi, gvr["x_in"]) == 0
         assert ex.connect_real_variables(pi, pvr["V"], gi, gvr["V_in"]) == 0
+    if feedback:
+        assert ex.connect_real_variables(pi, pvr["deviation"], gi, gvr["deviation_in"]) == 0
+        assert ex.connect_real_variables(pi, pvr["gamma"], gi, gvr["gamma_in"]) == 0
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
     n = int(round(stop_time / step))

@@ -16,22 +16,29 @@ def master():
 
 def test_libcosimpy_agrees_with_the_python_master(master):
     """Both are fixed-step Jacobi masters that apply the connections before
-    each step. On the guidance's own state they agree to rounding (5e-12 m);
-    with the measured state the loop feeds rounding-level differences of the
-    communication times (libcosim counts integer nanoseconds) back through the
-    plant, and they grow to about 1e-6 m in 3 s (measured 1.5e-6 m): we allow
-    1e-9 m and 1e-5 m."""
-    for measured, tol in [(False, 1e-9), (True, 1e-5)]:
-        c = rocketsim.closed_loop_cosim(stop_time=STOP, measured=measured)
-        diff = np.max(np.abs(c["deviation"] - master[measured]["deviation"]))
-        assert diff < tol, f"measured={measured}: {diff:.2e} m"
+    each step: on the guidance's own state they agree to rounding (5e-12 m);
+    we allow 1e-9 m."""
+    c = rocketsim.closed_loop_cosim(stop_time=STOP)
+    diff = np.max(np.abs(c["deviation"] - master[False]["deviation"]))
+    assert diff < 1e-9, f"{diff:.2e} m"
 
 
 def test_ssp_through_libcosimpy_agrees_with_the_python_master(master):
-    for measured, tol in [(False, 1e-9), (True, 1e-5)]:
-        c = rocketsim.closed_loop_ssp_cosim(stop_time=STOP, measured=measured)
-        diff = np.max(np.abs(c["deviation"] - master[measured]["deviation"]))
-        assert diff < tol, f"measured={measured}: {diff:.2e} m"
+    c = rocketsim.closed_loop_ssp_cosim(stop_time=STOP)
+    diff = np.max(np.abs(c["deviation"] - master[False]["deviation"]))
+    assert diff < 1e-9, f"{diff:.2e} m"
+
+
+def test_libcosimpy_cannot_set_the_enumerations():
+    """libcosim 0.0.6 ignores Enumeration variables (it says so in its log):
+    setting stateSource or lineFeedback is refused, so on libcosim the units
+    run with their defaults (internal state, no line feedback). When it
+    learns them, this test fails and the measured and feedback loops can be
+    tested there too."""
+    with pytest.raises(AssertionError):
+        rocketsim.closed_loop_cosim(stop_time=0.01, measured=True)
+    with pytest.raises(AssertionError):
+        rocketsim.closed_loop_cosim(stop_time=0.01, feedback=True)
 
 
 def test_ssp_through_fmpy_agrees_with_a_master_of_the_same_semantics():
@@ -105,3 +112,50 @@ def test_beta_hold_through_libcosimpy():
     plain = rocketsim.closed_loop_cosim(step=1e-2)
     assert np.max(np.abs(held["deviation"])) <= 1e-3
     assert np.max(np.abs(plain["deviation"])) > 1e-3
+
+
+# The model errors of the findings: (name, thrustFactor, plant start values,
+# bound on max |deviation| over 25 s with lineFeedback = on). J x 1.05 barely
+# moves the open loop (sub-millimetre), so its bound sits below that.
+MODEL_ERRORS = [
+    ("thrustFactor 0.95", 0.95, {}, 0.1),
+    ("thrustFactor 1.05", 1.05, {}, 0.1),
+    ("cd0Factor 1.10", 1.0, {"cd0Factor": 1.10}, 0.5),
+    ("claFactor 0.95", 1.0, {"claFactor": 0.95}, 0.5),
+    ("cmbFactor 0.90", 1.0, {"cmbFactor": 0.90}, 0.5),
+    ("JFactor 1.05", 1.0, {"JFactor": 1.05}, 2e-4),
+]
+
+
+@pytest.mark.parametrize("step", [1e-3, 1e-2])
+@pytest.mark.parametrize("name,thrust_factor,plant_start,bound", MODEL_ERRORS)
+def test_the_loop_holds_the_line_against_model_errors(name, thrust_factor, plant_start, bound, step):
+    """The plant flies its own errors; RocketGuidance, nominal, closes the loop
+    on the plant's deviation, gamma and x (lineFeedback = on, measured x and V,
+    beta_hold). Without the loop (the same otherwise) every case leaves the
+    bound; with it, each stays inside, at every thrust of the example."""
+    for thrust in (23000.0, 50000.0, 100000.0):
+        run = lambda fb: rocketsim.closed_loop_fmpy(thrust=thrust, step=step, measured=True, hold=True, feedback=fb,
+                                                    thrust_factor=thrust_factor, plant_start=plant_start)
+        on, off = run(True), run(False)
+        worst_on, worst_off = np.max(np.abs(on["deviation"])), np.max(np.abs(off["deviation"]))
+        assert worst_off > bound, (thrust, worst_off)
+        assert worst_on <= bound, (thrust, worst_on)
+
+
+def test_bad_measurements_are_discarded():
+    """A NaN deviation with the loop on: fmi2Discard at the last good point,
+    with the reason; the same input with the loop off is ignored."""
+    from fmpy.fmi1 import FMICallException
+    for feedback in (True, False):
+        g = rocketsim.Unit(rocketsim.GUIDANCE, "g", {"lineFeedback": 2 if feedback else 1})
+        g.initialize(1.0)
+        g.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
+        g.set("deviation_in", float("nan"))
+        if feedback:
+            with pytest.raises(FMICallException, match="discard"):
+                g.fmu.doStep(currentCommunicationPoint=0.01, communicationStepSize=0.01)
+            assert g.fmu.getRealStatus(2) == pytest.approx(0.01)
+        else:
+            g.fmu.doStep(currentCommunicationPoint=0.01, communicationStepSize=0.01)
+        g.close()

@@ -539,7 +539,7 @@ const MAGIC: &[u8; 8] = b"FMI2SNAP";
 /// Version of the serialized snapshot format (2: the guidance solver's state
 /// carries sin α and cos α; 3: the models' part in postcard's encoding, the
 /// atmosphere as its enumeration, no resources folder).
-pub const SNAPSHOT_VERSION: u32 = 4;
+pub const SNAPSHOT_VERSION: u32 = 5;
 
 /// Serializes a snapshot: a self-describing envelope (magic, format version,
 /// model identifier, GUID, machine state, times), the model's bytes, and a

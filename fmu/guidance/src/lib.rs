@@ -13,6 +13,14 @@
 //! `x_in` (m along the path: RocketPlant's `x`) and `V_in` (m/s); the α history (and so α̇, α̈
 //! through the backward differences) is the solver's own. Nothing else is
 //! taken from the inputs. With `stateSource = internal` the inputs are ignored.
+//!
+//! Line feedback (`lineFeedback = on`): at the start of every `fmi2DoStep`
+//! the loop of [`rocket_guidance::guidance::steer`] reads `deviation_in`,
+//! `gamma_in` and `x_in` (RocketPlant's `deviation`, `gamma` and `x`) and
+//! commands the curvature that brings the deviation and its rate back to
+//! zero, on top of the path's, with the gains of `lineBandwidth`,
+//! `lineDamping` and `lineIntegral`. Off, the inputs are ignored and the
+//! numbers are the paper's law's.
 
 #![deny(unsafe_code)]
 
@@ -24,6 +32,7 @@ mod variables;
 use fmi2_slave::{Log, Model, StepOutcome, types::fmi2Status};
 pub use rocket_fmu_common::bundled_tables;
 use rocket_fmu_common::{Rocket, SavedTables, Tables, decode, encode};
+use rocket_guidance::guidance::steer::{LineFeedback, Measurement};
 use rocket_guidance::guidance::{Guidance, Impulse, ImpulseMeter, State};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -70,6 +79,60 @@ impl StateSource {
     }
 }
 
+/// Whether the loop on the measured deviation is closed (the
+/// `lineFeedback` enumeration).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum LineFeedbackMode {
+    /// The paper's feed-forward law.
+    Off,
+    /// The loop on deviation_in, gamma_in and x_in.
+    On,
+}
+
+impl LineFeedbackMode {
+    /// Every item, in the order of their numbers.
+    pub const ALL: [LineFeedbackMode; 2] = [LineFeedbackMode::Off, LineFeedbackMode::On];
+
+    /// The item's name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            LineFeedbackMode::Off => "off",
+            LineFeedbackMode::On => "on",
+        }
+    }
+
+    /// One line on what it means.
+    pub const fn description(self) -> &'static str {
+        match self {
+            LineFeedbackMode::Off => {
+                "The paper's feed-forward law (the inputs deviation_in, gamma_in are ignored)"
+            }
+            LineFeedbackMode::On => {
+                "A curvature commanded on top of the path's from deviation_in, gamma_in and x_in at the start of each step"
+            }
+        }
+    }
+
+    /// The item's value in the enumeration: 1, 2.
+    pub const fn number(self) -> i32 {
+        self as i32 + 1
+    }
+
+    /// The item of value `n`.
+    pub fn from_number(n: i32) -> Option<LineFeedbackMode> {
+        LineFeedbackMode::ALL.into_iter().find(|s| s.number() == n)
+    }
+}
+
+/// The loop's settings and inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Feedback {
+    mode: LineFeedbackMode,
+    design: LineFeedback,
+    deviation_in: f64,
+    gamma_in: f64,
+}
+
 /// The solver once initialized, with the tables it was built on.
 #[derive(Debug, Clone)]
 struct Run {
@@ -102,6 +165,7 @@ pub struct RocketGuidance {
     hold_step: f64,
     x_in: f64,
     v_in: f64,
+    feedback: Feedback,
     run: Option<Run>,
 }
 
@@ -114,6 +178,7 @@ struct Saved {
     hold_step: f64,
     x_in: f64,
     v_in: f64,
+    feedback: Feedback,
     run: Option<SavedRun>,
 }
 
@@ -165,6 +230,10 @@ impl RocketGuidance {
     fn measured(&self) -> bool {
         self.state_source == StateSource::Measured
     }
+
+    fn steering(&self) -> bool {
+        self.feedback.mode == LineFeedbackMode::On
+    }
 }
 
 // The rare paths of a step, out of line (`#[cold]`): the common one stays
@@ -204,13 +273,22 @@ fn log_step(run: &Run, log: &impl Log) {
     );
 }
 
-/// A step the solver refused: where it stopped, and why.
+/// A step the solver refused: where it stopped, and why. With the loop
+/// closed (`deviation`: the measured one), an incidence out of range is the
+/// loop's: the deviation cannot be corrected within the α range.
 #[cold]
 #[inline(never)]
-fn discarded(run: &Run, e: rocket_guidance::GuidanceError) -> StepOutcome {
+fn discarded(run: &Run, e: rocket_guidance::GuidanceError, deviation: Option<f64>) -> StepOutcome {
+    let reason = match (&e, deviation) {
+        (rocket_guidance::GuidanceError::AlphaOutOfRange { .. }, Some(d)) => format!(
+            "line feedback: the measured deviation {d} m cannot be corrected within the incidence range (the loop commands kappa_loop = {} rad/m on top of the path's): {e}",
+            run.solver.feedback_curvature()
+        ),
+        _ => e.to_string(),
+    };
     StepOutcome::Discard {
         reached: run.solver.current().t + run.start_time,
-        reason: e.to_string(),
+        reason,
     }
 }
 
@@ -281,6 +359,12 @@ impl Model for RocketGuidance {
             hold_step: 0.0,
             x_in: p.launch.x0,
             v_in: p.launch.v0,
+            feedback: Feedback {
+                mode: LineFeedbackMode::Off,
+                design: LineFeedback::default(),
+                deviation_in: 0.0,
+                gamma_in: 0.0,
+            },
             run: None,
         }
     }
@@ -304,6 +388,15 @@ impl Model for RocketGuidance {
             vr::X_IN => self.x_in,
             vr::V_IN => self.v_in,
             vr::HOLD_STEP => self.hold_step,
+            vr::DEVIATION_IN => self.feedback.deviation_in,
+            vr::GAMMA_IN => self.feedback.gamma_in,
+            vr::LINE_BANDWIDTH => self.feedback.design.bandwidth,
+            vr::LINE_DAMPING => self.feedback.design.damping,
+            vr::LINE_INTEGRAL => self.feedback.design.integral,
+            vr::KAPPA_LOOP => self
+                .run
+                .as_ref()
+                .map_or(0.0, |r| r.solver.feedback_curvature()),
             vr::BETA_HOLD => self.run.as_ref().map_or(0.0, |r| r.hold),
             // Outputs: before fmi2ExitInitializationMode, the launch values
             // where they are parameters and 0 where they are computed.
@@ -330,6 +423,7 @@ impl Model for RocketGuidance {
         }
         match r {
             vr::STATE_SOURCE => self.state_source.number(),
+            vr::LINE_FEEDBACK => self.feedback.mode.number(),
             vr::ITERATIONS => s.map_or(0, |s| s.iterations as i32),
             vr::STAGE => s.map_or(1, |s| s.stage as i32 + 1),
             _ => 0,
@@ -348,6 +442,11 @@ impl Model for RocketGuidance {
             vr::X_IN => self.x_in = v,
             vr::V_IN => self.v_in = v,
             vr::HOLD_STEP => self.hold_step = v,
+            vr::DEVIATION_IN => self.feedback.deviation_in = v,
+            vr::GAMMA_IN => self.feedback.gamma_in = v,
+            vr::LINE_BANDWIDTH => self.feedback.design.bandwidth = v,
+            vr::LINE_DAMPING => self.feedback.design.damping = v,
+            vr::LINE_INTEGRAL => self.feedback.design.integral = v,
             _ => {}
         }
     }
@@ -361,6 +460,11 @@ impl Model for RocketGuidance {
             && let Some(s) = StateSource::from_number(v)
         {
             self.state_source = s;
+        }
+        if r == vr::LINE_FEEDBACK
+            && let Some(m) = LineFeedbackMode::from_number(v)
+        {
+            self.feedback.mode = m;
         }
     }
 
@@ -380,6 +484,10 @@ impl Model for RocketGuidance {
                 self.hold_step
             ));
         }
+        self.feedback
+            .design
+            .validate()
+            .map_err(|e| format!("parameter {e}"))?;
         let run = self.build(start_time, resources)?;
         if log.enabled("logSolver") {
             let s = run.solver.current();
@@ -401,7 +509,8 @@ impl Model for RocketGuidance {
 
     fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome {
         let measured = self.measured();
-        let (x_in, v_in) = (self.x_in, self.v_in);
+        let steering = self.steering();
+        let (x_in, v_in, fb) = (self.x_in, self.v_in, self.feedback);
         let Some(run) = self.run.as_mut() else {
             return StepOutcome::Error(
                 "no solver: fmi2ExitInitializationMode did not succeed".into(),
@@ -413,6 +522,19 @@ impl Model for RocketGuidance {
                 reason: format!("measured state refused: {e}"),
             };
         }
+        if steering {
+            let m = Measurement {
+                deviation: fb.deviation_in,
+                gamma: fb.gamma_in,
+                x: x_in,
+            };
+            if let Err(e) = run.solver.steer(&fb.design, m, h) {
+                return StepOutcome::Discard {
+                    reached: t,
+                    reason: format!("line feedback: measurement refused: {e}"),
+                };
+            }
+        }
         let target = t + h - run.start_time;
         // The look-ahead computed these very points if it went to exactly
         // this target from this state (internal state only: a measured x and
@@ -420,7 +542,7 @@ impl Model for RocketGuidance {
         // The command's impulse over the step, for what beta_hold owes.
         let (t_from, beta_from) = (run.solver.current().t, run.solver.current().beta);
         let (result, impulse) = match run.ahead.take() {
-            Some((end, impulse, ahead)) if !measured && end == target => {
+            Some((end, impulse, ahead)) if !measured && !steering && end == target => {
                 run.solver = ahead;
                 (Ok(()), impulse)
             }
@@ -454,7 +576,7 @@ impl Model for RocketGuidance {
                 look_ahead(run, next);
                 StepOutcome::Done
             }
-            Err(e) => discarded(run, e),
+            Err(e) => discarded(run, e, steering.then_some(fb.deviation_in)),
         }
     }
 
@@ -465,6 +587,7 @@ impl Model for RocketGuidance {
             hold_step: self.hold_step,
             x_in: self.x_in,
             v_in: self.v_in,
+            feedback: self.feedback,
             run: self.run.as_ref().map(|r| SavedRun {
                 tables: r.tables.save(),
                 state: *r.solver.state(),
@@ -485,6 +608,7 @@ impl Model for RocketGuidance {
             hold_step: saved.hold_step,
             x_in: saved.x_in,
             v_in: saved.v_in,
+            feedback: saved.feedback,
             run: None,
         };
         if let Some(r) = saved.run {

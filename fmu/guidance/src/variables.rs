@@ -17,6 +17,12 @@ pub mod vr {
     // Real inputs
     pub const X_IN: u32 = 20;
     pub const V_IN: u32 = 21;
+    pub const DEVIATION_IN: u32 = 22;
+    pub const GAMMA_IN: u32 = 23;
+    // Real parameters of the loop on the measured deviation
+    pub const LINE_BANDWIDTH: u32 = 24;
+    pub const LINE_DAMPING: u32 = 25;
+    pub const LINE_INTEGRAL: u32 = 26;
     // Real parameter of the unit
     pub const HOLD_STEP: u32 = 19;
     // Real outputs
@@ -33,13 +39,15 @@ pub mod vr {
     pub const KAPPA: u32 = 51;
     pub const DOWNRANGE: u32 = 52;
     pub const BETA_HOLD: u32 = 53;
+    pub const KAPPA_LOOP: u32 = 54;
     // Integer and Enumeration
     pub const STATE_SOURCE: u32 = 2;
+    pub const LINE_FEEDBACK: u32 = 3;
     pub const ITERATIONS: u32 = 30;
     pub const STAGE: u32 = 31;
 }
 
-const OWN: [Variable; 19] = [
+const OWN: [Variable; 26] = [
     Variable {
         name: "stateSource",
         vr: vr::STATE_SOURCE,
@@ -62,6 +70,56 @@ const OWN: [Variable; 19] = [
         vr::V_IN,
         real(Some(900.0), "m/s"),
         "Measured speed, used only when stateSource = measured (> 0)",
+    ),
+    Variable {
+        name: "lineFeedback",
+        vr: vr::LINE_FEEDBACK,
+        description: "off: the paper's feed-forward law; on: the loop on the measured deviation (deviation_in, gamma_in, x_in) commands a curvature on top of the path's",
+        causality: Parameter,
+        variability: Fixed,
+        kind: Kind::Enumeration {
+            declared_type: "LineFeedback",
+            start: Some(crate::LineFeedbackMode::Off.number()),
+        },
+    },
+    input(
+        "deviation_in",
+        vr::DEVIATION_IN,
+        real(Some(0.0), "m"),
+        "Measured normal deviation from the path (RocketPlant's deviation, positive to the left of the direction of flight), used only when lineFeedback = on",
+    ),
+    input(
+        "gamma_in",
+        vr::GAMMA_IN,
+        of_unit(Some(0.0), Unit::Rad),
+        "Measured flight-path angle (RocketPlant's gamma), used only when lineFeedback = on",
+    ),
+    loop_parameter(
+        "lineBandwidth",
+        vr::LINE_BANDWIDTH,
+        2.0,
+        Some("rad/s"),
+        "The loop's natural frequency omega, rad/s (> 0); its command filter sits at 10 omega",
+    ),
+    loop_parameter(
+        "lineDamping",
+        vr::LINE_DAMPING,
+        0.7,
+        None,
+        "The loop's damping ratio zeta (> 0)",
+    ),
+    loop_parameter(
+        "lineIntegral",
+        vr::LINE_INTEGRAL,
+        2.0 / 3.0,
+        Some("rad/s"),
+        "The loop's integral pole a, rad/s (>= 0; 0: no integral action)",
+    ),
+    output(
+        "kappa_loop",
+        vr::KAPPA_LOOP,
+        of_unit(None, Unit::RadPerM),
+        "The loop's share of the curvature flown (kappa minus the path's), rad/m; 0 with lineFeedback = off",
     ),
     output(
         "alpha",
@@ -164,6 +222,39 @@ const OWN: [Variable; 19] = [
     ),
 ];
 
+/// A Real parameter of the loop (fixed, a unit, no display unit).
+const fn loop_parameter(
+    name: &'static str,
+    vr: u32,
+    start: f64,
+    unit: Option<&'static str>,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        name,
+        vr,
+        description,
+        causality: Parameter,
+        variability: Fixed,
+        kind: Kind::Real {
+            start: Some(start),
+            unit,
+            display_unit: None,
+        },
+    }
+}
+
+const LINE_FEEDBACK_ITEMS: [(&str, i32, &str); 2] = {
+    let mut out = [("", 0, ""); 2];
+    let mut i = 0;
+    while i < out.len() {
+        let s = crate::LineFeedbackMode::ALL[i];
+        out[i] = (s.name(), s.number(), s.description());
+        i += 1;
+    }
+    out
+};
+
 const STATE_SOURCE_ITEMS: [(&str, i32, &str); 2] = {
     let mut out = [("", 0, ""); 2];
     let mut i = 0;
@@ -209,6 +300,10 @@ the canard deflection beta(t), incidence alpha(t) and speed V(t) through the pow
         Enumeration {
             name: "StateSource",
             items: &STATE_SOURCE_ITEMS,
+        },
+        Enumeration {
+            name: "LineFeedback",
+            items: &LINE_FEEDBACK_ITEMS,
         },
         Enumeration {
             name: "Stage",

@@ -158,6 +158,13 @@ fn published_value_references_are_kept() {
         ("downrange", 52),
         ("beta_hold", 53),
         ("holdStep", 19),
+        ("lineFeedback", 3),
+        ("deviation_in", 22),
+        ("gamma_in", 23),
+        ("lineBandwidth", 24),
+        ("lineDamping", 25),
+        ("lineIntegral", 26),
+        ("kappa_loop", 54),
         ("iterations", 30),
         ("stage", 31),
     ];
