@@ -60,14 +60,18 @@ class Unit:
 
 
 def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0,
-                     zero_first_input=False, path_table="", hold=False, feedback=False, plant_start=None):
+                     zero_first_input=False, path_table="", hold=False, feedback=False, plant_start=None,
+                     derivatives=False):
     """The closed loop on a Python master; returns a dict of arrays over time.
     With zero_first_input, the plant's beta is 0 during the first step, as on
     fmpy's SSP master (whose connectors start at 0 and are applied after each step).
     With hold, the plant is given RocketGuidance's beta_hold (the mean of the
     command over the coming step) instead of beta. With feedback, the guidance
     closes its loop on the plant's deviation, gamma and x (lineFeedback = on).
-    plant_start: more start values of the plant (its model errors)."""
+    plant_start: more start values of the plant (its model errors). With
+    derivatives, the master also passes beta's first and second derivatives
+    (fmi2GetRealOutputDerivatives -> fmi2SetRealInputDerivatives): the plant
+    follows their polynomial over the step."""
     shared = {"T0": thrust, "pathTable": path_table}
     g = Unit(GUIDANCE, "guidance", {**shared, "stateSource": 2 if measured else 1,
                                     "lineFeedback": 2 if feedback else 1})
@@ -88,6 +92,9 @@ def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.
         # Connections at the communication point, then both step (Jacobi).
         command = g.get("beta_hold" if hold else "beta")[0]
         p.set("beta", 0.0 if (zero_first_input and k == 0) else command)
+        if derivatives:
+            rates = g.fmu.getRealOutputDerivatives([g.vr["beta"]] * 2, [1, 2])
+            p.fmu.setRealInputDerivatives([p.vr["beta"]] * 2, [1, 2], rates)
         if measured or feedback:
             x, v, dev, gamma = p.get("x", "V", "deviation", "gamma")
             g.set("x_in", x)

@@ -191,12 +191,24 @@ impl Plant {
     /// Flies to `target` with the deflection `beta` held. On error the plant
     /// stays at its last good substep.
     pub fn step_to(&mut self, target: f64, beta: f64) -> Result<(), GuidanceError> {
+        self.step_to_with(target, |_| beta)
+    }
+
+    /// Flies to `target` with the deflection a function of time (evaluated
+    /// at the Runge-Kutta stage times: an input that follows a polynomial
+    /// over the step, for instance). On error the plant stays at its last
+    /// good substep.
+    pub fn step_to_with(
+        &mut self,
+        target: f64,
+        beta: impl Fn(f64) -> f64,
+    ) -> Result<(), GuidanceError> {
         while let Some(st) = grid::next_stretch(&self.model.vehicle, self.t, target, self.dt, 0) {
             for k in 1..=st.steps {
                 let t1 = st.time(k);
                 let h = t1 - self.t;
                 let f = |t: f64, y: &State| {
-                    derivatives(&self.model, st.stage, t, y, beta, self.thrust_factor)
+                    derivatives(&self.model, st.stage, t, y, beta(t), self.thrust_factor)
                 };
                 let add = |a: &State, b: &State, s: f64| -> State {
                     std::array::from_fn(|i| a[i] + s * b[i])

@@ -203,6 +203,10 @@ pub struct ModelInfo {
     /// HTML paragraphs for `documentation/index.html`: the method, the
     /// conventions, what the inputs do.
     pub about_html: &'static str,
+    /// `maxOutputDerivativeOrder` (0: fmi2GetRealOutputDerivatives refused).
+    pub max_output_derivative_order: u32,
+    /// `canInterpolateInputs` (false: fmi2SetRealInputDerivatives refused).
+    pub can_interpolate_inputs: bool,
     /// The GUID, once computed: write `GuidCache::new()`.
     pub guid_cache: GuidCache,
 }
@@ -314,12 +318,20 @@ impl ModelInfo {
             w.write_event(Event::Start(root))?;
 
             let mut cs = BytesStart::new("CoSimulation");
+            let order = self.max_output_derivative_order.to_string();
             for (k, v) in [
                 ("modelIdentifier", self.model_identifier),
                 ("needsExecutionTool", "false"),
                 ("canHandleVariableCommunicationStepSize", "true"),
-                ("canInterpolateInputs", "false"),
-                ("maxOutputDerivativeOrder", "0"),
+                (
+                    "canInterpolateInputs",
+                    if self.can_interpolate_inputs {
+                        "true"
+                    } else {
+                        "false"
+                    },
+                ),
+                ("maxOutputDerivativeOrder", order.as_str()),
                 ("canRunAsynchronuously", "false"),
                 ("canBeInstantiatedOnlyOncePerProcess", "false"),
                 ("canNotUseMemoryManagementFunctions", "true"),

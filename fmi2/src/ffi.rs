@@ -730,28 +730,40 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
 
 pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _n: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
 ) -> fmi2Status {
-    guarded!(c, "fmi2SetRealInputDerivatives", |inst| inst.not_provided(
-        "fmi2SetRealInputDerivatives",
-        "inputs are held constant over a step: canInterpolateInputs=\"false\""
-    ))
+    const F: &str = "fmi2SetRealInputDerivatives";
+    guarded!(c, "fmi2SetRealInputDerivatives", |inst| {
+        // SAFETY: the importer's arrays of n elements.
+        let vrs = tri!(unsafe { slice(inst, F, "vr[]", vr, n) });
+        // SAFETY: as above.
+        let orders = tri!(unsafe { slice(inst, F, "order[]", order, n) });
+        // SAFETY: as above.
+        let values = tri!(unsafe { slice(inst, F, "value[]", value, n) });
+        inst.set_input_derivatives(F, vrs, orders, values)
+    })
 }
 
 pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _n: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded!(c, "fmi2GetRealOutputDerivatives", |inst| inst.not_provided(
-        "fmi2GetRealOutputDerivatives",
-        "maxOutputDerivativeOrder=\"0\""
-    ))
+    const F: &str = "fmi2GetRealOutputDerivatives";
+    guarded!(c, "fmi2GetRealOutputDerivatives", |inst| {
+        // SAFETY: the importer's arrays of n elements.
+        let vrs = tri!(unsafe { slice(inst, F, "vr[]", vr, n) });
+        // SAFETY: as above.
+        let orders = tri!(unsafe { slice(inst, F, "order[]", order, n) });
+        // SAFETY: as above, writable.
+        let out = tri!(unsafe { slice_mut(inst, F, "value[]", value, n) });
+        inst.get_output_derivatives(F, vrs, orders, out)
+    })
 }
 
 pub unsafe fn fmi2DoStep<M: Model>(

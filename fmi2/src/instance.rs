@@ -75,6 +75,23 @@ pub trait Model: Clone + Send + 'static {
     ) -> Result<(), String>;
     /// Advances from `t` (the instance's current time) by `h`.
     fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome;
+    /// The `order`-th time derivative (1 ..= the info's
+    /// `max_output_derivative_order`) of the Real output `vr` at the
+    /// current communication point; `None` where the unit provides none for
+    /// this variable (the layer refuses the call, naming it).
+    fn output_derivative(&self, _vr: u32, _order: i32) -> Option<f64> {
+        None
+    }
+    /// Whether the Real input `vr` takes an `order`-th derivative (the
+    /// layer checks `can_interpolate_inputs` first, and calls
+    /// [`Model::set_input_derivative`] only when every pair of the call is
+    /// accepted).
+    fn interpolates(_vr: u32, _order: i32) -> bool {
+        false
+    }
+    /// Sets the `order`-th derivative of the Real input `vr` for the next
+    /// step (called only for pairs [`Model::interpolates`] accepts).
+    fn set_input_derivative(&mut self, _vr: u32, _order: i32, _value: f64) {}
     /// The model's part of a serialized snapshot.
     fn to_bytes(&self) -> Vec<u8>;
     /// The inverse of [`Model::to_bytes`]; refuses what it did not write.
@@ -501,6 +518,94 @@ impl<M: Model> Instance<M> {
             Values::Integer(x) => vrs.iter().zip(x).for_each(|(r, v)| m.set_integer(*r, *v)),
             Values::Boolean(_) => {}
             Values::String(x) => vrs.iter().zip(x).for_each(|(r, v)| m.set_string(*r, v)),
+        }
+        fmi2Status::fmi2OK
+    }
+
+    /// fmi2GetRealOutputDerivatives: every (vr, order) is checked first (a
+    /// Real output, 1 <= order <= maxOutputDerivativeOrder, one the unit
+    /// provides), then all are written.
+    pub fn get_output_derivatives(
+        &self,
+        func: &str,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> fmi2Status {
+        let max = M::info().max_output_derivative_order;
+        for (vr, order) in vrs.iter().zip(orders) {
+            let v = match self.lookup(BaseType::Real, *vr) {
+                Ok(v) => v,
+                Err(e) => return self.error(func, &e),
+            };
+            if v.causality != Causality::Output {
+                return self.error(func, &format!("'{}' is not an output", v.name));
+            }
+            if !(1..=max as i32).contains(order) {
+                return self.error(
+                    func,
+                    &format!(
+                        "order = {order} for '{}': this unit provides orders 1 to {max} (maxOutputDerivativeOrder)",
+                        v.name
+                    ),
+                );
+            }
+            if self.data.model.output_derivative(*vr, *order).is_none() {
+                return self.error(
+                    func,
+                    &format!(
+                        "no derivative of '{}' is available (this unit gives derivatives of the outputs its documentation lists, once initialized)",
+                        v.name
+                    ),
+                );
+            }
+        }
+        for ((vr, order), o) in vrs.iter().zip(orders).zip(out) {
+            *o = self
+                .data
+                .model
+                .output_derivative(*vr, *order)
+                .unwrap_or(f64::NAN);
+        }
+        fmi2Status::fmi2OK
+    }
+
+    /// fmi2SetRealInputDerivatives: refused unless canInterpolateInputs;
+    /// every (vr, order, value) is checked first (a Real input the unit
+    /// interpolates to that order, a finite value), then all are set.
+    pub fn set_input_derivatives(
+        &mut self,
+        func: &str,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> fmi2Status {
+        if !M::info().can_interpolate_inputs {
+            return self.not_provided(
+                func,
+                "inputs are held constant over a step: canInterpolateInputs=\"false\"",
+            );
+        }
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            let v = match self.lookup(BaseType::Real, *vr) {
+                Ok(v) => v,
+                Err(e) => return self.error(func, &e),
+            };
+            if v.causality != Causality::Input || !M::interpolates(*vr, *order) {
+                return self.error(
+                    func,
+                    &format!("'{}' takes no derivative of order {order}", v.name),
+                );
+            }
+            if !value.is_finite() {
+                return self.error(
+                    func,
+                    &format!("the derivative of order {order} of '{}' is {value}", v.name),
+                );
+            }
+        }
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            self.data.model.set_input_derivative(*vr, *order, *value);
         }
         fmi2Status::fmi2OK
     }

@@ -329,6 +329,46 @@ impl Instance {
         }
     }
 
+    /// fmi2GetRealOutputDerivatives of (vr, order) pairs.
+    pub fn get_output_derivatives(
+        &self,
+        vrs: &[u32],
+        orders: &[i32],
+    ) -> Result<Vec<f64>, fmi2Status> {
+        let n = vrs.len().min(orders.len());
+        let mut v = vec![0.0; n];
+        // SAFETY: arrays of (at least) n elements.
+        let s = unsafe {
+            (self.api().fmi2GetRealOutputDerivatives)(
+                self.c,
+                vrs.as_ptr(),
+                n,
+                orders.as_ptr(),
+                v.as_mut_ptr(),
+            )
+        };
+        if s == fmi2Status::fmi2OK {
+            Ok(v)
+        } else {
+            Err(s)
+        }
+    }
+
+    /// fmi2SetRealInputDerivatives of (vr, order, value) triples.
+    pub fn set_input_derivatives(&self, vrs: &[u32], orders: &[i32], v: &[f64]) -> fmi2Status {
+        let n = vrs.len().min(orders.len()).min(v.len());
+        // SAFETY: arrays of (at least) n elements.
+        unsafe {
+            (self.api().fmi2SetRealInputDerivatives)(
+                self.c,
+                vrs.as_ptr(),
+                n,
+                orders.as_ptr(),
+                v.as_ptr(),
+            )
+        }
+    }
+
     /// fmi2DoStep.
     pub fn do_step(&self, t: f64, h: f64) -> fmi2Status {
         // SAFETY: c is a live instance.

@@ -45,6 +45,7 @@ pub mod differences;
 pub mod halving;
 pub mod law;
 pub mod naive;
+pub mod rates;
 pub mod sincos;
 pub mod steer;
 
@@ -186,6 +187,8 @@ pub struct State {
     /// The loop on the measured deviation ([`steer`]; off until
     /// [`Guidance::steer`] is first called).
     pub steer: Steering,
+    /// What the output derivatives need ([`rates`]).
+    pub history: rates::History,
 }
 
 impl State {
@@ -225,6 +228,13 @@ impl State {
             return Err("the startup history does not begin at t0".into());
         }
         self.steer.check()?;
+        self.history.check()?;
+        if self.history.t[0] != self.t {
+            return Err(format!(
+                "the derivatives' history ends at {}, not at t = {}",
+                self.history.t[0], self.t
+            ));
+        }
         // The carried sine and cosine: those of the last α, to well within
         // what the angle addition drifts between re-anchorings (~1e-14).
         let (sin, cos) = self.hist_alpha[0].sin_cos();
@@ -559,6 +569,7 @@ impl Guidance {
             None => [l.q0, l.eps0],
             Some((gd, gdd)) => [l.q0 - gd, l.eps0 - gdd],
         };
+        let history = rates::History::start((t0, beta, model.v_dot(&k, sol.alpha), l.eps0), rates0);
         let mut diagnostics = Diagnostics::default();
         diagnostics.record(&k, sol.iterations, sol.lambda);
         let s = sample(
@@ -587,6 +598,7 @@ impl Guidance {
                 sample: s,
                 diagnostics,
                 steer: Steering::default(),
+                history,
             },
             model,
             options,
@@ -679,6 +691,12 @@ impl Guidance {
         s.command = u;
         s.integral += m.deviation * dt;
         Ok(u)
+    }
+
+    /// The first and second time derivatives of x, V, α, q and β at the
+    /// current point, from the solver's own points ([`rates`]).
+    pub fn output_rates(&self) -> rates::OutputRates {
+        self.state.history.rates(self.state.v)
     }
 
     /// The loop's share of the curvature flown at the current point,
@@ -925,7 +943,14 @@ impl Guidance {
         let (q, eps) = (pitch.rate(alpha), pitch.accel(alpha));
         let beta = law::beta_sc(&ks, &sc, q, eps)?;
 
+        let v_dot = model.v_dot(&ks, alpha);
+        let new_stage = stage != self.state.sample.stage;
         let st = &mut self.state;
+        st.history.push(
+            (t_new, beta, v_dot, eps),
+            [diff.rate(alpha), diff.accel(alpha)],
+            new_stage,
+        );
         st.t = t_new;
         st.x = k.x;
         st.v = k.v;

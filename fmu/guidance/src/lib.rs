@@ -580,6 +580,20 @@ impl Model for RocketGuidance {
         }
     }
 
+    fn output_derivative(&self, r: u32, order: i32) -> Option<f64> {
+        let d = self.run.as_ref()?.solver.output_rates();
+        let pair = match r {
+            vr::ALPHA => d.alpha,
+            vr::BETA => d.beta,
+            vr::V => d.v,
+            vr::X => d.x,
+            vr::Q => d.q,
+            _ => return None,
+        };
+        pair.get(usize::try_from(order).ok()?.checked_sub(1)?)
+            .copied()
+    }
+
     fn to_bytes(&self) -> Vec<u8> {
         let saved = Saved {
             rocket: self.rocket.clone(),

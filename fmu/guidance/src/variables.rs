@@ -316,6 +316,8 @@ the canard deflection beta(t), incidence alpha(t) and speed V(t) through the pow
     ],
     variables: &VARIABLES,
     about_html: ABOUT,
+    max_output_derivative_order: 2,
+    can_interpolate_inputs: false,
     guid_cache: GuidCache::new(),
 };
 

@@ -826,3 +826,55 @@ fn beta_hold_delivers_the_commands_impulse() {
         i.messages()
     );
 }
+
+/// fmi2GetRealOutputDerivatives: orders 1 and 2 of alpha, beta, V, x and q
+/// are the library's [`Guidance::output_rates`] at the same point, to the
+/// bit; other outputs, inputs, order 0 or 3 are refused with the reason.
+#[test]
+fn output_derivatives_are_the_solvers() {
+    let (aero, mass) = rocket_guidance::model::example_tables();
+    let p = Parameters::paper_example(23_000.0);
+    let mut lib = Guidance::new(
+        Arc::new(p.build(&aero, &mass).unwrap()),
+        SolverOptions::default(),
+    )
+    .unwrap();
+    let inst = instance("derivatives");
+    assert_eq!(inst.initialize(0.0, None), fmi2OK);
+    for k in 0..40 {
+        let t = k as f64 * 0.05;
+        assert_eq!(inst.do_step(t, 0.05), fmi2OK);
+        lib.step_to(t + 0.05, |_| {}).unwrap();
+    }
+    let r = lib.output_rates();
+    let vrs = [vr::ALPHA, vr::BETA, vr::V, vr::X, vr::Q];
+    let wanted = [r.alpha, r.beta, r.v, r.x, r.q];
+    for order in [1, 2] {
+        let got = inst.get_output_derivatives(&vrs, &[order; 5]).unwrap();
+        let expected: Vec<f64> = wanted.iter().map(|p| p[order as usize - 1]).collect();
+        assert_eq!(got, expected, "order {order}");
+    }
+    assert!(r.beta.iter().chain(&r.alpha).all(|v| *v != 0.0));
+    inst.messages();
+    for (vrs, orders, why) in [
+        (
+            vec![vr::MACH],
+            vec![1],
+            "no derivative of 'mach' is available",
+        ),
+        (vec![vr::X_IN], vec![1], "not an output"),
+        (vec![vr::BETA], vec![3], "orders 1 to 2"),
+        (vec![vr::BETA, vr::BETA], vec![1, 0], "order = 0"),
+    ] {
+        assert_eq!(inst.get_output_derivatives(&vrs, &orders), Err(fmi2Error));
+        let m = inst.messages();
+        assert!(m.iter().any(|m| m.2.contains(why)), "{why}: {m:?}");
+    }
+    // Refused calls change nothing: the step goes on.
+    assert_eq!(inst.do_step(2.0, 0.05), fmi2OK);
+    // RocketGuidance does not interpolate its inputs.
+    assert_eq!(
+        inst.set_input_derivatives(&[vr::X_IN], &[1], &[900.0]),
+        fmi2Error
+    );
+}

@@ -327,10 +327,9 @@ const FUNCTIONS: [&str; 31] = [
 
 /// Functions that, with valid arguments in an allowed state, cannot succeed
 /// (the unit does not provide them) and say so.
-const NEVER_OK: [&str; 7] = [
+const NEVER_OK: [&str; 6] = [
     "fmi2GetDirectionalDerivative",
     "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
     "fmi2CancelStep",
     "fmi2GetStatus",
     "fmi2GetIntegerStatus",
@@ -386,6 +385,15 @@ fn cases_of(name: &str) -> usize {
                         msgs.iter().any(|(_, _, t)| t.contains("fixed parameter")),
                         "{what}: {msgs:?}"
                     );
+                } else if arg == Arg::Valid && name == "fmi2GetRealOutputDerivatives" {
+                    // Provided once initialized; in the error state (a
+                    // failed initialization) there is no solution to derive.
+                    if state == MachineState::Error {
+                        assert_eq!(status, fmi2Error, "{what}");
+                        assert!(reason_logged, "{what}: {msgs:?}");
+                    } else {
+                        assert_eq!(status, fmi2OK, "{what}: {msgs:?}");
+                    }
                 } else if arg == Arg::Zero {
                     assert!(
                         status <= fmi2Warning,

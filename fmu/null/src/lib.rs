@@ -53,6 +53,8 @@ pub static INFO: ModelInfo = ModelInfo {
     enumerations: &[],
     variables: VARIABLES,
     about_html: "<p>A unit that does no work, as the floor of benchmarks.</p>",
+    max_output_derivative_order: 0,
+    can_interpolate_inputs: false,
     guid_cache: GuidCache::new(),
 };
 

@@ -6,9 +6,14 @@
 //! canard deflection `beta` from outside, for closed-loop studies with
 //! RocketGuidance.
 //!
-//! * Input hold: `beta` is held constant over each `fmi2DoStep` (zero-order
-//!   hold: the value set before the step); the step is integrated by classical
-//!   RK4 in substeps no larger than `dt`, landing on t_a − t_tr and t_a.
+//! * Input: `beta` is held constant over each `fmi2DoStep` (zero-order
+//!   hold: the value set before the step), unless the master gave its
+//!   derivatives (`fmi2SetRealInputDerivatives`, orders 1 and 2): then it
+//!   follows `β + β' τ + β'' τ²/2` (τ from the communication point) over
+//!   that step. The derivatives hold for one step: after each `fmi2DoStep`
+//!   they are 0 again, so a master that stops sending them gets the hold.
+//!   The step is integrated by classical RK4 in substeps no larger than `dt`,
+//!   landing on t_a − t_tr and t_a.
 //! * `thrustFactor` scales the thrust (the mass flow is unchanged): a mismatch
 //!   between the guidance's model and the "real" rocket.
 //! * Start: on the commanded path (`pathTable`, or the line at θ) at x0 with
@@ -72,7 +77,7 @@ const OWN: [Variable; 11] = [
         "beta",
         vr::BETA,
         of_unit(Some(0.0), Unit::Rad),
-        "Canard deflection, held constant over each communication step",
+        "Canard deflection: held constant over each communication step, or, with its derivatives set (fmi2SetRealInputDerivatives, orders 1 and 2), the polynomial they give over that step",
     ),
     output(
         "x",
@@ -145,13 +150,17 @@ pub static INFO: ModelInfo = ModelInfo {
     about_html: r#"<p>A planar rigid body in the vertical plane (horizontal position X, altitude Z, speed V, flight-path angle
 gamma, pitch attitude theta_b, pitch rate q; alpha = theta_b - gamma) written from the force and moment balance, with thrust
 along the body axis and the same aerodynamic, mass, thrust and atmosphere models as RocketGuidance. The canard deflection
-<code>beta</code> is held constant over each <code>fmi2DoStep</code> (zero-order hold); the step is integrated by classical RK4 in
+<code>beta</code> is held constant over each <code>fmi2DoStep</code> (zero-order hold), or, when the master sets its first and
+second derivatives (<code>fmi2SetRealInputDerivatives</code>; they hold for that one step), follows the polynomial they give;
+the step is integrated by classical RK4 in
 substeps no larger than <code>dt</code>, landing on the thrust breakpoints. <code>thrustFactor</code> scales the thrust.
 The rocket starts on the commanded path (<code>pathTable</code>, or the line at theta) at x0 with speed V0, flight path
 gamma = theta(x0), pitch rate q0 and the trimmed incidence of the nominal rocket. <code>deviation</code> is the signed normal
 distance from the path (positive to the left of the direction of flight, above a climbing path), <code>pathDistance</code>
 the arc length of its foot.
 Approximations: flat Earth, constant g, no jet damping, aerodynamics linear in alpha and beta.</p>"#,
+    max_output_derivative_order: 0,
+    can_interpolate_inputs: true,
     guid_cache: GuidCache::new(),
 };
 
@@ -169,6 +178,8 @@ pub struct RocketPlant {
     rocket: Rocket,
     thrust_factor: f64,
     beta: f64,
+    /// β' and β'' for the next step (fmi2SetRealInputDerivatives).
+    beta_rates: [f64; 2],
     run: Option<Run>,
 }
 
@@ -177,6 +188,7 @@ struct Saved {
     rocket: Rocket,
     thrust_factor: f64,
     beta: f64,
+    beta_rates: [f64; 2],
     run: Option<SavedRun>,
 }
 
@@ -217,6 +229,7 @@ impl Model for RocketPlant {
             rocket: Rocket::default(),
             thrust_factor: 1.0,
             beta: 0.0,
+            beta_rates: [0.0; 2],
             run: None,
         }
     }
@@ -280,8 +293,18 @@ impl Model for RocketPlant {
         Ok(())
     }
 
+    fn interpolates(r: u32, order: i32) -> bool {
+        r == vr::BETA && (1..=2).contains(&order)
+    }
+
+    fn set_input_derivative(&mut self, _r: u32, order: i32, value: f64) {
+        self.beta_rates[order as usize - 1] = value;
+    }
+
     fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome {
         let beta = self.beta;
+        // The derivatives hold for this step only.
+        let [b1, b2] = std::mem::take(&mut self.beta_rates);
         let Some(run) = self.run.as_mut() else {
             return StepOutcome::Error(
                 "no plant: fmi2ExitInitializationMode did not succeed".into(),
@@ -293,7 +316,16 @@ impl Model for RocketPlant {
                 reason: format!("input beta = {beta} is not finite"),
             };
         }
-        let r = run.plant.step_to(t + h - run.start_time, beta);
+        let target = t + h - run.start_time;
+        let r = if b1 == 0.0 && b2 == 0.0 {
+            run.plant.step_to(target, beta)
+        } else {
+            let tc = t - run.start_time;
+            run.plant.step_to_with(target, |s| {
+                let tau = s - tc;
+                beta + tau * (b1 + 0.5 * tau * b2)
+            })
+        };
         if log.enabled("logPlant") {
             let o = run.plant.outputs();
             log.log(
@@ -322,6 +354,7 @@ impl Model for RocketPlant {
             rocket: self.rocket.clone(),
             thrust_factor: self.thrust_factor,
             beta: self.beta,
+            beta_rates: self.beta_rates,
             run: self.run.as_ref().map(|r| SavedRun {
                 tables: r.tables.save(),
                 t: r.plant.time(),
@@ -338,6 +371,7 @@ impl Model for RocketPlant {
             rocket: s.rocket,
             thrust_factor: s.thrust_factor,
             beta: s.beta,
+            beta_rates: s.beta_rates,
             run: None,
         };
         if let Some(r) = s.run {

@@ -273,3 +273,65 @@ fn published_value_references_are_kept() {
     }
     assert_eq!(INFO.variables.len(), published.len());
 }
+
+/// fmi2SetRealInputDerivatives: with β' and β'' set, the step flies the
+/// polynomial `β + β' τ + β'' τ²/2`, the same numbers as the library's plant
+/// stepped with that function of time; the derivatives hold for one step
+/// (the next, without them, is the hold); anything but orders 1 and 2 of
+/// beta, or a value that is not finite, is refused and changes nothing.
+#[test]
+fn input_derivatives_make_beta_follow_their_polynomial() {
+    let (aero, mass) = example_tables();
+    let p = Parameters::paper_example(23_000.0);
+    let model = Arc::new(p.build(&aero, &mass).unwrap());
+    let alpha0 = Guidance::new(model.clone(), SolverOptions::default())
+        .unwrap()
+        .current()
+        .alpha;
+    let mut lib = rocket_guidance::plant::Plant::new(model, 1.0, 1e-3, alpha0).unwrap();
+    let mut held = lib.clone();
+    let i = instance(false);
+    assert_eq!(i.initialize(0.0, None), fmi2OK);
+    let (b, b1, b2) = (0.04, -0.3, 5.0);
+    assert_eq!(i.set_real(&[vr::BETA], &[b]), fmi2OK);
+    assert_eq!(
+        i.set_input_derivatives(&[vr::BETA, vr::BETA], &[1, 2], &[b1, b2]),
+        fmi2OK
+    );
+    assert_eq!(i.do_step(0.0, 0.01), fmi2OK);
+    lib.step_to_with(0.01, |t| b + t * (b1 + 0.5 * t * b2))
+        .unwrap();
+    let out = [vr::X, vr::V, vr::GAMMA, vr::ALPHA, vr::Q, vr::DEVIATION];
+    let o = lib.outputs();
+    let expected = [o.x, o.v, o.gamma, o.alpha, o.q, o.deviation];
+    assert_eq!(i.get_real(&out).unwrap(), expected);
+    // The polynomial is not the hold.
+    held.step_to(0.01, b).unwrap();
+    assert!(
+        (held.outputs().q - o.q).abs() > 1e-6,
+        "{} {}",
+        held.outputs().q,
+        o.q
+    );
+    // The next step holds beta again.
+    assert_eq!(i.do_step(0.01, 0.01), fmi2OK);
+    lib.step_to(0.02, b).unwrap();
+    let o = lib.outputs();
+    assert_eq!(
+        i.get_real(&out).unwrap(),
+        [o.x, o.v, o.gamma, o.alpha, o.q, o.deviation]
+    );
+    // Refused: other inputs or orders, non-finite values.
+    for (vrs, orders, values) in [
+        (vec![vr::BETA], vec![3], vec![1.0]),
+        (vec![vr::BETA], vec![0], vec![1.0]),
+        (vec![vr::X], vec![1], vec![1.0]),
+        (vec![vr::BETA, vr::BETA], vec![1, 2], vec![1.0, f64::NAN]),
+    ] {
+        assert_eq!(i.set_input_derivatives(&vrs, &orders, &values), fmi2Error);
+    }
+    // Nothing was set: the next step is the hold.
+    assert_eq!(i.do_step(0.02, 0.01), fmi2OK);
+    lib.step_to(0.03, b).unwrap();
+    assert_eq!(i.get_real(&[vr::X]).unwrap(), [lib.outputs().x]);
+}

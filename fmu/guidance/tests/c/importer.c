@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <math.h>
 #include "fmi2Functions.h"
 
 _Static_assert(sizeof(fmi2CallbackFunctions) == 5 * sizeof(void *), "fmi2CallbackFunctions layout");
@@ -104,7 +105,15 @@ int main(int argc, char **argv) {
     fmi2Integer i0;
     CHECK(fmi2GetDirectionalDerivative(c, out, 1, out, 1, &dv, &dv), fmi2Error);
     CHECK(fmi2SetRealInputDerivatives(c, out, 1, &order, &dv), fmi2Error);
+    /* Output derivatives: orders 1 and 2 of an output; order 3 is refused. */
+    fmi2Integer orders[2] = {1, 2};
+    fmi2ValueReference twice[2] = {out[0], out[0]};
+    fmi2Real rates[2] = {NAN, NAN};
+    CHECK(fmi2GetRealOutputDerivatives(c, twice, 2, orders, rates), fmi2OK);
+    if (!isfinite(rates[0]) || !isfinite(rates[1])) { printf("FAIL output derivatives\n"); return 1; }
+    order = 3;
     CHECK(fmi2GetRealOutputDerivatives(c, out, 1, &order, &dv), fmi2Error);
+    order = 1;
     CHECK(fmi2CancelStep(c), fmi2Error);
     CHECK(fmi2GetStatus(c, fmi2DoStepStatus, &st), fmi2Discard);
     CHECK(fmi2GetIntegerStatus(c, fmi2DoStepStatus, &i0), fmi2Discard);
