@@ -229,10 +229,11 @@ impl State {
         }
         self.steer.check()?;
         self.history.check()?;
-        if self.history.t[0] != self.t {
+        if self.history.time() != self.t {
             return Err(format!(
                 "the derivatives' history ends at {}, not at t = {}",
-                self.history.t[0], self.t
+                self.history.time(),
+                self.t
             ));
         }
         // The carried sine and cosine: those of the last α, to well within
@@ -872,7 +873,24 @@ impl Guidance {
     }
 
     /// One internal step to `t_new` in `stage`; commits only on success.
+    /// Compiled twice: without the loop's arithmetic (the paper's law, the
+    /// same code as before the loop existed) and with it.
+    #[inline]
     fn step(&mut self, t_new: f64, stage: Stage) -> Result<(), GuidanceError> {
+        if self.state.steer.on {
+            self.step_with::<true>(t_new, stage)
+        } else {
+            self.step_with::<false>(t_new, stage)
+        }
+    }
+
+    /// [`Guidance::step`], steering or not.
+    #[inline]
+    fn step_with<const STEER: bool>(
+        &mut self,
+        t_new: f64,
+        stage: Stage,
+    ) -> Result<(), GuidanceError> {
         let model = &*self.model;
         // The few fields the step reads (not a copy of the whole state).
         let (t0, x0, v0) = (self.state.t, self.state.x, self.state.v);
@@ -897,33 +915,36 @@ impl Guidance {
         let start = self.last.as_ref();
         let mut hints = self.hints;
         // The loop's filter over the step (exact), when steering.
-        let steer = self.state.steer;
-        let filter = steer
-            .on
-            .then(|| (steer.filter_at(0.5 * h), steer.filter_at(h)));
-        // The law's conditions: the path's, or the steered trajectory's
+        let steer = &self.state.steer;
+        let filter = STEER.then(|| (steer.filter_at(0.5 * h), steer.filter_at(h)));
+        // The law's conditions: the path's, or (steering) the steered
+        // trajectory's, with the loop's (u_f, u̇_f) and δγ at the step's end
         // (the Runge-Kutta stages keep the path's: `last` stays unsteered).
-        let law_conditions = |k: &Conditions| -> (Conditions, Option<(f64, f64)>, f64) {
-            match filter {
-                None => (*k, None, 0.0),
-                Some((mid, end)) => {
-                    // δγ̇ = u_f / V by Simpson's rule, V at the middle the
-                    // mean of its ends.
-                    let u0 = steer.filter[2];
-                    let dgamma = steer.dgamma
-                        + h / 6.0 * (u0 / v0 + 8.0 * mid[2] / (v0 + k.v) + end[2] / k.v);
-                    let accel = steer.accel(&end);
-                    (steered(model, k, accel.0, dgamma), Some(accel), dgamma)
-                }
-            }
+        let steer_at = |k: &Conditions| -> Option<(Conditions, (f64, f64), f64)> {
+            filter.map(|(mid, end)| {
+                // δγ̇ = u_f / V by Simpson's rule, V at the middle the mean
+                // of its ends.
+                let u0 = steer.filter[2];
+                let dgamma =
+                    steer.dgamma + h / 6.0 * (u0 / v0 + 8.0 * mid[2] / (v0 + k.v) + end[2] / k.v);
+                let accel = steer.accel(&end);
+                (steered(model, k, accel.0, dgamma), accel, dgamma)
+            })
         };
         let (x1, v1) = rk_gill_step(model, stage, (t0, x0, v0), h, alphas, start, &mut hints)?;
         let mut k = model.conditions_hinted(t_new, x1, v1, stage, &mut hints)?;
-        let (mut ks, mut accel, mut dgamma) = law_conditions(&k);
-        // The body's rates: α's differences plus the path's γ̇, γ̈ (V̇ at the
-        // predicted α, see [`path_rates`]).
-        let mut pitch = body(&diff, steered_rates(model, &ks, alphas.2, accel));
-        let (mut sol, mut sc) = law::solve_from(&FixedPoint::new(&ks, &pitch), sc_prev, t_new, it)?;
+        let mut steered_k = steer_at(&k);
+        let (mut pitch, mut sol, mut sc);
+        {
+            let ks = steered_k.as_ref().map_or(&k, |s| &s.0);
+            // The body's rates: α's differences plus the path's γ̇, γ̈ (V̇
+            // at the predicted α, see [`path_rates`]).
+            pitch = body(
+                &diff,
+                steered_rates(model, ks, alphas.2, steered_k.as_ref().map(|s| s.1)),
+            );
+            (sol, sc) = law::solve_from(&FixedPoint::new(ks, &pitch), sc_prev, t_new, it)?;
+        }
         let mut iterations = sol.iterations;
         if self.options.corrector {
             let alphas = (
@@ -933,17 +954,24 @@ impl Guidance {
             );
             let (x1, v1) = rk_gill_step(model, stage, (t0, x0, v0), h, alphas, start, &mut hints)?;
             k = model.conditions_hinted(t_new, x1, v1, stage, &mut hints)?;
-            (ks, accel, dgamma) = law_conditions(&k);
-            pitch = body(&diff, steered_rates(model, &ks, sol.alpha, accel));
-            (sol, sc) = law::solve_from(&FixedPoint::new(&ks, &pitch), sc, t_new, it)?;
+            steered_k = steer_at(&k);
+            let ks = steered_k.as_ref().map_or(&k, |s| &s.0);
+            pitch = body(
+                &diff,
+                steered_rates(model, ks, sol.alpha, steered_k.as_ref().map(|s| s.1)),
+            );
+            (sol, sc) = law::solve_from(&FixedPoint::new(ks, &pitch), sc, t_new, it)?;
             iterations += sol.iterations;
         }
+        let ks = steered_k.as_ref().map_or(&k, |s| &s.0);
         let alpha = sol.alpha;
         debug_assert_eq!(sc.angle, alpha);
         let (q, eps) = (pitch.rate(alpha), pitch.accel(alpha));
-        let beta = law::beta_sc(&ks, &sc, q, eps)?;
+        let beta = law::beta_sc(ks, &sc, q, eps)?;
 
-        let v_dot = model.v_dot(&ks, alpha);
+        // V̇ at the new point for the output derivatives (13.b, with the
+        // carried cos α).
+        let v_dot = model.v_dot_cos(ks, alpha, sc.cos);
         let new_stage = stage != self.state.sample.stage;
         let st = &mut self.state;
         st.history.push(
@@ -958,10 +986,10 @@ impl Guidance {
         st.hist_alpha = [alpha, hist_alpha[0], hist_alpha[1]];
         st.sin_cos = [sc.sin, sc.cos];
         st.count += 1;
-        st.sample = sample(&ks, alpha, beta, q, eps, iterations, sol.lambda);
-        if let Some((_, end)) = filter {
+        st.sample = sample(ks, alpha, beta, q, eps, iterations, sol.lambda);
+        if let (Some((_, end)), Some((_, _, dgamma))) = (filter, &steered_k) {
             st.steer.filter = end;
-            st.steer.dgamma = dgamma;
+            st.steer.dgamma = *dgamma;
         }
         st.diagnostics.steps += 1;
         st.diagnostics.record(&k, iterations, sol.lambda);

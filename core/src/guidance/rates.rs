@@ -21,7 +21,8 @@
 use super::differences::{first_derivative_3, second_derivative_4};
 use serde::{Deserialize, Serialize};
 
-/// The last points' values the differences need, newest first.
+/// The last points' values the differences need: a ring of four, the
+/// newest at `head` (a push writes one slot, nothing moves).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct History {
     /// Times, s.
@@ -34,6 +35,8 @@ pub struct History {
     pub eps: [f64; 4],
     /// α̇ and α̈ at the newest point: (14), (16).
     pub alpha: [f64; 2],
+    /// The slot of the newest point.
+    pub head: u8,
     /// How many points of this stage are held (1 to 4).
     pub n: u8,
 }
@@ -66,53 +69,68 @@ impl History {
             v_dot: [v_dot; 4],
             eps: [eps; 4],
             alpha,
+            head: 0,
             n: 1,
         }
     }
 
     /// The next point; `restart`: the step that led to it began a new stage
     /// (the history restarts from the last point, the breakpoint's).
+    #[inline]
     pub fn push(&mut self, p: Point, alpha: [f64; 2], restart: bool) {
-        if restart {
-            let last = (self.t[0], self.beta[0], self.v_dot[0], self.eps[0]);
-            *self = History::start(last, self.alpha);
-        }
-        let shift = |a: &mut [f64; 4], v: f64| {
-            *a = [v, a[0], a[1], a[2]];
-        };
-        shift(&mut self.t, p.0);
-        shift(&mut self.beta, p.1);
-        shift(&mut self.v_dot, p.2);
-        shift(&mut self.eps, p.3);
+        let i = ((self.head + 1) & 3) as usize;
+        self.t[i] = p.0;
+        self.beta[i] = p.1;
+        self.v_dot[i] = p.2;
+        self.eps[i] = p.3;
         self.alpha = alpha;
-        self.n = (self.n + 1).min(4);
+        self.head = i as u8;
+        self.n = if restart { 2 } else { (self.n + 1).min(4) };
+    }
+
+    /// An array newest first.
+    fn ordered(&self, a: &[f64; 4]) -> [f64; 4] {
+        let h = self.head as usize;
+        std::array::from_fn(|j| a[(h + 4 - j) & 3])
     }
 
     /// The derivatives at the newest point, with V there.
     pub fn rates(&self, v: f64) -> OutputRates {
-        let d1 = |f: &[f64; 4]| first(&self.t, f, self.n);
-        let d2 = |f: &[f64; 4]| second(&self.t, f, self.n);
+        let t = self.ordered(&self.t);
+        let d1 = |f: &[f64; 4]| first(&t, &self.ordered(f), self.n);
+        let d2 = |f: &[f64; 4]| second(&t, &self.ordered(f), self.n);
+        let v_dot = self.v_dot[self.head as usize & 3];
         OutputRates {
-            x: [v, self.v_dot[0]],
-            v: [self.v_dot[0], d1(&self.v_dot)],
+            x: [v, v_dot],
+            v: [v_dot, d1(&self.v_dot)],
             alpha: self.alpha,
-            q: [self.eps[0], d1(&self.eps)],
+            q: [self.eps[self.head as usize & 3], d1(&self.eps)],
             beta: [d1(&self.beta), d2(&self.beta)],
         }
     }
 
-    /// Whether the history can be continued: 1 to 4 points, finite, times
-    /// strictly decreasing.
+    /// The time of the newest point.
+    pub fn time(&self) -> f64 {
+        self.t[self.head as usize & 3]
+    }
+
+    /// Whether the history can be continued: 1 to 4 points, a slot in the
+    /// ring, finite, times strictly decreasing from the newest.
     pub fn check(&self) -> Result<(), String> {
         let n = self.n as usize;
-        let finite = self.alpha.iter().all(|v| v.is_finite())
-            && [self.t, self.beta, self.v_dot, self.eps]
-                .iter()
-                .all(|a| a[..n.min(4)].iter().all(|v| v.is_finite()));
-        if !(1..=4).contains(&n) || !finite || self.t[..n].windows(2).any(|w| w[0] <= w[1]) {
-            return Err(format!("the derivatives' history {self:?} is invalid"));
+        let ok =
+            (1..=4).contains(&n) && self.head < 4 && self.alpha.iter().all(|v| v.is_finite()) && {
+                let t = self.ordered(&self.t);
+                [self.t, self.beta, self.v_dot, self.eps]
+                    .iter()
+                    .all(|a| self.ordered(a)[..n].iter().all(|v| v.is_finite()))
+                    && t[..n].windows(2).all(|w| w[0] > w[1])
+            };
+        if ok {
+            Ok(())
+        } else {
+            Err(format!("the derivatives' history {self:?} is invalid"))
         }
-        Ok(())
     }
 }
 
@@ -195,7 +213,11 @@ mod tests {
         assert_eq!(r.x, [900.0, 6.0]);
         assert_eq!(r.alpha, [0.4, 0.5]);
         assert!(h.check().is_ok());
-        h.t[1] = h.t[0];
-        assert!(h.check().is_err());
+        let mut bad = h;
+        bad.t[(bad.head as usize + 3) & 3] = bad.time();
+        assert!(bad.check().is_err());
+        bad = h;
+        bad.head = 4;
+        assert!(bad.check().is_err());
     }
 }
