@@ -61,7 +61,7 @@ class Unit:
 
 def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0,
                      zero_first_input=False, path_table="", hold=False, feedback=False, plant_start=None,
-                     derivatives=False):
+                     derivatives=False, guidance_start=None):
     """The closed loop on a Python master; returns a dict of arrays over time.
     With zero_first_input, the plant's beta is 0 during the first step, as on
     fmpy's SSP master (whose connectors start at 0 and are applied after each step).
@@ -74,7 +74,7 @@ def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.
     follows their polynomial over the step."""
     shared = {"T0": thrust, "pathTable": path_table}
     g = Unit(GUIDANCE, "guidance", {**shared, "stateSource": 2 if measured else 1,
-                                    "lineFeedback": 2 if feedback else 1})
+                                    "lineFeedback": 2 if feedback else 1, **(guidance_start or {})})
     p = Unit(PLANT, "plant", {**shared, "thrustFactor": thrust_factor, **(plant_start or {})})
     g.initialize(stop_time)
     p.initialize(stop_time)

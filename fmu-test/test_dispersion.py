@@ -4,6 +4,7 @@ import csv
 import subprocess
 
 import numpy as np
+import pytest
 
 import dask_sweep
 from conftest import CLI
@@ -34,3 +35,44 @@ def test_native_and_dask_paths_agree(tmp_path):
         for name, tol in [("max_alpha", 1e-9), ("max_beta", 1e-9), ("final_V", 1e-9), ("max_beta_rate", 1e-7)]:
             x, y = float(a[name]), float(b[name])
             assert abs(x - y) <= tol * abs(x), f"case {k} {name}: {x} vs {y}"
+
+
+def test_the_closed_loop_sweep_is_the_fmus_under_a_jacobi_master(tmp_path):
+    """`rocket-guidance loop-sweep` runs the loop in Rust (the same library
+    calls as the two FMUs); here a dispersed case of it is flown by the FMUs
+    themselves on the Python master (fmpy), RocketPlant with the case's values
+    and the stretched mass table, RocketGuidance nominal with lineFeedback =
+    on, measured state and holdStep = H: the same max and final deviation,
+    to the bit."""
+    import csv
+    import subprocess
+    import rocketsim
+    exe = CLI
+    out = tmp_path / "loop"
+    subprocess.run([str(exe), "loop-sweep", "--samples", "3", "--step", "0.01", "--out", str(out)],
+                   check=True, capture_output=True)
+    rows = list(csv.DictReader(open(out / "cases.csv")))
+    case = rows[2]
+    names = [k for k in case if k not in ("case", "max_deviation", "final_deviation", "max_beta", "valid", "reason")]
+    values = {k: float(case[k]) for k in names if k not in ("theta", "h0")}
+    # The mass table stretched to the case's burn time (as the study does).
+    t_a_nominal = 3.0
+    k = values["t_a"] / t_a_nominal
+    lines = (rocketsim.ROOT / "data" / "mass.csv").read_text().splitlines()
+    stretched = []
+    for line in lines:
+        if line.startswith("#") or line.startswith("t,") or not line.strip():
+            stretched.append(line)
+            continue
+        t, rest = line.split(",", 1)
+        t = float(t)
+        stretched.append(f"{values['t_a'] if t == t_a_nominal else t * k!r},{rest}")
+    mass = tmp_path / "mass.csv"
+    mass.write_text("\n".join(stretched) + "\n")
+    o = rocketsim.closed_loop_fmpy(step=0.01, measured=True, hold=True, feedback=True,
+                                   plant_start={**values, "massTable": str(mass)}, guidance_start={"holdStep": 0.01})
+    dev = o["deviation"]
+    # Measured: identical to the bit (the same calls in the same order).
+    assert float(case["max_deviation"]) == np.max(np.abs(dev))
+    assert float(case["final_deviation"]) == dev[-1]
+    assert float(case["max_deviation"]) > 1e-3  # a dispersed case, not the nominal one

@@ -75,6 +75,44 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         mass: Option<PathBuf>,
     },
+    /// A closed-loop dispersion study: the rocket dispersed by a TOML spec,
+    /// flown by the nominal law with its loop on the deviation closed.
+    LoopSweep {
+        /// Dispersion specification (TOML); default: the bundled data/dispersion.toml.
+        #[arg(long, value_name = "FILE")]
+        spec: Option<PathBuf>,
+        /// Number of cases.
+        #[arg(long, default_value_t = 1000)]
+        samples: usize,
+        /// Communication step of the master, s.
+        #[arg(long, default_value_t = 0.01)]
+        step: f64,
+        /// The loop on the measured deviation (RocketGuidance's lineFeedback).
+        #[arg(long, value_enum, default_value_t = OnOff::On)]
+        feedback: OnOff,
+        /// The loop's natural frequency, rad/s (lineBandwidth).
+        #[arg(long, default_value_t = LineFeedback::default().bandwidth)]
+        bandwidth: f64,
+        /// The loop's damping ratio (lineDamping).
+        #[arg(long, default_value_t = LineFeedback::default().damping)]
+        damping: f64,
+        /// The loop's integral pole, rad/s (lineIntegral; 0: none).
+        #[arg(long, default_value_t = LineFeedback::default().integral)]
+        integral: f64,
+        /// Output directory: cases.csv, summary.md.
+        #[arg(long, default_value = "results/loop_sweep")]
+        out: PathBuf,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+}
+
+/// A switch.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum OnOff {
+    On,
+    Off,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -150,6 +188,23 @@ fn main() -> ExitCode {
             threads,
             aero.as_deref(),
             mass.as_deref(),
+        ),
+        Command::LoopSweep {
+            spec,
+            samples,
+            step,
+            feedback,
+            bandwidth,
+            damping,
+            integral,
+            out,
+            threads,
+        } => run_loop_sweep(
+            spec.as_deref(),
+            samples,
+            (step, feedback == OnOff::On, [bandwidth, damping, integral]),
+            &out,
+            threads,
         ),
     };
     match result {
@@ -270,6 +325,14 @@ fn run_sweep(
     aero: Option<&Path>,
     mass: Option<&Path>,
 ) -> Result<(), Failure> {
+    let spec = read_spec(spec)?;
+    let (aero, mass) = load_tables(aero, mass)?;
+    let summary = cli::sweep::run(&spec, &aero, &mass, n, threads, out).map_err(input_error)?;
+    println!("{summary}");
+    Ok(())
+}
+
+fn read_spec(spec: Option<&Path>) -> Result<rocket_guidance_dispersion::Spec, Failure> {
     let (text, source) = match spec {
         Some(p) => (
             std::fs::read_to_string(p)
@@ -278,9 +341,26 @@ fn run_sweep(
         ),
         None => (DEFAULT_SPEC.to_string(), "data/dispersion.toml".to_string()),
     };
-    let spec = rocket_guidance_dispersion::Spec::parse(&text, &source).map_err(input_error)?;
-    let (aero, mass) = load_tables(aero, mass)?;
-    let summary = cli::sweep::run(&spec, &aero, &mass, n, threads, out).map_err(input_error)?;
+    rocket_guidance_dispersion::Spec::parse(&text, &source).map_err(input_error)
+}
+
+fn run_loop_sweep(
+    spec: Option<&Path>,
+    n: usize,
+    (step, on, [bandwidth, damping, integral]): (f64, bool, [f64; 3]),
+    out: &Path,
+    threads: Option<usize>,
+) -> Result<(), Failure> {
+    let spec = read_spec(spec)?;
+    if !(step.is_finite() && step > 0.0) {
+        return Err(input_error(format!("--step {step}: expected a step > 0 s")));
+    }
+    let feedback =
+        cli::loop_sweep::design(on, bandwidth, damping, integral).map_err(input_error)?;
+    let (aero, mass) = load_tables(None, None)?;
+    let options = rocket_guidance_dispersion::closed_loop::LoopOptions { step, feedback };
+    let summary = cli::loop_sweep::run(&spec, (&aero, &mass), n, options, threads, out)
+        .map_err(input_error)?;
     println!("{summary}");
     Ok(())
 }
@@ -294,6 +374,7 @@ fn solve(model: &Arc<Model>, options: SolverOptions, t_final: f64) -> Result<Tra
         .run(t_final))
 }
 
+use rocket_guidance::guidance::steer::LineFeedback;
 use rocket_guidance::model::Model;
 
 /// A case of the example: thrust, trajectory, solve time.

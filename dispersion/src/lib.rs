@@ -27,6 +27,8 @@
 
 #![forbid(unsafe_code)]
 
+pub mod closed_loop;
+
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal, Uniform};
 use rocket_guidance::guidance::{Guidance, Trajectory};

@@ -43,6 +43,7 @@
 
 pub mod differences;
 pub mod halving;
+pub mod hold;
 pub mod law;
 pub mod naive;
 pub mod rates;

@@ -32,6 +32,7 @@ mod variables;
 use fmi2_slave::{Log, Model, StepOutcome, types::fmi2Status};
 pub use rocket_fmu_common::bundled_tables;
 use rocket_fmu_common::{Rocket, SavedTables, Tables, decode, encode};
+use rocket_guidance::guidance::hold::Hold;
 use rocket_guidance::guidance::steer::{LineFeedback, Measurement};
 use rocket_guidance::guidance::{Guidance, Impulse, ImpulseMeter, State};
 use serde::{Deserialize, Serialize};
@@ -143,12 +144,8 @@ struct Run {
     /// Mach-clamp points already reported.
     clamps_reported: u64,
     /// `beta_hold`: the mean of β over the next communication step, plus
-    /// what is owed (see [`hold`]).
-    hold: f64,
-    /// What the held values have not yet delivered of the command, over the
-    /// steps so far: `[∫ (β − b) dt, ∫ (t − τ)(β − b) dτ]` (b the held
-    /// value), rad·s and rad·s².
-    owed: [f64; 2],
+    /// what the holds so far owe ([`Hold`]).
+    hold: Hold,
     /// The solver at the end of that step, as the look-ahead left it: the
     /// next `fmi2DoStep` to exactly there (internal state) takes it instead
     /// of computing the same points again.
@@ -188,8 +185,7 @@ struct SavedRun {
     state: State,
     start_time: f64,
     clamps_reported: u64,
-    hold: f64,
-    owed: [f64; 2],
+    hold: Hold,
 }
 
 impl RocketGuidance {
@@ -212,8 +208,7 @@ impl RocketGuidance {
             tables: Arc::new(tables),
             start_time,
             clamps_reported: 0,
-            hold: 0.0,
-            owed: [0.0; 2],
+            hold: Hold::default(),
             ahead: None,
         };
         // Before the first step its size is unknown: holdStep, or the
@@ -299,30 +294,15 @@ fn discarded(run: &Run, e: rocket_guidance::GuidanceError, deviation: Option<f64
 fn look_ahead(run: &mut Run, h: f64) {
     match run.solver.look_ahead(h) {
         Ok((impulse, ahead)) => {
-            run.hold = hold(impulse.mean(run.solver.current().beta), run.owed, h);
+            run.hold
+                .set_next(impulse.mean(run.solver.current().beta), h);
             run.ahead = Some((run.solver.current().t + h, impulse, ahead));
         }
         Err(_) => {
-            run.hold = run.solver.current().beta;
+            run.hold.value = run.solver.current().beta;
             run.ahead = None;
         }
     }
-}
-
-/// The value to hold over the next step of size `h`: the command's mean
-/// there, plus what is owed. Holding the mean gives each step the command's
-/// impulse `∫ β dt`; what a step of another size than assumed leaves
-/// (`owed[0]`), and the timing error of holding a constant (`owed[1]`, the
-/// first moment: a constant delivers its impulse at the step's middle, the
-/// command where it is), would otherwise add up: through the pitch
-/// dynamics, a moment error is an attitude error that the lift turns into a
-/// drift from the path. `u h = 1.5 owed[0] + owed[1]/h` pays both back in
-/// two steps: the error map `(o0, o1/h) → ((1 − k0) o0 − k1 o1/h,
-/// (1 − k0/2) o0 + (1 − k1/2) o1/h)` of the owed quantities after a step with
-/// `u h = k0 o0 + k1 o1/h` has both eigenvalues 0 for k0 = 1.5, k1 = 1
-/// (dead-beat).
-fn hold(mean: f64, owed: [f64; 2], h: f64) -> f64 {
-    mean + (1.5 * owed[0] + owed[1] / h) / h
 }
 
 /// The Real outputs in value-reference order, `alpha` (vr::ALPHA) to `mass`
@@ -397,7 +377,7 @@ impl Model for RocketGuidance {
                 .run
                 .as_ref()
                 .map_or(0.0, |r| r.solver.feedback_curvature()),
-            vr::BETA_HOLD => self.run.as_ref().map_or(0.0, |r| r.hold),
+            vr::BETA_HOLD => self.run.as_ref().map_or(0.0, |r| r.hold.value),
             // Outputs: before fmi2ExitInitializationMode, the launch values
             // where they are parameters and 0 where they are computed.
             vr::ALPHA => out(|s| s.alpha, 0.0),
@@ -563,11 +543,7 @@ impl Model for RocketGuidance {
         match result {
             Ok(()) => {
                 // The master held the beta_hold given before this step.
-                let (b, d) = (run.hold, impulse.duration);
-                run.owed = [
-                    run.owed[0] + impulse.integral - b * d,
-                    run.owed[1] + run.owed[0] * d + impulse.moment - b * d * d / 2.0,
-                ];
+                run.hold.record(&impulse);
                 let next = if self.hold_step > 0.0 {
                     self.hold_step
                 } else {
@@ -608,7 +584,6 @@ impl Model for RocketGuidance {
                 start_time: r.start_time,
                 clamps_reported: r.clamps_reported,
                 hold: r.hold,
-                owed: r.owed,
             }),
         };
         encode(&saved)
@@ -637,7 +612,6 @@ impl Model for RocketGuidance {
                 start_time: r.start_time,
                 clamps_reported: r.clamps_reported,
                 hold: r.hold,
-                owed: r.owed,
                 // Not saved: the next step computes its points afresh (the
                 // same numbers).
                 ahead: None,
