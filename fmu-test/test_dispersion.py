@@ -76,3 +76,26 @@ def test_the_closed_loop_sweep_is_the_fmus_under_a_jacobi_master(tmp_path):
     assert float(case["max_deviation"]) == np.max(np.abs(dev))
     assert float(case["final_deviation"]) == dev[-1]
     assert float(case["max_deviation"]) > 1e-3  # a dispersed case, not the nominal one
+
+
+def test_the_closed_loop_dispersion_holds_the_line(tmp_path):
+    """The issue's study: 1000 cases of the default spec (the rocket
+    dispersed, the line not), H = 10 ms, loop on: none fails, and the 99th
+    percentile of max |deviation| stays under 1 m (measured 0.79 m; median
+    0.15 m, max |beta| 9.7 deg). The same rockets without the loop (200 of
+    them) leave the line by a median of 170 m."""
+    import csv
+    import subprocess
+
+    def study(n, feedback):
+        out = tmp_path / feedback
+        subprocess.run([str(CLI), "loop-sweep", "--samples", str(n), "--feedback", feedback, "--out", str(out)],
+                       check=True, capture_output=True)
+        rows = list(csv.DictReader(open(out / "cases.csv")))
+        assert all(r["valid"] == "1" for r in rows), [r["reason"] for r in rows if r["valid"] != "1"][:3]
+        return np.array([float(r["max_deviation"]) for r in rows])
+
+    on = study(1000, "on")
+    assert np.percentile(on, 99) < 1.0, np.percentile(on, 99)
+    off = study(200, "off")
+    assert np.median(off) > 10.0, np.median(off)

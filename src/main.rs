@@ -75,6 +75,22 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         mass: Option<PathBuf>,
     },
+    /// The loop on the measured deviation, linearised: the pitch mode and the
+    /// sampled loop's poles at launch, burn-out and 25 s (markdown).
+    LoopDesign {
+        /// The loop's natural frequency, rad/s (lineBandwidth).
+        #[arg(long, default_value_t = LineFeedback::default().bandwidth)]
+        bandwidth: f64,
+        /// The loop's damping ratio (lineDamping).
+        #[arg(long, default_value_t = LineFeedback::default().damping)]
+        damping: f64,
+        /// The loop's integral pole, rad/s (lineIntegral; 0: none).
+        #[arg(long, default_value_t = LineFeedback::default().integral)]
+        integral: f64,
+        /// Also write the report to this file.
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
+    },
     /// A closed-loop dispersion study: the rocket dispersed by a TOML spec,
     /// flown by the nominal law with its loop on the deviation closed.
     LoopSweep {
@@ -189,6 +205,12 @@ fn main() -> ExitCode {
             aero.as_deref(),
             mass.as_deref(),
         ),
+        Command::LoopDesign {
+            bandwidth,
+            damping,
+            integral,
+            out,
+        } => run_loop_design([bandwidth, damping, integral], out.as_deref()),
         Command::LoopSweep {
             spec,
             samples,
@@ -342,6 +364,25 @@ fn read_spec(spec: Option<&Path>) -> Result<rocket_guidance_dispersion::Spec, Fa
         None => (DEFAULT_SPEC.to_string(), "data/dispersion.toml".to_string()),
     };
     rocket_guidance_dispersion::Spec::parse(&text, &source).map_err(input_error)
+}
+
+fn run_loop_design(
+    [bandwidth, damping, integral]: [f64; 3],
+    out: Option<&Path>,
+) -> Result<(), Failure> {
+    let design = cli::loop_sweep::design(true, bandwidth, damping, integral)
+        .map_err(input_error)?
+        .unwrap_or_default();
+    let text = cli::loop_design::report(&design).map_err(|e| Failure {
+        code: 1,
+        message: e,
+    })?;
+    if let Some(p) = out {
+        std::fs::write(p, &text)
+            .map_err(|e| input_error(format!("cannot write {}: {e}", p.display())))?;
+    }
+    print!("{text}");
+    Ok(())
 }
 
 fn run_loop_sweep(

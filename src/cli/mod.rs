@@ -1,6 +1,8 @@
-//! Output of the command line: CSV files and figures. Nothing here computes physics.
+//! Output of the command line: CSV files, figures and reports. The physics is
+//! the library's; `loop_design` linearises it (numerically) for the loop's report.
 
 pub mod csv_out;
+pub mod loop_design;
 pub mod loop_sweep;
 pub mod params;
 pub mod plot;

@@ -28,8 +28,9 @@
 //! the poles of `d̈ = u` at `(s² + 2ζωs + ω²)(s + a)`:
 //! `k_d = 2ζω + a`, `k_p = ω² + 2ζωa`, `k_i = ω²a`. The filter's lag is
 //! then the loop's main departure from that design: at ω_f = 10ω the
-//! sampled loop with the filter keeps a damping ratio above 0.55 for
-//! communication steps up to 20 ms (the poles: `fmu-test/findings.py`).
+//! sampled loop with the filter, one step of delay and the rocket's pitch
+//! mode in series keeps a damping ratio of 0.40 at least for communication
+//! steps up to 20 ms (the poles: `rocket-guidance loop-design`).
 //!
 //! **Approximations** (named): δγ enters the law's gravity terms and the
 //! curvature, not the Runge-Kutta stages of V (their V̇ keeps `g sin θ(x)`:
@@ -60,8 +61,13 @@ pub struct LineFeedback {
 }
 
 impl Default for LineFeedback {
-    /// ω = 2 rad/s (0.32 Hz: ω_f = 20 rad/s stays a factor 2.8 below the
-    /// 9 Hz pitch mode, the loop's poles a factor 15), ζ = 0.7, a = ω/3.
+    /// ω = 2 rad/s, ζ = 0.7, a = ω/3. Linearised (`rocket-guidance
+    /// loop-design`, docs/loop/design.md): the loop's poles stay below
+    /// 3.9 rad/s, a factor 5.7 at least below the rocket's short period
+    /// (22-32 rad/s) and 8.9 below the law's α-equation mode (35-72 rad/s,
+    /// the 9-11 Hz oscillation in β of powered flight), damped 0.40 at least
+    /// for communication steps up to 20 ms; a 5 % thrust error then stays
+    /// within 15 mm, a 10 % C_m^β error within 0.25 m (core/tests/feedback.rs).
     fn default() -> Self {
         LineFeedback {
             bandwidth: 2.0,
