@@ -118,7 +118,7 @@ SSD = """<?xml version="1.0" encoding="UTF-8"?>
     <ssd:Elements>
       <ssd:Component name="guidance" source="resources/RocketGuidance.fmu" type="application/x-fmu-sharedlibrary">
         <ssd:Connectors>
-          <ssd:Connector name="beta" kind="output"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="{command}" kind="output"><ssc:Real/></ssd:Connector>
 {measured_connectors}        </ssd:Connectors>
         <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version="1.0" name="guidance">
           <ssv:Parameters>
@@ -144,7 +144,7 @@ SSD = """<?xml version="1.0" encoding="UTF-8"?>
       </ssd:Component>
     </ssd:Elements>
     <ssd:Connections>
-      <ssd:Connection startElement="guidance" startConnector="beta" endElement="plant" endConnector="beta"/>
+      <ssd:Connection startElement="guidance" startConnector="{command}" endElement="plant" endConnector="beta"/>
 {measured_connections}    </ssd:Connections>
   </ssd:System>
 </ssd:SystemStructureDescription>
@@ -168,13 +168,14 @@ def initial_beta(thrust):
     return b
 
 
-def write_ssp(path, thrust=23000.0, measured=False, thrust_factor=1.0):
+def write_ssp(path, thrust=23000.0, measured=False, thrust_factor=1.0, hold=False):
     """The closed loop as an SSP package (SystemStructure.ssd at its root, the
     two FMUs under resources/). fmpy's SSP master steps all units and then
     applies the connections, so at the first step the plant would see its
     input's start value: the package sets that start value to the guidance's
     beta0, which makes the first step the same as on the other masters."""
     ssd = SSD.format(thrust=thrust, beta0=initial_beta(thrust), state_source=2 if measured else 1, thrust_factor=thrust_factor,
+                     command="beta_hold" if hold else "beta",
                      measured_connections=MEASURED if measured else "",
                      measured_connectors=MEASURED_CONNECTORS if measured else "",
                      mode="measured state" if measured else "guidance on its own state")
@@ -201,7 +202,7 @@ def closed_loop_ssp(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0
                             parameter_set=ParameterSet(parameters=params))
 
 
-def closed_loop_ssp_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0):
+def closed_loop_ssp_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0, hold=False):
     """The same SSP package through libcosimpy (CosimExecution.from_ssp_file,
     which reads the SSD's ParameterBindings, but not those of Enumeration
     variables, which it ignores: stateSource stays internal there)."""
@@ -210,7 +211,7 @@ def closed_loop_ssp_cosim(thrust=23000.0, step=1e-3, measured=False, thrust_fact
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     with tempfile.TemporaryDirectory() as d:
-        ssp = write_ssp(Path(d) / "RocketLoop.ssp", thrust, measured, thrust_factor)
+        ssp = write_ssp(Path(d) / "RocketLoop.ssp", thrust, measured, thrust_factor, hold)
         ex = CosimExecution.from_ssp_file(str(ssp), step_size=int(round(step * 1e9)))
         obs = CosimObserver.create_last_value()
         ex.add_observer(obs)
