@@ -159,3 +159,32 @@ def test_bad_measurements_are_discarded():
         else:
             g.fmu.doStep(currentCommunicationPoint=0.01, communicationStepSize=0.01)
         g.close()
+
+
+def test_derivatives_survive_sampling_at_small_steps():
+    """beta with its first and second derivatives (fmi2GetRealOutputDerivatives
+    -> fmi2SetRealInputDerivatives): RocketPlant follows their polynomial over
+    the step. At 1 ms, 23 kN: 3.7e-5 m against 3.3e-2 m held; the
+    extrapolation's error grows with H (1.7e-3 m at 10 ms), where beta_hold
+    does not. Both units say so in their model descriptions."""
+    from fmpy import read_model_description
+    assert read_model_description(str(rocketsim.GUIDANCE)).coSimulation.maxOutputDerivativeOrder == 2
+    assert read_model_description(str(rocketsim.PLANT)).coSimulation.canInterpolateInputs
+    der = rocketsim.closed_loop_fmpy(step=1e-3, derivatives=True)
+    plain = rocketsim.closed_loop_fmpy(step=1e-3)
+    assert np.max(np.abs(der["deviation"])) < 1e-4
+    assert np.max(np.abs(plain["deviation"])) > 100 * np.max(np.abs(der["deviation"]))
+    coarse = rocketsim.closed_loop_fmpy(step=1e-2, derivatives=True)
+    hold = rocketsim.closed_loop_fmpy(step=1e-2, hold=True)
+    assert np.max(np.abs(hold["deviation"])) < np.max(np.abs(coarse["deviation"])) < 1e-2
+
+
+def test_the_loop_holds_the_curved_path():
+    """The bundled pitch-over path, a 5 % thrust error, H = 10 ms: the loop on
+    keeps the rocket within 1 cm of the path (measured 6.3 mm), off it leaves
+    by 0.2 m; a C_m^beta error of 10 %: 0.40 m against 52 m."""
+    for tf, start, bound in [(1.05, {}, 0.02), (1.0, {"cmbFactor": 0.9}, 0.5)]:
+        run = lambda fb: rocketsim.closed_loop_fmpy(step=1e-2, path_table="path.csv", measured=True, hold=True,
+                                                    feedback=fb, thrust_factor=tf, plant_start=start)
+        assert np.max(np.abs(run(True)["deviation"])) <= bound
+        assert np.max(np.abs(run(False)["deviation"])) > 10 * bound
