@@ -337,6 +337,16 @@ d(alpha)/dt + kappa V (d(alpha)/dt on the line); q0 and eps0 are the initial pit
 <li>A curvature the rocket cannot fly makes alpha leave |alpha| &lt; 0.2 rad: a discard, as below.</li>
 <li>Moments about the fixed body point F; xi (mass table) is the distance from F to the centre of mass, positive when F lies aft of it.</li>
 <li>stateSource = measured: at the start of each step the solver's x and V are replaced by x_in and V_in; the alpha history is the solver's own.</li>
+<li>lineFeedback = on: at the start of each step the loop reads deviation_in, gamma_in and x_in (RocketPlant's deviation, gamma, x) and
+commands the normal acceleration u = -(k_p d + k_d d' + k_i integral of d), d' = V sin(gamma_in - theta(x_in)), with the poles of d'' = u at
+(s^2 + 2 zeta omega s + omega^2)(s + a) (lineBandwidth omega, lineDamping zeta, lineIntegral a); u passes three lags at 10 omega and is flown
+as the curvature u/V^2 on top of the path's through the curved-path law. kappa_loop is that share. A measurement that is not finite, or a
+deviation that needs |alpha| &gt;= 0.2 rad, is a discard.</li>
+<li>Output derivatives (maxOutputDerivativeOrder = 2) of alpha, beta, V, x and q: alpha's from the method's own backward differences, x' = V,
+V' from the equation of motion, q' the pitch acceleration, the others by second-order backward differences of the solver's points since
+the last thrust breakpoint.</li>
+<li>beta_hold: the mean of beta over the next communication step (holdStep, or the last step's size), from the solver's own look-ahead,
+plus what earlier holds owe (impulse and its first moment, paid back in two steps): connect it to the plant in a master that holds inputs.</li>
 <li>A step the solver cannot finish (alpha leaving |alpha| &lt; 0.2 rad, no convergence) returns fmi2Discard; the unit stays at its last good
 internal point, which fmi2GetRealStatus(fmi2LastSuccessfulTime) reports.</li>
 </ul>
