@@ -878,3 +878,54 @@ fn output_derivatives_are_the_solvers() {
         fmi2Error
     );
 }
+
+/// The loop's failures: a design that is not valid is refused at
+/// initialization naming the parameter; a measurement that is not finite,
+/// and a deviation the law cannot correct within the α range, are discards
+/// with the reason, at the last good point; with the loop off the same
+/// inputs are ignored.
+#[test]
+fn the_loops_bad_inputs_are_refused_by_name() {
+    let bad = instance("bad design");
+    assert_eq!(bad.set_integer(&[vr::LINE_FEEDBACK], &[2]), fmi2OK);
+    assert_eq!(bad.set_real(&[vr::LINE_BANDWIDTH], &[0.0]), fmi2OK);
+    assert_eq!(bad.initialize(0.0, None), fmi2Error);
+    assert!(
+        bad.messages().iter().any(|m| m.2.contains("lineBandwidth")),
+        "the parameter is named"
+    );
+    let steer = |on: bool, deviation: f64| {
+        let i = instance("loop");
+        assert_eq!(
+            i.set_integer(&[vr::LINE_FEEDBACK], &[if on { 2 } else { 1 }]),
+            fmi2OK
+        );
+        assert_eq!(i.initialize(0.0, None), fmi2OK);
+        // The rocket's own start: x0 = 0, gamma = theta.
+        let theta = i.get_real(&[vr::THETA]).unwrap()[0];
+        assert_eq!(i.set_real(&[vr::GAMMA_IN, vr::X_IN], &[theta, 0.0]), fmi2OK);
+        assert_eq!(i.do_step(0.0, 0.01), fmi2OK, "{:?}", i.messages());
+        i.messages();
+        assert_eq!(i.set_real(&[vr::DEVIATION_IN], &[deviation]), fmi2OK);
+        let status = i.do_step(0.01, 0.5);
+        (status, i.messages(), i.last_successful_time().unwrap())
+    };
+    let (status, m, t) = steer(true, f64::NAN);
+    assert_eq!(status, fmi2Discard);
+    assert_eq!(t, 0.01);
+    assert!(m.iter().any(|m| m.2.contains("deviation_in")), "{m:?}");
+    // 2 km off the line: the curvature that would bring it back in a few
+    // seconds needs far more than 0.2 rad of incidence.
+    let (status, m, t) = steer(true, 2000.0);
+    assert_eq!(status, fmi2Discard);
+    assert!(t > 0.01 && t < 0.51, "{t}");
+    assert!(
+        m.iter().any(|m| m
+            .2
+            .contains("cannot be corrected within the incidence range")),
+        "{m:?}"
+    );
+    for d in [f64::NAN, 2000.0] {
+        assert_eq!(steer(false, d).0, fmi2OK);
+    }
+}
