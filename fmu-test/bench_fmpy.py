@@ -44,7 +44,45 @@ def raw_loop(path, outputs, steps=25000, h=1e-3, split=False):
     return el / steps * 1e6
 
 
+def loop_step(feedback, steps=5000, h=1e-2):
+    """µs per step of RocketGuidance as a closed loop drives it: the inputs
+    (x_in, V_in, deviation_in, gamma_in) set, doStep, beta_hold read; measured
+    state, lineFeedback off or on (on: the look-ahead cannot be reused, the
+    command changes at every step)."""
+    path = FMU_DIR / "RocketGuidance.fmu"
+    md = read_model_description(str(path))
+    d = extract(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    f = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bench")
+    f.instantiate()
+    f.setupExperiment(startTime=0.0)
+    f.setInteger([vr["stateSource"], vr["lineFeedback"]], [2, 2 if feedback else 1])
+    f.enterInitializationMode()
+    f.exitInitializationMode()
+    inputs = [vr["x_in"], vr["V_in"], vr["deviation_in"], vr["gamma_in"]]
+    out = [vr["x"], vr["V"], vr["beta_hold"], vr["gamma"]]
+    t0 = time.perf_counter()
+    for k in range(steps):
+        x, v, _, gamma = f.getReal(out)
+        f.setReal(inputs, [x, v, 1e-3, gamma])
+        f.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+    el = time.perf_counter() - t0
+    f.terminate()
+    f.freeInstance()
+    shutil.rmtree(d, ignore_errors=True)
+    return el / steps * 1e6
+
+
 def main():
+    if len(sys.argv) > 1 and sys.argv[1] == "loop":
+        off, on = [], []
+        for _ in range(7):
+            off.append(loop_step(False))
+            on.append(loop_step(True))
+        print(json.dumps({"loop_step_us_feedback_off": statistics.median(off),
+                          "loop_step_us_feedback_on": statistics.median(on),
+                          "ratio": statistics.median(on) / statistics.median(off)}))
+        return
     reps = int(sys.argv[1]) if len(sys.argv) > 1 else 7
     # Interleaved, so that a change in the machine's load falls on both alike.
     guidance, null = [], []

@@ -929,3 +929,45 @@ fn the_loops_bad_inputs_are_refused_by_name() {
         assert_eq!(steer(false, d).0, fmi2OK);
     }
 }
+
+/// With the loop closed, a serialized state restored into another instance
+/// continues bit for bit (the loop's filter, integral and δγ, the
+/// derivatives' history and the inputs travel with it).
+#[test]
+fn a_steered_state_travels() {
+    let drive = |i: &fmi2_host::Instance, from: u32, to: u32| -> Vec<Vec<f64>> {
+        (from..to)
+            .map(|k| {
+                let t = k as f64 * 0.01;
+                let d = 0.01 * (t * 3.0).sin();
+                assert_eq!(i.set_real(&[vr::DEVIATION_IN], &[d]), fmi2OK);
+                assert_eq!(i.do_step(t, 0.01), fmi2OK, "{:?}", i.messages());
+                let mut v = i
+                    .get_real(&[vr::ALPHA, vr::BETA, vr::BETA_HOLD, vr::KAPPA_LOOP])
+                    .unwrap();
+                v.extend(
+                    i.get_output_derivatives(&[vr::BETA, vr::BETA], &[1, 2])
+                        .unwrap(),
+                );
+                v
+            })
+            .collect()
+    };
+    let setup = |name: &str| {
+        let i = instance(name);
+        assert_eq!(i.set_integer(&[vr::LINE_FEEDBACK], &[2]), fmi2OK);
+        assert_eq!(i.initialize(0.0, None), fmi2OK);
+        let theta = i.get_real(&[vr::THETA]).unwrap()[0];
+        assert_eq!(i.set_real(&[vr::GAMMA_IN], &[theta + 1e-5]), fmi2OK);
+        i
+    };
+    let a = setup("a");
+    drive(&a, 0, 50);
+    let bytes = a.serialize(&a.get_state().unwrap()).unwrap();
+    let after = drive(&a, 50, 100);
+    assert!(after.iter().any(|v| v[3] != 0.0), "the loop acted");
+    let b = setup("b");
+    let s = b.deserialize(&bytes).unwrap();
+    assert_eq!(b.set_state(&s), fmi2OK);
+    assert_eq!(drive(&b, 50, 100), after);
+}
