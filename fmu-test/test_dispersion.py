@@ -43,7 +43,7 @@ def test_the_closed_loop_sweep_is_the_fmus_under_a_jacobi_master(tmp_path):
     themselves on the Python master (fmpy), RocketPlant with the case's values
     and the stretched mass table, RocketGuidance nominal with lineFeedback =
     on, measured state and holdStep = H: the same max and final deviation,
-    to the bit."""
+    to rounding."""
     import csv
     import subprocess
     import rocketsim
@@ -72,9 +72,13 @@ def test_the_closed_loop_sweep_is_the_fmus_under_a_jacobi_master(tmp_path):
     o = rocketsim.closed_loop_fmpy(step=0.01, measured=True, hold=True, feedback=True,
                                    plant_start={**values, "massTable": str(mass)}, guidance_start={"holdStep": 0.01})
     dev = o["deviation"]
-    # Measured: identical to the bit (the same calls in the same order).
-    assert float(case["max_deviation"]) == np.max(np.abs(dev))
-    assert float(case["final_deviation"]) == dev[-1]
+    # The same calls in the same order; the step end times differ in the
+    # last bit now and then (the FMI layer ends a step at its own time plus
+    # the master's end minus it, the Rust loop at k H + H), and through the
+    # measured flight-path angle that reaches beta at 1e-14 (first at 5.73 s
+    # in this case): measured 8.7e-13 m at the end.
+    assert float(case["max_deviation"]) == pytest.approx(np.max(np.abs(dev)), rel=1e-9)
+    assert float(case["final_deviation"]) == pytest.approx(dev[-1], rel=1e-6, abs=1e-9)
     assert float(case["max_deviation"]) > 1e-3  # a dispersed case, not the nominal one
 
 

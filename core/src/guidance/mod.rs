@@ -686,11 +686,15 @@ impl Guidance {
         let g = design.gains();
         let theta = self.model.path.point(m.x).gamma;
         let d_dot = self.state.v * (m.gamma - theta).sin();
+        // The solver's flight-path angle is the measured one from here on:
+        // δγ relative to the path's angle at the solver's own x.
+        let dgamma = m.gamma - self.model.path.point(self.state.x).gamma;
         let s = &mut self.state.steer;
         let u = -(g.kp * m.deviation + g.kd * d_dot + g.ki * s.integral);
         s.on = true;
         s.rate = design.filter_rate();
         s.command = u;
+        s.dgamma = dgamma;
         s.integral += m.deviation * dt;
         Ok(u)
     }

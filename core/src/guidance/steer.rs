@@ -19,7 +19,10 @@
 //! differences of α, its rate continuous (a step in the curvature would put
 //! a spike into α̈ and so into β), which a third-order filter of a held
 //! input gives (u_f is C², its third derivative jumps). Its own flight-path
-//! angle departs from the path's by δγ, with `δγ̇ = u_f / V`.
+//! angle departs from the path's by δγ, with `δγ̇ = u_f / V` between
+//! communication points and `δγ = γ_m − θ(x)` at each (the measured angle:
+//! gravity acts on the real flight path, and an integral action that holds
+//! a steady u_f against a lift error does not wind δγ up).
 //!
 //! **Design** (dynamic inversion, then pole placement): the law makes the
 //! rocket fly the commanded curvature, so `d̈ = V² κ_c = u_f` whatever the
