@@ -195,6 +195,25 @@ mod tests {
         assert!((r.beta[1] - 6.0).abs() < 1e-6, "{r:?}");
     }
 
+    /// With one point the derivatives are 0 (nothing to difference); with
+    /// three, both formulas are exact for a quadratic.
+    #[test]
+    fn few_points_give_the_lower_orders() {
+        let q = |t: f64| 2.0 - t + 3.0 * t * t;
+        let h = History::start((1.0, q(1.0), 4.0, 0.5), [0.1, 0.2]);
+        let r = h.rates(900.0);
+        assert_eq!((r.beta, r.v[1], r.q[1]), ([0.0, 0.0], 0.0, 0.0));
+        assert_eq!((r.v[0], r.q[0]), (4.0, 0.5));
+        let mut h = h;
+        for t in [1.01, 1.023] {
+            h.push((t, q(t), 0.0, 0.0), [0.0; 2], false);
+        }
+        assert_eq!(h.n, 3);
+        let r = h.rates(0.0);
+        assert!((r.beta[0] - (-1.0 + 6.0 * 1.023)).abs() < 1e-9, "{r:?}");
+        assert!((r.beta[1] - 6.0).abs() < 1e-7, "{r:?}");
+    }
+
     /// A restart keeps only the breakpoint's point: the next derivative is
     /// the two-point one, the second derivative 0.
     #[test]
@@ -211,6 +230,8 @@ mod tests {
         assert_eq!(r.beta[1], 0.0);
         assert!((r.v[1] - 10.0).abs() < 1e-9);
         assert_eq!(r.x, [900.0, 6.0]);
+        assert_eq!(r.q[0], 0.2);
+        assert!((r.q[1] - 1.0).abs() < 1e-9);
         assert_eq!(r.alpha, [0.4, 0.5]);
         assert!(h.check().is_ok());
         let mut bad = h;

@@ -234,6 +234,13 @@ mod tests {
             ),
             (
                 LineFeedback {
+                    damping: 0.0,
+                    ..ok
+                },
+                "lineDamping",
+            ),
+            (
+                LineFeedback {
                     integral: -0.1,
                     ..ok
                 },
