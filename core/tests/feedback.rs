@@ -165,3 +165,58 @@ fn a_steered_state_restores_and_bad_measurements_are_refused() {
         assert_eq!(*g.state(), before);
     }
 }
+
+/// The command is the PID of the measurement: with the rocket on the
+/// path's angle (ḋ = 0) and a deviation d, the first command is −k_p d, the
+/// second −(k_p d + k_i d H) (the integral of the first step), a climb of
+/// the angle adds −k_d V sin(Δγ); the curvature flown is the filter's
+/// output over V², the sample's κ on the line.
+#[test]
+fn the_command_is_the_pid_of_the_measurement() {
+    let model = Arc::new(Model::paper_example(THRUSTS[0]).unwrap());
+    let theta = model.launch.theta;
+    let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
+    let design = LineFeedback::default();
+    let k = design.gains();
+    let (d, h) = (0.1, 0.01);
+    let m = Measurement {
+        deviation: d,
+        gamma: theta,
+        x: 0.0,
+    };
+    assert_eq!(g.feedback_curvature(), 0.0);
+    let u1 = g.steer(&design, m, h).unwrap();
+    assert_eq!(u1, -k.kp * d);
+    g.step_to(h, |_| {}).unwrap();
+    let s = *g.current();
+    let x = s.x;
+    let u2 = g.steer(&design, Measurement { x, ..m }, h).unwrap();
+    assert!((u2 - -(k.kp * d + k.ki * d * h)).abs() < 1e-15, "{u2}");
+    let dg = 1e-4;
+    let u3 = g
+        .steer(
+            &design,
+            Measurement {
+                gamma: theta + dg,
+                x,
+                ..m
+            },
+            h,
+        )
+        .unwrap();
+    let expected = -(k.kp * d + k.kd * s.v * dg.sin() + k.ki * 2.0 * d * h);
+    assert!((u3 - expected).abs() < 1e-12, "{u3} vs {expected}");
+    g.step_to(2.0 * h, |_| {}).unwrap();
+    let kappa = g.feedback_curvature();
+    assert!(
+        kappa < 0.0,
+        "a deviation to the left is turned right: {kappa}"
+    );
+    assert!(
+        (g.current().kappa - kappa).abs() <= 1e-15 * kappa.abs(),
+        "{} vs {kappa}",
+        g.current().kappa
+    );
+    let v = g.state().v;
+    assert_eq!(kappa, g.state().steer.filter[2] / (v * v));
+}

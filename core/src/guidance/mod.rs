@@ -1056,6 +1056,42 @@ mod tests {
         assert!((gdd - (-3e-5 * v_dot)).abs() <= 1e-18, "{gdd}");
     }
 
+    /// The steered conditions: the path's turned by δγ and bent by u_f/V²,
+    /// G*_κ with them; everything else the path's. Their rates against the
+    /// other way of writing γ̈ (with the path's own κ):
+    /// `κ'V² + κV̇ + u̇_f/V − u_f V̇/V²`.
+    #[test]
+    fn the_steered_conditions_turn_and_bend_the_path() {
+        let model = Model::paper_example(50_000.0).unwrap();
+        let v = 950.0;
+        let mut k = model.conditions(0.5, 400.0, v, Stage::Powered).unwrap();
+        // A curving path's point, so that every term counts.
+        k.path.kappa = 3e-5;
+        k.path.dkappa = 2e-9;
+        let (uf, ufd, dg) = (0.3, -2.0, 1e-3);
+        let s = steered(&model, &k, uf, dg);
+        assert_eq!(s.path.gamma, k.path.gamma + dg);
+        assert_eq!((s.path.sin, s.path.cos), (k.path.gamma + dg).sin_cos());
+        assert_eq!(s.path.kappa, 3e-5 + uf / (v * v));
+        let g_star = s.veh.mass * (model.g * s.path.cos + s.path.kappa * v * v) / s.qd;
+        assert!((s.g_star - g_star).abs() < 1e-12 * g_star);
+        assert!(s.g_star != k.g_star);
+        assert_eq!(
+            (s.t_star, s.j_star, s.qd, s.x, s.v),
+            (k.t_star, k.j_star, k.qd, k.x, k.v)
+        );
+        let alpha = 0.01;
+        let (gd, gdd) = steered_rates(&model, &s, alpha, Some((uf, ufd))).unwrap();
+        let v_dot = model.v_dot(&s, alpha);
+        assert!((gd - (k.path.kappa * v + uf / v)).abs() < 1e-15);
+        let other = k.path.dkappa * v * v + k.path.kappa * v_dot + ufd / v - uf * v_dot / (v * v);
+        assert!((gdd - other).abs() < 1e-15, "{gdd} vs {other}");
+        assert_eq!(
+            steered_rates(&model, &k, alpha, None),
+            path_rates(&model, &k, alpha)
+        );
+    }
+
     /// The body's differences: α's, with the path's γ̇ and γ̈ added to the
     /// known parts; α's own where the path is straight.
     #[test]

@@ -232,13 +232,7 @@ mod tests {
                 },
                 "lineDamping",
             ),
-            (
-                LineFeedback {
-                    damping: 0.0,
-                    ..ok
-                },
-                "lineDamping",
-            ),
+            (LineFeedback { damping: 0.0, ..ok }, "lineDamping"),
             (
                 LineFeedback {
                     integral: -0.1,
