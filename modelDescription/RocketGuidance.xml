@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{99dd6863-d44e-4c83-813d-bfb9b7c83a12}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{7c860c9a-8886-978f-579e-51a98cf4e96b}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -192,7 +192,7 @@
       <Enumeration declaredType="StateSource" start="1"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="x_in" valueReference="20" description="Measured distance along the path (RocketPlant&apos;s x), used only when stateSource = measured" causality="input" variability="continuous">
+    <ScalarVariable name="x_in" valueReference="20" description="Measured distance along the path (RocketPlant&apos;s x, the arc length of the foot of the normal): the solver&apos;s x when stateSource = measured, and where the line feedback reads the path&apos;s angle when lineFeedback = on" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->

@@ -63,7 +63,7 @@ const OWN: [Variable; 26] = [
         "x_in",
         vr::X_IN,
         real(Some(0.0), "m"),
-        "Measured distance along the path (RocketPlant's x), used only when stateSource = measured",
+        "Measured distance along the path (RocketPlant's x, the arc length of the foot of the normal): the solver's x when stateSource = measured, and where the line feedback reads the path's angle when lineFeedback = on",
     ),
     input(
         "V_in",
