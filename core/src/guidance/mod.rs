@@ -669,19 +669,7 @@ impl Guidance {
     ) -> Result<f64, GuidanceError> {
         use crate::error::require;
         design.validate()?;
-        require(
-            "deviation_in",
-            m.deviation,
-            true,
-            "a measured deviation in m",
-        )?;
-        require(
-            "gamma_in",
-            m.gamma,
-            true,
-            "a measured flight-path angle in rad",
-        )?;
-        require("x_in", m.x, true, "a measured distance along the path in m")?;
+        m.check()?;
         require("dt", dt, dt >= 0.0, "a communication step >= 0 s")?;
         let g = design.gains();
         let theta = self.model.path.point(m.x).gamma;

@@ -130,6 +130,31 @@ pub struct Measurement {
     pub x: f64,
 }
 
+impl Measurement {
+    /// Refuses a measurement that is not finite, naming the FMU input.
+    pub fn check(&self) -> Result<(), InvalidParameter> {
+        require(
+            "deviation_in",
+            self.deviation,
+            true,
+            "a measured deviation in m",
+        )?;
+        require(
+            "gamma_in",
+            self.gamma,
+            true,
+            "a measured flight-path angle in rad",
+        )?;
+        require(
+            "x_in",
+            self.x,
+            true,
+            "a measured distance along the path in m",
+        )?;
+        Ok(())
+    }
+}
+
 /// The loop's state, part of the solver's: plain data. All zero (and `on`
 /// false) until the first measurement: the paper's law.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]

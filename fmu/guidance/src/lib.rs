@@ -496,24 +496,29 @@ impl Model for RocketGuidance {
                 "no solver: fmi2ExitInitializationMode did not succeed".into(),
             );
         };
+        let m = Measurement {
+            deviation: fb.deviation_in,
+            gamma: fb.gamma_in,
+            x: x_in,
+        };
+        // A bad measurement changes nothing: checked before x and V are.
+        if steering && let Err(e) = m.check() {
+            return StepOutcome::Discard {
+                reached: t,
+                reason: format!("line feedback: measurement refused: {e}"),
+            };
+        }
         if measured && let Err(e) = run.solver.set_position_speed(x_in, v_in) {
             return StepOutcome::Discard {
                 reached: t,
                 reason: format!("measured state refused: {e}"),
             };
         }
-        if steering {
-            let m = Measurement {
-                deviation: fb.deviation_in,
-                gamma: fb.gamma_in,
-                x: x_in,
+        if steering && let Err(e) = run.solver.steer(&fb.design, m, h) {
+            return StepOutcome::Discard {
+                reached: t,
+                reason: format!("line feedback: measurement refused: {e}"),
             };
-            if let Err(e) = run.solver.steer(&fb.design, m, h) {
-                return StepOutcome::Discard {
-                    reached: t,
-                    reason: format!("line feedback: measurement refused: {e}"),
-                };
-            }
         }
         let target = t + h - run.start_time;
         // The look-ahead computed these very points if it went to exactly
