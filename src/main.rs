@@ -78,15 +78,8 @@ enum Command {
     /// The loop on the measured deviation, linearised: the pitch mode and the
     /// sampled loop's poles at launch, burn-out and 25 s (markdown).
     LoopDesign {
-        /// The loop's natural frequency, rad/s (lineBandwidth).
-        #[arg(long, default_value_t = LineFeedback::default().bandwidth)]
-        bandwidth: f64,
-        /// The loop's damping ratio (lineDamping).
-        #[arg(long, default_value_t = LineFeedback::default().damping)]
-        damping: f64,
-        /// The loop's integral pole, rad/s (lineIntegral; 0: none).
-        #[arg(long, default_value_t = LineFeedback::default().integral)]
-        integral: f64,
+        #[command(flatten)]
+        design: DesignArgs,
         /// Also write the report to this file.
         #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,
@@ -106,15 +99,8 @@ enum Command {
         /// The loop on the measured deviation (RocketGuidance's lineFeedback).
         #[arg(long, value_enum, default_value_t = OnOff::On)]
         feedback: OnOff,
-        /// The loop's natural frequency, rad/s (lineBandwidth).
-        #[arg(long, default_value_t = LineFeedback::default().bandwidth)]
-        bandwidth: f64,
-        /// The loop's damping ratio (lineDamping).
-        #[arg(long, default_value_t = LineFeedback::default().damping)]
-        damping: f64,
-        /// The loop's integral pole, rad/s (lineIntegral; 0: none).
-        #[arg(long, default_value_t = LineFeedback::default().integral)]
-        integral: f64,
+        #[command(flatten)]
+        design: DesignArgs,
         /// Output directory: cases.csv, summary.md.
         #[arg(long, default_value = "results/loop_sweep")]
         out: PathBuf,
@@ -122,6 +108,20 @@ enum Command {
         #[arg(long)]
         threads: Option<usize>,
     },
+}
+
+/// The loop's design (RocketGuidance's lineBandwidth, lineDamping, lineIntegral).
+#[derive(clap::Args, Clone, Copy)]
+struct DesignArgs {
+    /// The loop's natural frequency, rad/s (lineBandwidth).
+    #[arg(long, default_value_t = LineFeedback::default().bandwidth)]
+    bandwidth: f64,
+    /// The loop's damping ratio (lineDamping).
+    #[arg(long, default_value_t = LineFeedback::default().damping)]
+    damping: f64,
+    /// The loop's integral pole, rad/s (lineIntegral; 0: none).
+    #[arg(long, default_value_t = LineFeedback::default().integral)]
+    integral: f64,
 }
 
 /// A switch.
@@ -205,26 +205,19 @@ fn main() -> ExitCode {
             aero.as_deref(),
             mass.as_deref(),
         ),
-        Command::LoopDesign {
-            bandwidth,
-            damping,
-            integral,
-            out,
-        } => run_loop_design([bandwidth, damping, integral], out.as_deref()),
+        Command::LoopDesign { design, out } => run_loop_design(design, out.as_deref()),
         Command::LoopSweep {
             spec,
             samples,
             step,
             feedback,
-            bandwidth,
-            damping,
-            integral,
+            design,
             out,
             threads,
         } => run_loop_sweep(
             spec.as_deref(),
             samples,
-            (step, feedback == OnOff::On, [bandwidth, damping, integral]),
+            (step, feedback == OnOff::On, design),
             &out,
             threads,
         ),
@@ -366,11 +359,8 @@ fn read_spec(spec: Option<&Path>) -> Result<rocket_guidance_dispersion::Spec, Fa
     rocket_guidance_dispersion::Spec::parse(&text, &source).map_err(input_error)
 }
 
-fn run_loop_design(
-    [bandwidth, damping, integral]: [f64; 3],
-    out: Option<&Path>,
-) -> Result<(), Failure> {
-    let design = cli::loop_sweep::design(true, bandwidth, damping, integral)
+fn run_loop_design(d: DesignArgs, out: Option<&Path>) -> Result<(), Failure> {
+    let design = cli::loop_sweep::design(true, d.bandwidth, d.damping, d.integral)
         .map_err(input_error)?
         .unwrap_or_default();
     let text = cli::loop_design::report(&design).map_err(|e| Failure {
@@ -388,7 +378,7 @@ fn run_loop_design(
 fn run_loop_sweep(
     spec: Option<&Path>,
     n: usize,
-    (step, on, [bandwidth, damping, integral]): (f64, bool, [f64; 3]),
+    (step, on, d): (f64, bool, DesignArgs),
     out: &Path,
     threads: Option<usize>,
 ) -> Result<(), Failure> {
@@ -397,7 +387,7 @@ fn run_loop_sweep(
         return Err(input_error(format!("--step {step}: expected a step > 0 s")));
     }
     let feedback =
-        cli::loop_sweep::design(on, bandwidth, damping, integral).map_err(input_error)?;
+        cli::loop_sweep::design(on, d.bandwidth, d.damping, d.integral).map_err(input_error)?;
     let (aero, mass) = load_tables(None, None)?;
     let options = rocket_guidance_dispersion::closed_loop::LoopOptions { step, feedback };
     let summary = cli::loop_sweep::run(&spec, (&aero, &mass), n, options, threads, out)

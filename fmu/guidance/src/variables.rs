@@ -5,7 +5,8 @@ use fmi2_slave::description::{
     Causality::*, Enumeration, GuidCache, Kind, ModelInfo, Variability::*, Variable,
 };
 use rocket_fmu_common::{
-    ATMOSPHERE_ENUM, UNITS, concat, input, of_unit, output, parameter_count, parameters, real,
+    ATMOSPHERE_ENUM, UNITS, concat, input, of_unit, output, param, parameter_count, parameters,
+    real,
 };
 use rocket_guidance::params::{Scope, Unit};
 
@@ -230,18 +231,12 @@ const fn loop_parameter(
     unit: Option<&'static str>,
     description: &'static str,
 ) -> Variable {
-    Variable {
-        name,
-        vr,
-        description,
-        causality: Parameter,
-        variability: Fixed,
-        kind: Kind::Real {
-            start: Some(start),
-            unit,
-            display_unit: None,
-        },
-    }
+    let kind = Kind::Real {
+        start: Some(start),
+        unit,
+        display_unit: None,
+    };
+    param(name, vr, kind, description)
 }
 
 const LINE_FEEDBACK_ITEMS: [(&str, i32, &str); 2] = {
