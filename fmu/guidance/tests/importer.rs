@@ -16,6 +16,13 @@ use std::sync::Arc;
 
 const OUT: [u32; 5] = [vr::ALPHA, vr::BETA, vr::V, vr::X, vr::MACH];
 
+/// The library's solver on the paper's example with the bundled tables (the
+/// FMU's defaults).
+fn library(thrust: f64) -> Guidance {
+    let model = rocket_guidance::model::Model::paper_example(thrust).unwrap();
+    Guidance::new(Arc::new(model), SolverOptions::default()).unwrap()
+}
+
 fn run(inst: &fmi2_host::Instance, t_end: f64, h: f64) -> Vec<Vec<f64>> {
     let mut rows = vec![inst.get_real(&OUT).unwrap()];
     let n = (t_end / h).round() as u32;
@@ -41,14 +48,7 @@ fn exports_all_34_functions() {
 fn full_simulation_equals_the_library_on_the_same_grid() {
     // The library's grid at dt = 1 ms on [0, 2.6] is 2.6 k / 2600; drive the
     // FMU to exactly those times: results must be identical to the bit.
-    let (aero, mass) = rocket_guidance::model::example_tables();
-    let p = Parameters::paper_example(23_000.0);
-    let lib = Guidance::new(
-        Arc::new(p.build(&aero, &mass).unwrap()),
-        SolverOptions::default(),
-    )
-    .unwrap()
-    .run(2.6);
+    let lib = library(23_000.0).run(2.6);
     let inst = instance("bit-exact");
     assert_eq!(inst.initialize(0.0, Some(25.0)), fmi2OK);
     let s0 = inst.get_real(&[vr::ALPHA, vr::BETA]).unwrap();
@@ -752,13 +752,7 @@ fn the_path_table() {
 #[test]
 fn beta_hold_delivers_the_commands_impulse() {
     use rocket_guidance::guidance::ImpulseMeter;
-    let (aero, mass) = rocket_guidance::model::example_tables();
-    let p = Parameters::paper_example(23_000.0);
-    let mut lib = Guidance::new(
-        Arc::new(p.build(&aero, &mass).unwrap()),
-        SolverOptions::default(),
-    )
-    .unwrap();
+    let mut lib = library(23_000.0);
     let h = 0.01;
     let a = instance("hold");
     assert_eq!(a.set_real(&[vr::HOLD_STEP], &[h]), fmi2OK);
@@ -832,13 +826,7 @@ fn beta_hold_delivers_the_commands_impulse() {
 /// bit; other outputs, inputs, order 0 or 3 are refused with the reason.
 #[test]
 fn output_derivatives_are_the_solvers() {
-    let (aero, mass) = rocket_guidance::model::example_tables();
-    let p = Parameters::paper_example(23_000.0);
-    let mut lib = Guidance::new(
-        Arc::new(p.build(&aero, &mass).unwrap()),
-        SolverOptions::default(),
-    )
-    .unwrap();
+    let mut lib = library(23_000.0);
     let inst = instance("derivatives");
     assert_eq!(inst.initialize(0.0, None), fmi2OK);
     for k in 0..40 {
