@@ -25,10 +25,7 @@ pub fn run(
 ) -> Result<String, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let cases = spec.sample(n);
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
-        .build()
-        .map_err(|e| format!("thread pool: {e}"))?;
+    let pool = super::sweep::pool(threads)?;
     let started = Instant::now();
     let results: Vec<LoopResult> = pool.install(|| {
         cases

@@ -26,10 +26,7 @@ pub fn run(
         ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {per_sec}, eta {eta}")
             .unwrap_or(ProgressStyle::default_bar()),
     );
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
-        .build()
-        .map_err(|e| format!("thread pool: {e}"))?;
+    let pool = pool(threads)?;
     let started = Instant::now();
     let results: Vec<CaseResult> = pool.install(|| {
         cases
@@ -54,6 +51,14 @@ pub fn run(
         out.display()
     );
     Ok(text)
+}
+
+/// A thread pool of `threads` workers (default: one per core).
+pub fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, String> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| format!("thread pool: {e}"))
 }
 
 fn write(out: &Path, name: &str, text: &str) -> Result<(), String> {
