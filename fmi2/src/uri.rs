@@ -1,41 +1,147 @@
 //! `fmuResourceLocation`: a `file:` URI (RFC 8089) to a local directory.
 //!
-//! Accepted: `file:///abs/path`, `file://localhost/abs/path`, `file:/abs/path`,
-//! with or without a trailing `/`, percent-encoded bytes (`%20`, `%7B`, UTF-8
-//! sequences) and, leniently, literal spaces. Anything else (another scheme, a
-//! remote host, a bad escape) is an error that says what was given.
+//! Accepted everywhere: `file:///abs/path`, `file://localhost/abs/path`,
+//! `file:/abs/path`, with or without a trailing `/`, percent-encoded bytes
+//! (`%20`, `%7B`, UTF-8 sequences) and, leniently, literal spaces.
+//!
+//! On Windows the path is a drive path or a UNC share, in the forms tools pass
+//! (RFC 8089, appendix E): `file:///C:/dir`, `file:/C:/dir`, `file:C:/dir`,
+//! `file://localhost/C:/dir`, `file:///C|/dir` (the old form), and the shares
+//! `file://server/share/dir` and `file:////server/share/dir`; the result uses
+//! backslashes (`C:\dir`, `\\server\share\dir`).
+//!
+//! Anything else (another scheme, a relative path, a remote host on Unix, a
+//! bad escape) is an error that says what was given.
 
 use std::path::PathBuf;
 
-/// Parses a resource-location URI into a directory path.
-pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
-    let rest = uri
-        .strip_prefix("file:")
-        .or_else(|| uri.strip_prefix("FILE:"))
-        .ok_or_else(|| format!("resource location '{uri}' is not a file: URI"))?;
-    let path = if let Some(after) = rest.strip_prefix("//") {
-        // An authority: empty or localhost, then the absolute path.
-        let slash = after.find('/').unwrap_or(after.len());
-        let host = &after[..slash];
-        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-            return Err(format!(
-                "resource location '{uri}' names the remote host '{host}'"
-            ));
-        }
-        &after[slash..]
+/// How the local file system spells a path: the platform's own with
+/// [`Flavour::NATIVE`]; both are parsed on every platform, so both are tested
+/// on every platform.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Flavour {
+    /// `/abs/path`.
+    Unix,
+    /// `C:\abs\path` or `\\server\share\path`.
+    Windows,
+}
+
+impl Flavour {
+    /// The flavour of the platform this is compiled for.
+    pub const NATIVE: Flavour = if cfg!(windows) {
+        Flavour::Windows
     } else {
-        rest
+        Flavour::Unix
+    };
+}
+
+/// Parses a resource-location URI into a directory path of this platform.
+pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
+    resource_path(uri, Flavour::NATIVE).map(PathBuf::from)
+}
+
+/// Parses a resource-location URI into a directory path spelt in `flavour`.
+pub fn resource_path(uri: &str, flavour: Flavour) -> Result<String, String> {
+    let rest = uri
+        .get(..5)
+        .filter(|scheme| scheme.eq_ignore_ascii_case("file:"))
+        .map(|_| &uri[5..])
+        .ok_or_else(|| format!("resource location '{uri}' is not a file: URI"))?;
+    let decoded = percent_decode(rest).map_err(|e| format!("resource location '{uri}': {e}"))?;
+    let path = match flavour {
+        Flavour::Unix => unix_path(&decoded),
+        Flavour::Windows => windows_path(&decoded),
+    }
+    .map_err(|why| format!("resource location '{uri}' {why}"))?;
+    Ok(path)
+}
+
+/// The part after `file:`, decoded, as a Unix path.
+fn unix_path(rest: &str) -> Result<String, String> {
+    let path = match rest.strip_prefix("//") {
+        // An authority: empty or localhost, then the absolute path.
+        Some(after) => {
+            let slash = after.find('/').unwrap_or(after.len());
+            let host = &after[..slash];
+            if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
+                return Err(format!("names the remote host '{host}'"));
+            }
+            &after[slash..]
+        }
+        None => rest,
     };
     if !path.starts_with('/') {
-        return Err(format!("resource location '{uri}' is not an absolute path"));
+        return Err("is not an absolute path".into());
     }
-    let decoded = percent_decode(path).map_err(|e| format!("resource location '{uri}': {e}"))?;
-    let trimmed = if decoded.len() > 1 {
-        decoded.trim_end_matches('/')
-    } else {
-        &decoded
+    Ok(trim_separators(path, '/').to_string())
+}
+
+/// The part after `file:`, decoded, as a Windows drive or UNC path.
+fn windows_path(rest: &str) -> Result<String, String> {
+    let unc = |share: &str| -> Result<String, String> {
+        let share = share.trim_start_matches('/');
+        match share.split_once('/') {
+            Some((server, path)) if !server.is_empty() && !path.is_empty() => Ok(format!(
+                "\\\\{server}\\{}",
+                trim_separators(&path.replace('/', "\\"), '\\')
+            )),
+            _ => Err(format!(
+                "names the share '{share}' without a server and a share name"
+            )),
+        }
     };
-    Ok(PathBuf::from(trimmed))
+    let local = match rest.strip_prefix("//") {
+        Some(after) if after.starts_with('/') => {
+            let path = &after[1..];
+            // file://// + server: a UNC share written as a path.
+            if path.starts_with('/') {
+                return unc(path);
+            }
+            path
+        }
+        Some(after) => {
+            let slash = after.find('/').unwrap_or(after.len());
+            let host = &after[..slash];
+            if host.eq_ignore_ascii_case("localhost") {
+                after[slash..].trim_start_matches('/')
+            } else if drive(after).is_some() {
+                // file://C:/dir, a common misspelling of file:///C:/dir.
+                after
+            } else {
+                return unc(after);
+            }
+        }
+        None => rest.strip_prefix('/').unwrap_or(rest),
+    };
+    let Some(letter) = drive(local) else {
+        return Err("is not a drive path (C:/...) or a share (//server/share/...)".into());
+    };
+    let tail = trim_separators(&local[2..].replace('/', "\\"), '\\').to_string();
+    Ok(if tail.is_empty() {
+        format!("{letter}:\\")
+    } else {
+        format!("{letter}:{tail}")
+    })
+}
+
+/// The drive letter of `C:`, `C:/...`, `C|/...` (uppercased).
+fn drive(path: &str) -> Option<char> {
+    let b = path.as_bytes();
+    let letter = *b.first()?;
+    let ok = letter.is_ascii_alphabetic()
+        && matches!(b.get(1), Some(b':' | b'|'))
+        && matches!(b.get(2), None | Some(b'/' | b'\\'));
+    ok.then(|| letter.to_ascii_uppercase() as char)
+}
+
+/// Without trailing separators, but the root keeps its own.
+fn trim_separators(path: &str, sep: char) -> &str {
+    let t = path.trim_end_matches(sep);
+    if t.is_empty() && path.starts_with(sep) {
+        &path[..1]
+    } else {
+        t
+    }
 }
 
 fn percent_decode(s: &str) -> Result<String, String> {
@@ -101,5 +207,74 @@ mod tests {
         );
         assert!(resource_dir("file:///a%2").unwrap_err().contains("percent"));
         assert!(resource_dir("file:///a%ff").unwrap_err().contains("UTF-8"));
+    }
+
+    fn windows(uri: &str) -> Result<String, String> {
+        resource_path(uri, Flavour::Windows)
+    }
+
+    #[test]
+    fn windows_drive_forms_tools_pass() {
+        for uri in [
+            "file:///C:/Users/a%20b/fmu/resources",
+            "file:///C:/Users/a%20b/fmu/resources/",
+            "file:/C:/Users/a b/fmu/resources",
+            "file:C:/Users/a%20b/fmu/resources",
+            "file://localhost/C:/Users/a%20b/fmu/resources",
+            "file://C:/Users/a%20b/fmu/resources",
+            "file:///c|/Users/a%20b/fmu/resources",
+            "FILE:///C:/Users/a%20b/fmu/resources",
+        ] {
+            assert_eq!(
+                windows(uri).unwrap(),
+                r"C:\Users\a b\fmu\resources",
+                "{uri}"
+            );
+        }
+        assert_eq!(windows("file:///D:/").unwrap(), r"D:\");
+        assert_eq!(windows("file:///D:").unwrap(), r"D:\");
+        assert_eq!(windows("file:///Z:/t/%C3%A9").unwrap(), r"Z:\t\é");
+    }
+
+    #[test]
+    fn windows_shares() {
+        for uri in [
+            "file://server/share/fmu/resources",
+            "file://server/share/fmu/resources/",
+            "file:////server/share/fmu/resources",
+        ] {
+            assert_eq!(
+                windows(uri).unwrap(),
+                r"\\server\share\fmu\resources",
+                "{uri}"
+            );
+        }
+        assert_eq!(windows("file://srv/s").unwrap(), r"\\srv\s");
+        assert!(windows("file://server").unwrap_err().contains("share"));
+        assert!(windows("file://server/").unwrap_err().contains("share"));
+    }
+
+    #[test]
+    fn windows_refusals_say_why() {
+        for uri in [
+            "file:///tmp/x",
+            "file:relative/x",
+            "file:///",
+            "file:///CC:/x",
+        ] {
+            let e = windows(uri).unwrap_err();
+            assert!(e.contains("drive path") && e.contains(uri), "{uri}: {e}");
+        }
+        assert!(
+            windows("http://x/C:/y")
+                .unwrap_err()
+                .contains("not a file: URI")
+        );
+        assert!(windows("file:///C:/a%2").unwrap_err().contains("percent"));
+        // A Unix path keeps its meaning where it belongs.
+        assert_eq!(
+            resource_path("file:///C:/x", Flavour::Unix).unwrap(),
+            "/C:/x"
+        );
     }
 }
