@@ -1,9 +1,9 @@
 //! The workspace's tasks, run as `cargo xtask <task>`:
 //!
-//! * `fmu`: builds the units' cdylibs (RocketGuidance, RocketPlant) in release mode, regenerates
-//!   `modelDescription/<Unit>.xml`, and writes `target/fmu/<Unit>.fmu`
-//!   (`modelDescription.xml`, `binaries/linux64/<Unit>.so`, `resources/`,
-//!   `documentation/index.html`).
+//! * `fmu [--out DIR]`: builds the units' cdylibs (RocketGuidance, RocketPlant, NullUnit) in release mode,
+//!   regenerates `modelDescription/<Unit>.xml`, and writes `target/fmu/<Unit>.fmu`
+//!   (`modelDescription.xml`, `binaries/linux64/<Unit>.so` for glibc 2.17 and
+//!   `binaries/win64/<Unit>.dll`, see [`cross`]; `resources/`, `documentation/index.html`).
 //! * `model-description`: only regenerates `modelDescription/`.
 //! * `bench`: `fmu`, the release CLI, then the benchmark figures
 //!   (`benches/figures.rs`).
@@ -11,6 +11,7 @@
 //!   native importer: dlopen of the unpacked binary), written to
 //!   `results/fmu/T*.csv`, and compared with the CLI's `results/T*.csv`.
 
+mod cross;
 mod package;
 
 use std::path::{Path, PathBuf};
@@ -41,10 +42,14 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let wrote = |ps: Vec<PathBuf>| ps.iter().for_each(|p| println!("wrote {}", p.display()));
     let r = match args.first().map(String::as_str) {
-        Some("fmu") => package::fmu().map(wrote),
+        Some("fmu") => match &args[1..] {
+            [] => package::fmu(None).map(wrote),
+            [flag, dir] if flag == "--out" => package::fmu(Some(dir.into())).map(wrote),
+            _ => Err("usage: cargo xtask fmu [--out DIR]".into()),
+        },
         Some("model-description") => package::write_model_description().map(wrote),
-        Some("example") => package::fmu().and_then(|ps| package::example(&ps[0])),
-        Some("bench") => package::fmu()
+        Some("example") => package::fmu(None).and_then(|ps| package::example(&ps[0])),
+        Some("bench") => package::fmu(None)
             .and_then(|_| cargo(&["build", "--release", "--bin", "rocket-guidance"]))
             .and_then(|_| {
                 cargo(&[
@@ -55,7 +60,7 @@ fn main() -> ExitCode {
                     "figures",
                 ])
             }),
-        _ => Err("usage: cargo xtask fmu | model-description | example | bench".into()),
+        _ => Err("usage: cargo xtask fmu [--out DIR] | model-description | example | bench".into()),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

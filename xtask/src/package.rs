@@ -1,5 +1,6 @@
 //! Building, packaging and running the FMU.
 
+use crate::cross::{self, Binaries};
 use crate::{cargo, root};
 use std::ffi::{CStr, c_char};
 use std::io::Write;
@@ -34,7 +35,7 @@ pub const UNITS: [Unit; 3] = [
     },
 ];
 
-fn target_dir() -> PathBuf {
+pub fn target_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root().join("target"))
@@ -95,15 +96,23 @@ fn build() -> Result<Vec<(&'static Unit, PathBuf)>, String> {
         .collect())
 }
 
-/// Builds and packages `target/fmu/<Unit>.fmu` for every unit; returns their paths.
-pub fn fmu() -> Result<Vec<PathBuf>, String> {
+/// Builds and packages `<out>/<Unit>.fmu` for every unit (`out` defaults to
+/// `target/fmu`), with a binary for each platform [`cross::build`] can build;
+/// returns their paths.
+pub fn fmu(out: Option<PathBuf>) -> Result<Vec<PathBuf>, String> {
+    let out_dir = out.unwrap_or_else(|| target_dir().join("fmu"));
     let md = write_model_description()?;
+    let native = build()?;
+    let packages: Vec<&str> = UNITS.iter().map(|u| u.package).collect();
+    let platforms = cross::build(&packages, &target_dir().join("release"))?;
+    for b in &platforms {
+        eprintln!("xtask: binaries/{}: {}", b.platform.folder(), b.how);
+    }
     let mut out_paths = Vec::new();
-    for ((u, so), xml_path) in build()?.into_iter().zip(md) {
-        let binary = std::fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
+    for ((u, so), xml_path) in native.into_iter().zip(md) {
         let (_, doc) = texts(&so)?;
         let xml = std::fs::read(&xml_path).map_err(|e| e.to_string())?;
-        let out = target_dir().join("fmu").join(format!("{}.fmu", u.id));
+        let out = out_dir.join(format!("{}.fmu", u.id));
         std::fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
         let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
         let mut z = zip::ZipWriter::new(file);
@@ -114,8 +123,17 @@ pub fn fmu() -> Result<Vec<PathBuf>, String> {
             z.write_all(data).map_err(|e| e.to_string())
         };
         add("modelDescription.xml", &xml)?;
-        // The cdylib, renamed to the model identifier.
-        add(&format!("binaries/linux64/{}.so", u.id), &binary)?;
+        // Each platform's cdylib, renamed to the model identifier.
+        for Binaries { platform, dir, .. } in &platforms {
+            let built = dir.join(platform.built_file(u.lib));
+            let binary = std::fs::read(&built).map_err(|e| format!("{}: {e}", built.display()))?;
+            let name = format!(
+                "binaries/{}/{}",
+                platform.folder(),
+                platform.packaged_file(u.id)
+            );
+            add(&name, &binary)?;
+        }
         // The bundled tables: aero.csv, mass.csv, and the example path.csv.
         for t in rocket_guidance::params::TABLES {
             add(&format!("resources/{}", t.resource), t.bundled.as_bytes())?;

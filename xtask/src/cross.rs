@@ -1,0 +1,260 @@
+//! The FMUs' platforms, and how each binary is built.
+//!
+//! * `linux64`: built for glibc 2.17 (the manylinux2014 baseline) by
+//!   cargo-zigbuild with zig, both from `scripts/cross-tools.sh` under
+//!   `.cross/`; the machine's Rust toolchain compiles, zig links against the
+//!   2.17 symbol versions. Without them, the native build is packaged: it
+//!   needs this machine's glibc or newer.
+//! * `win64`: built for `x86_64-pc-windows-gnu` by Debian's `rustc-web` and
+//!   `cargo-web` with the standard library compiled from `rust-web-src`
+//!   (`-Zbuild-std`, hence `RUSTC_BOOTSTRAP=1`) and linked by mingw-w64: the
+//!   rustup toolchain here has no Windows standard library and cannot fetch
+//!   one. Without them, the FMUs carry no Windows binary.
+//!
+//! `ROCKET_CROSS` chooses: unset or `auto` builds what the tools allow and
+//! says what it skipped; `off` packages the native linux64 binary only;
+//! `required` fails when a platform cannot be built (the test command uses it).
+//! The tools are looked for in `ROCKET_CROSS_TOOLS` (default `.cross/`) and
+//! under `ROCKET_WIN64_PREFIX` (default `/usr`, Debian's layout).
+
+use crate::root;
+use std::ffi::OsString;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// A platform folder of `binaries/`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Platform {
+    Linux64,
+    Win64,
+}
+
+impl Platform {
+    /// The folder's name in the FMU (FMI 2.0, section 2.2.6).
+    pub fn folder(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
+        }
+    }
+
+    /// The file a cargo cdylib named `lib` is built as.
+    pub fn built_file(self, lib: &str) -> String {
+        match self {
+            Platform::Linux64 => format!("lib{lib}.so"),
+            Platform::Win64 => format!("{lib}.dll"),
+        }
+    }
+
+    /// The binary's name in the FMU: the model identifier.
+    pub fn packaged_file(self, id: &str) -> String {
+        match self {
+            Platform::Linux64 => format!("{id}.so"),
+            Platform::Win64 => format!("{id}.dll"),
+        }
+    }
+}
+
+/// Where one platform's cdylibs are, and how they were built.
+pub struct Binaries {
+    pub platform: Platform,
+    pub dir: PathBuf,
+    pub how: String,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Policy {
+    Auto,
+    Off,
+    Required,
+}
+
+fn policy() -> Result<Policy, String> {
+    match std::env::var("ROCKET_CROSS").as_deref() {
+        Err(_) | Ok("") | Ok("auto") => Ok(Policy::Auto),
+        Ok("off") => Ok(Policy::Off),
+        Ok("required") => Ok(Policy::Required),
+        Ok(other) => Err(format!(
+            "ROCKET_CROSS = '{other}': expected auto, off or required"
+        )),
+    }
+}
+
+fn tools() -> PathBuf {
+    std::env::var_os("ROCKET_CROSS_TOOLS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join(".cross"))
+}
+
+fn target_dir(name: &str) -> PathBuf {
+    crate::package::target_dir().join(name)
+}
+
+fn run(mut cmd: Command, what: &str) -> Result<(), String> {
+    let st = cmd
+        .current_dir(root())
+        .status()
+        .map_err(|e| format!("{what}: cannot start: {e}"))?;
+    if st.success() {
+        Ok(())
+    } else {
+        Err(format!("{what} failed ({st})"))
+    }
+}
+
+fn package_args(cmd: &mut Command, packages: &[&str]) {
+    for p in packages {
+        cmd.args(["--package", p]);
+    }
+}
+
+/// What is missing for the glibc 2.17 build, if anything.
+fn zig_missing() -> Option<String> {
+    let zigbuild = tools().join("bin/cargo-zigbuild");
+    let python = tools().join("venv/bin/python");
+    if !zigbuild.is_file() {
+        return Some(format!("{} is missing", zigbuild.display()));
+    }
+    let zig = Command::new(&python)
+        .args(["-m", "ziglang", "version"])
+        .output();
+    match zig {
+        Ok(o) if o.status.success() => None,
+        _ => Some(format!("zig is missing ({} -m ziglang)", python.display())),
+    }
+}
+
+/// linux64 for glibc 2.17 with cargo-zigbuild.
+fn linux64_glibc217(packages: &[&str]) -> Result<Binaries, String> {
+    const TARGET: &str = "x86_64-unknown-linux-gnu";
+    let dir = target_dir("cross-linux64");
+    let mut path = OsString::from(tools().join("venv/bin"));
+    path.push(":");
+    path.push(std::env::var_os("PATH").unwrap_or_default());
+    let mut cmd = Command::new(tools().join("bin/cargo-zigbuild"));
+    cmd.args(["zigbuild", "--release", "--lib"])
+        .arg("--target")
+        .arg(format!("{TARGET}.2.17"))
+        .arg("--target-dir")
+        .arg(&dir)
+        .env("PATH", path);
+    package_args(&mut cmd, packages);
+    run(cmd, "cargo zigbuild (linux64, glibc 2.17)")?;
+    Ok(Binaries {
+        platform: Platform::Linux64,
+        dir: dir.join(TARGET).join("release"),
+        how: "glibc 2.17 (cargo-zigbuild)".into(),
+    })
+}
+
+/// Debian's toolchain for the Windows build.
+struct DebianRust {
+    cargo: PathBuf,
+    rustc: PathBuf,
+}
+
+fn win64_missing() -> Result<DebianRust, String> {
+    let prefix = std::env::var_os("ROCKET_WIN64_PREFIX")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("/usr"));
+    let cargo = prefix.join("bin/cargo");
+    let rustc = prefix.join("bin/rustc");
+    let source = prefix.join("lib/rustlib/src/rust/library");
+    let mingw = prefix.join("bin/x86_64-w64-mingw32-gcc");
+    let missing: Vec<&str> = [
+        (cargo.is_file(), "cargo-web"),
+        (rustc.is_file(), "rustc-web"),
+        (source.is_dir(), "rust-web-src"),
+        (mingw.is_file(), "gcc-mingw-w64-x86-64"),
+    ]
+    .iter()
+    .filter(|(there, _)| !there)
+    .map(|(_, package)| *package)
+    .collect();
+    if missing.is_empty() {
+        Ok(DebianRust { cargo, rustc })
+    } else {
+        Err(format!(
+            "Debian packages missing under {}: {}",
+            prefix.display(),
+            missing.join(" ")
+        ))
+    }
+}
+
+/// win64 with Debian's rustc and the standard library built from source.
+fn win64(debian: DebianRust, packages: &[&str]) -> Result<Binaries, String> {
+    const TARGET: &str = "x86_64-pc-windows-gnu";
+    let dir = target_dir("cross-win64");
+    let mut cmd = Command::new(&debian.cargo);
+    // The environment of `cargo xtask` names rustup's cargo, toolchain and
+    // wrappers: none of them may reach Debian's (CARGO_HOME and the
+    // registry settings may).
+    for (k, _) in std::env::vars_os() {
+        let k = k.to_string_lossy();
+        let rustup = k == "CARGO" || k.starts_with("RUSTUP") || k.starts_with("RUSTC");
+        if rustup || k.starts_with("RUSTDOC") || k.starts_with("CARGO_BUILD_RUSTC") {
+            cmd.env_remove(k.as_ref());
+        }
+    }
+    cmd.args([
+        "build",
+        "--release",
+        "--lib",
+        "-Zbuild-std=std,panic_unwind",
+    ])
+    .args(["--target", TARGET])
+    .arg("--target-dir")
+    .arg(&dir)
+    .env("RUSTC", &debian.rustc)
+    .env("RUSTC_BOOTSTRAP", "1")
+    .env("CARGO_PROFILE_RELEASE_STRIP", "symbols");
+    package_args(&mut cmd, packages);
+    run(cmd, "cargo build (win64, Debian's rustc with -Zbuild-std)")?;
+    Ok(Binaries {
+        platform: Platform::Win64,
+        dir: dir.join(TARGET).join("release"),
+        how: format!("{TARGET} (Debian's rustc with mingw-w64)"),
+    })
+}
+
+/// The binaries of every platform to package: linux64 always (the 2.17
+/// build, or the native one in `native`), win64 when it can be built. What was
+/// skipped is said on stderr.
+pub fn build(packages: &[&str], native: &Path) -> Result<Vec<Binaries>, String> {
+    let policy = policy()?;
+    let skip = |platform: &str, why: String| -> Result<(), String> {
+        let fix = "scripts/cross-tools.sh installs the cross tools";
+        match policy {
+            Policy::Required => Err(format!("{platform}: {why} (ROCKET_CROSS=required; {fix})")),
+            _ => {
+                eprintln!("xtask: {platform} skipped: {why}; {fix}");
+                Ok(())
+            }
+        }
+    };
+    let native_linux = || Binaries {
+        platform: Platform::Linux64,
+        dir: native.to_path_buf(),
+        how: "native (needs this machine's glibc or newer)".into(),
+    };
+    if policy == Policy::Off {
+        eprintln!(
+            "xtask: ROCKET_CROSS=off: the glibc 2.17 build and win64 skipped; linux64 is the native build"
+        );
+        return Ok(vec![native_linux()]);
+    }
+    let mut out = Vec::new();
+    match zig_missing() {
+        None => out.push(linux64_glibc217(packages)?),
+        Some(why) => {
+            skip("the glibc 2.17 build of linux64", why)?;
+            out.push(native_linux());
+        }
+    }
+    match win64_missing() {
+        Ok(debian) => out.push(win64(debian, packages)?),
+        Err(why) => skip("win64", why)?,
+    }
+    Ok(out)
+}
