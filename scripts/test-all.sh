@@ -19,10 +19,15 @@ cargo test --workspace
 echo "== valgrind memcheck: 2000 instantiate/initialize/step/snapshot/free cycles"
 bash scripts/valgrind.sh 2000
 
-echo "== package the FMU and build the release CLI"
+echo "== package the FMUs (linux64 for glibc 2.17, win64) and build the release CLI"
+bash scripts/cross-tools.sh
+export ROCKET_CROSS=required
 cargo xtask fmu
 cargo build --release --bin rocket-guidance
 
-echo "== fmu-test: the FMU through fmpy (Python venv with pinned packages)"
 venv="$(bash fmu-test/setup-venv.sh)"
-"$venv/bin/python" -m pytest fmu-test -q
+echo "== platforms: the glibc check, the run in glibc 2.17, the DLL's imports, the run under Wine"
+"$venv/bin/python" -m pytest fmu-test/test_platforms.py -v -s
+
+echo "== fmu-test: the FMU through fmpy (Python venv with pinned packages)"
+"$venv/bin/python" -m pytest fmu-test -q --ignore=fmu-test/test_platforms.py
