@@ -309,6 +309,12 @@ def test_without_the_cross_tools_the_fmus_carry_a_working_native_linux64(tmp_pat
     with zipfile.ZipFile(fmu) as z:
         assert [n for n in z.namelist() if n.startswith("binaries/")] == ["binaries/linux64/RocketGuidance.so"]
     assert validate_fmu(str(fmu)) == []
+    # Asked for both platforms, the same build fails and says why.
+    env["ROCKET_CROSS"] = "required"
+    r = subprocess.run(["cargo", "xtask", "fmu", "--out", str(tmp_path / "required")], cwd=ROOT, env=env,
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and "cargo-zigbuild is missing (ROCKET_CROSS=required" in r.stderr, r.stderr[-2000:]
+    assert not (tmp_path / "required").exists()
     run = dict(start_values={"T0": 50000.0}, stop_time=2.0, output_interval=1e-3, output=COLUMNS)
     a = simulate_fmu(str(fmu), **run)
     b = simulate_fmu(str(rocketsim.GUIDANCE), **run)

@@ -261,6 +261,7 @@ mod tests {
             "file:relative/x",
             "file:///",
             "file:///CC:/x",
+            "file:///1:/x",
         ] {
             let e = windows(uri).unwrap_err();
             assert!(e.contains("drive path") && e.contains(uri), "{uri}: {e}");

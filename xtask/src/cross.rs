@@ -62,19 +62,20 @@ pub struct Binaries {
     pub how: String,
 }
 
-#[derive(Clone, Copy, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Policy {
     Auto,
     Off,
     Required,
 }
 
-fn policy() -> Result<Policy, String> {
-    match std::env::var("ROCKET_CROSS").as_deref() {
-        Err(_) | Ok("") | Ok("auto") => Ok(Policy::Auto),
-        Ok("off") => Ok(Policy::Off),
-        Ok("required") => Ok(Policy::Required),
-        Ok(other) => Err(format!(
+/// `ROCKET_CROSS`'s value (`None`: unset) as a policy.
+fn policy(value: Option<&str>) -> Result<Policy, String> {
+    match value {
+        None | Some("") | Some("auto") => Ok(Policy::Auto),
+        Some("off") => Ok(Policy::Off),
+        Some("required") => Ok(Policy::Required),
+        Some(other) => Err(format!(
             "ROCKET_CROSS = '{other}': expected auto, off or required"
         )),
     }
@@ -222,7 +223,7 @@ fn win64(debian: DebianRust, packages: &[&str]) -> Result<Binaries, String> {
 /// build, or the native one in `native`), win64 when it can be built. What was
 /// skipped is said on stderr.
 pub fn build(packages: &[&str], native: &Path) -> Result<Vec<Binaries>, String> {
-    let policy = policy()?;
+    let policy = policy(std::env::var("ROCKET_CROSS").ok().as_deref())?;
     let skip = |platform: &str, why: String| -> Result<(), String> {
         let fix = "scripts/cross-tools.sh installs the cross tools";
         match policy {
@@ -257,4 +258,33 @@ pub fn build(packages: &[&str], native: &Path) -> Result<Vec<Binaries>, String> 
         Err(why) => skip("win64", why)?,
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fmi_names_of_each_platform() {
+        assert_eq!(Platform::Linux64.folder(), "linux64");
+        assert_eq!(Platform::Win64.folder(), "win64");
+        assert_eq!(Platform::Linux64.built_file("a_b"), "liba_b.so");
+        assert_eq!(Platform::Win64.built_file("a_b"), "a_b.dll");
+        assert_eq!(Platform::Linux64.packaged_file("Unit"), "Unit.so");
+        assert_eq!(Platform::Win64.packaged_file("Unit"), "Unit.dll");
+    }
+
+    #[test]
+    fn rocket_cross_values() {
+        assert_eq!(policy(None), Ok(Policy::Auto));
+        assert_eq!(policy(Some("")), Ok(Policy::Auto));
+        assert_eq!(policy(Some("auto")), Ok(Policy::Auto));
+        assert_eq!(policy(Some("off")), Ok(Policy::Off));
+        assert_eq!(policy(Some("required")), Ok(Policy::Required));
+        let e = policy(Some("yes")).unwrap_err();
+        assert!(
+            e.contains("'yes'") && e.contains("auto, off or required"),
+            "{e}"
+        );
+    }
 }
