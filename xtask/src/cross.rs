@@ -17,7 +17,7 @@
 //! The tools are looked for in `ROCKET_CROSS_TOOLS` (default `.cross/`) and
 //! under `ROCKET_WIN64_PREFIX` (default `/usr`, Debian's layout).
 
-use crate::root;
+use crate::{root, run};
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -89,18 +89,6 @@ fn tools() -> PathBuf {
 
 fn target_dir(name: &str) -> PathBuf {
     crate::package::target_dir().join(name)
-}
-
-fn run(mut cmd: Command, what: &str) -> Result<(), String> {
-    let st = cmd
-        .current_dir(root())
-        .status()
-        .map_err(|e| format!("{what}: cannot start: {e}"))?;
-    if st.success() {
-        Ok(())
-    } else {
-        Err(format!("{what} failed ({st})"))
-    }
 }
 
 fn package_args(cmd: &mut Command, packages: &[&str]) {

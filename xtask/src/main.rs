@@ -24,18 +24,24 @@ fn root() -> PathBuf {
         .to_path_buf()
 }
 
-fn cargo(args: &[&str]) -> Result<(), String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let st = Command::new(&cargo)
-        .args(args)
+/// Runs `cmd` in the workspace root; `what` names it in the error.
+fn run(mut cmd: Command, what: &str) -> Result<(), String> {
+    let st = cmd
         .current_dir(root())
         .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
+        .map_err(|e| format!("{what}: cannot start: {e}"))?;
     if st.success() {
         Ok(())
     } else {
-        Err(format!("cargo {} failed ({st})", args.join(" ")))
+        Err(format!("{what} failed ({st})"))
     }
+}
+
+fn cargo(args: &[&str]) -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = Command::new(&cargo);
+    cmd.args(args);
+    run(cmd, &format!("cargo {}", args.join(" ")))
 }
 
 fn main() -> ExitCode {

@@ -45,16 +45,7 @@ static void *lib_symbol(library h, const char *name) { return dlsym(h, name); }
 static void lib_error(void) { printf("dlopen: %s\n", dlerror()); }
 #endif
 
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
-                   fmi2String message, ...) {
-    (void)env;
-    char buf[4096];
-    va_list ap;
-    va_start(ap, message);
-    vsnprintf(buf, sizeof buf, message, ap);
-    va_end(ap);
-    fprintf(stderr, "[%s %d %s] %s\n", name, (int)status, category, buf);
-}
+#include "logger.h"
 
 static fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
 

@@ -16,17 +16,7 @@ _Static_assert(sizeof(fmi2Boolean) == 4 && sizeof(fmi2ValueReference) == 4 && si
 _Static_assert(fmi2OK == 0 && fmi2Warning == 1 && fmi2Discard == 2 && fmi2Error == 3 && fmi2Fatal == 4 && fmi2Pending == 5, "fmi2Status");
 _Static_assert(fmi2CoSimulation == 1 && fmi2LastSuccessfulTime == 2 && fmi2Terminated == 3, "enums");
 
-static int messages = 0;
-static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category, fmi2String message, ...) {
-    (void)env;
-    char buf[4096];
-    va_list ap;
-    va_start(ap, message);
-    vsnprintf(buf, sizeof buf, message, ap);
-    va_end(ap);
-    messages++;
-    fprintf(stderr, "[%s %d %s] %s\n", name, (int)status, category, buf);
-}
+#include "logger.h"
 
 #define LOAD(f) f##TYPE *f = (f##TYPE *)dlsym(h, #f); if (!f) { printf("missing %s\n", #f); return 2; } n_loaded++;
 #define CHECK(call, want) do { fmi2Status s_ = (call); if (s_ != (want)) { printf("FAIL %s returned %d, expected %d\n", #call, (int)s_, (int)(want)); return 1; } } while (0)
