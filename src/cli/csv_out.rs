@@ -8,36 +8,22 @@ use rocket_guidance::guidance::Sample;
 use std::io::{self, Write};
 use std::path::Path;
 
-/// The header line.
-pub const HEADER: &str =
-    "t,x,h,V,mach,alpha,beta,q,thrust,mass,rho,a,iterations,gamma,kappa,downrange";
-
-/// Writes the samples to `w`.
+/// Writes the samples to `w`: the header [`Sample::COLUMNS`], then a row per
+/// sample.
 pub fn write(w: &mut impl Write, samples: &[Sample]) -> io::Result<()> {
     let mut w = io::BufWriter::new(w);
-    writeln!(w, "{HEADER}")?;
+    writeln!(w, "{}", Sample::COLUMNS.join(","))?;
     for s in samples {
-        // `{:?}` on f64 is the shortest representation that round-trips.
-        writeln!(
-            w,
-            "{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{},{:?},{:?},{:?}",
-            s.t,
-            s.x,
-            s.h,
-            s.v,
-            s.mach,
-            s.alpha,
-            s.beta,
-            s.q,
-            s.thrust,
-            s.mass,
-            s.rho,
-            s.a,
-            s.iterations,
-            s.gamma,
-            s.kappa,
-            s.downrange
-        )?;
+        for (i, (name, v)) in Sample::COLUMNS.iter().zip(s.values()).enumerate() {
+            let sep = if i == 0 { "" } else { "," };
+            if *name == "iterations" {
+                write!(w, "{sep}{}", s.iterations)?;
+            } else {
+                // `{:?}` on f64 is the shortest representation that round-trips.
+                write!(w, "{sep}{v:?}")?;
+            }
+        }
+        writeln!(w)?;
     }
     w.flush()
 }

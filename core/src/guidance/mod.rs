@@ -108,6 +108,53 @@ pub struct Sample {
     pub downrange: f64,
 }
 
+impl Sample {
+    /// The quantities of a run's table, in order: the command line's CSV
+    /// header and the Python package's arrays (SI units, radians; `V` is
+    /// [`Sample::v`]).
+    pub const COLUMNS: [&'static str; 16] = [
+        "t",
+        "x",
+        "h",
+        "V",
+        "mach",
+        "alpha",
+        "beta",
+        "q",
+        "thrust",
+        "mass",
+        "rho",
+        "a",
+        "iterations",
+        "gamma",
+        "kappa",
+        "downrange",
+    ];
+
+    /// The sample's values in the order of [`Sample::COLUMNS`] (`iterations`
+    /// as a float, which holds it exactly).
+    pub fn values(&self) -> [f64; 16] {
+        [
+            self.t,
+            self.x,
+            self.h,
+            self.v,
+            self.mach,
+            self.alpha,
+            self.beta,
+            self.q,
+            self.thrust,
+            self.mass,
+            self.rho,
+            self.a,
+            f64::from(self.iterations),
+            self.gamma,
+            self.kappa,
+            self.downrange,
+        ]
+    }
+}
+
 /// Counters over a run: work done and warnings.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Diagnostics {
