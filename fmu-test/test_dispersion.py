@@ -25,7 +25,8 @@ def test_native_and_dask_paths_agree(tmp_path):
     for max |beta rate|, a difference quotient."""
     out = tmp_path / "sweep"
     subprocess.run([str(CLI), "sweep", "--samples", "12", "--out", str(out)], check=True, capture_output=True)
-    figures = dask_sweep.run(out / "samples.csv", tmp_path / "dask_cases.csv", workers=2, batch=3, quiet=True)
+    figures = dask_sweep.run(out / "samples.csv", tmp_path / "dask_cases.csv", workers=2, batch=3, quiet=True,
+                             engine="fmpy")
     assert figures["cases"] == 12 and figures["workers"] == 2
     native, dask = read(out / "cases.csv"), read(tmp_path / "dask_cases.csv")
     assert native.keys() == dask.keys()

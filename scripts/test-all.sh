@@ -29,5 +29,8 @@ venv="$(bash fmu-test/setup-venv.sh)"
 echo "== platforms: the glibc check, the run in glibc 2.17, the DLL's imports, the run under Wine"
 "$venv/bin/python" -m pytest fmu-test/test_platforms.py -v -s
 
+echo "== the Python package: the wheel built, installed into a fresh venv, tested there (python/tests)"
+bash python/test-wheel.sh
+
 echo "== fmu-test: the FMU through fmpy (Python venv with pinned packages)"
 "$venv/bin/python" -m pytest fmu-test -q --ignore=fmu-test/test_platforms.py

@@ -189,3 +189,16 @@ def test_the_wheels_fmus_are_valid_and_fly(tmp_path):
     assert abs(r["beta"][-1] - lib["beta"][-1]) < 1e-12
     with pytest.raises(ValueError, match="RocketGuidance, RocketPlant"):
         rg.fmu_path("NullUnit")
+
+
+def test_the_example_runs_as_a_script(tmp_path):
+    """examples/python_tour.py: beta(t) for three thrusts drawn, the FMU through
+    fmpy from fmu_path, a 1 000-case study on a local cluster."""
+    import subprocess
+    r = subprocess.run([sys.executable, str(ROOT / "examples" / "python_tour.py"), str(tmp_path)],
+                       capture_output=True, text=True, cwd=tmp_path, timeout=600)
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert (tmp_path / "beta.png").stat().st_size > 10_000
+    assert "RocketGuidance.fmu: beta(25 s)" in r.stdout and "1000 cases" in r.stdout, r.stdout
+    text = (ROOT / "examples" / "python_tour.py").read_text()
+    assert text.count("# %%") >= 6
