@@ -12,6 +12,8 @@
 //! `rocket-guidance simulate`, `run_cases` is `rocket-guidance sweep`'s
 //! loop over [`rocket_guidance_dispersion::run_case`].
 
+#![forbid(unsafe_code)]
+
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyList};
