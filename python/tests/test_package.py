@@ -85,6 +85,16 @@ def test_a_bad_parameter_raises_parameter_error_naming_it(kwargs, parameter, wor
         assert w in str(e.value), (w, str(e.value))
 
 
+@pytest.mark.parametrize("value", [float("nan"), float("inf")])
+def test_every_parameter_refuses_a_non_finite_value_by_name(value):
+    for p in rg.PARAMETERS:
+        if p["kind"] != "real":
+            continue
+        with pytest.raises(rg.ParameterError) as e:
+            rg.simulate(**{p["name"]: value}, t_final=0.01)
+        assert e.value.parameter == p["name"] and p["name"] in str(e.value), (p["name"], str(e.value))
+
+
 def test_a_bad_table_raises_table_error_with_file_line_and_column(tmp_path):
     lines = (ROOT / "data" / "aero.csv").read_text().splitlines()
     header = next(i for i, l in enumerate(lines) if l.startswith("mach"))

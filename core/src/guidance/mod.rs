@@ -1044,6 +1044,38 @@ mod tests {
     use super::*;
     use crate::cold::shortcuts::{self, HINT, NEAR, REUSE};
 
+    #[test]
+    fn a_samples_values_are_its_fields_in_the_columns_order() {
+        let s = Sample {
+            t: 1.0,
+            x: 2.0,
+            h: 3.0,
+            v: 4.0,
+            mach: 5.0,
+            alpha: 6.0,
+            beta: 7.0,
+            q: 8.0,
+            eps: -1.0,
+            thrust: 9.0,
+            mass: 10.0,
+            rho: 11.0,
+            a: 12.0,
+            iterations: 13,
+            lambda: -2.0,
+            stage: Stage::Coast,
+            gamma: 14.0,
+            kappa: 15.0,
+            downrange: 16.0,
+        };
+        let want: Vec<f64> = (1..=16).map(f64::from).collect();
+        assert_eq!(s.values().to_vec(), want);
+        let mut names = Sample::COLUMNS.to_vec();
+        assert_eq!((names[3], names[12]), ("V", "iterations"));
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), 16);
+    }
+
     /// The meter integrates piecewise-linear β exactly: on uneven points of a
     /// linear function, the integral and the moment about the end are the
     /// closed forms.
