@@ -212,3 +212,13 @@ def test_the_example_runs_as_a_script(tmp_path):
     assert "RocketGuidance.fmu: beta(25 s)" in r.stdout and "1000 cases" in r.stdout, r.stdout
     text = (ROOT / "examples" / "python_tour.py").read_text()
     assert text.count("# %%") >= 6
+
+
+def test_the_version_is_the_workspaces():
+    import importlib.metadata
+    import re
+    text = (ROOT / "Cargo.toml").read_text()
+    version = re.search(r'\[workspace\.package\]\s*\nversion = "([^"]+)"', text).group(1)
+    assert rg.__version__ == version == importlib.metadata.version("rocket-guidance")
+    wheel = importlib.metadata.distribution("rocket-guidance").read_text("WHEEL")
+    assert "Tag: cp39-abi3-manylinux2014_x86_64" in wheel, wheel
