@@ -222,3 +222,11 @@ def test_the_version_is_the_workspaces():
     assert rg.__version__ == version == importlib.metadata.version("rocket-guidance")
     wheel = importlib.metadata.distribution("rocket-guidance").read_text("WHEEL")
     assert "Tag: cp39-abi3-manylinux2014_x86_64" in wheel, wheel
+
+
+def test_the_readmes_python_example_runs():
+    text = (ROOT / "README.md").read_text()
+    section = text[text.index("## The Python package"):]
+    code = section[section.index("```python\n") + 10:section.index("```\n", section.index("```python\n") + 10)]
+    assert "rg.simulate(" in code and "rg.run_cases(" in code and "rg.fmu_path(" in code
+    exec(compile(code, "README.md", "exec"), {})
