@@ -1,0 +1,327 @@
+//! The FMI 3.0 Co-Simulation state machine, written once as data: for each
+//! function that takes an instance, the set of states it may be called in
+//! (FMI 3.0, section 4.3 "Co-Simulation", and the common states of section
+//! 3.2 "Common states"). The unit declares no event mode
+//! (`hasEventMode="false"`), so `eventMode` is never entered, and it runs no
+//! Scheduled Execution or Model Exchange, whose functions are allowed in no
+//! state: they answer `fmi3Error` with the reason.
+
+/// A state of the machine (a bit, so that sets of states are masks).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u16)]
+pub enum MachineState {
+    /// After fmi3InstantiateCoSimulation or fmi3Reset.
+    Instantiated = 1 << 0,
+    /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode, from
+    /// `instantiated`: structural parameters may be set.
+    ConfigurationMode = 1 << 1,
+    /// Between fmi3EnterInitializationMode and fmi3ExitInitializationMode.
+    InitializationMode = 1 << 2,
+    /// Event mode (never entered: the unit has no event mode).
+    EventMode = 1 << 3,
+    /// Ready for fmi3DoStep.
+    StepMode = 1 << 4,
+    /// Inside the intermediate-update callback during fmi3DoStep.
+    IntermediateUpdateMode = 1 << 5,
+    /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode, from
+    /// `stepMode`: tunable structural parameters may be set.
+    ReconfigurationMode = 1 << 6,
+    /// After fmi3Terminate.
+    Terminated = 1 << 7,
+    /// A call failed with fmi3Error.
+    Error = 1 << 8,
+    /// A call failed with fmi3Fatal (a panic): only fmi3FreeInstance.
+    Fatal = 1 << 9,
+}
+
+impl MachineState {
+    /// The standard's name of the state.
+    pub fn name(self) -> &'static str {
+        match self {
+            MachineState::Instantiated => "instantiated",
+            MachineState::ConfigurationMode => "configurationMode",
+            MachineState::InitializationMode => "initializationMode",
+            MachineState::EventMode => "eventMode",
+            MachineState::StepMode => "stepMode",
+            MachineState::IntermediateUpdateMode => "intermediateUpdateMode",
+            MachineState::ReconfigurationMode => "reconfigurationMode",
+            MachineState::Terminated => "terminated",
+            MachineState::Error => "error",
+            MachineState::Fatal => "fatal",
+        }
+    }
+
+    /// Every state, for tests that walk the machine.
+    pub const ALL: [MachineState; 10] = [
+        MachineState::Instantiated,
+        MachineState::ConfigurationMode,
+        MachineState::InitializationMode,
+        MachineState::EventMode,
+        MachineState::StepMode,
+        MachineState::IntermediateUpdateMode,
+        MachineState::ReconfigurationMode,
+        MachineState::Terminated,
+        MachineState::Error,
+        MachineState::Fatal,
+    ];
+
+    /// As a byte, for snapshots.
+    pub fn to_u8(self) -> u8 {
+        (self as u16).trailing_zeros() as u8
+    }
+
+    /// From [`MachineState::to_u8`].
+    pub fn from_u8(b: u8) -> Option<Self> {
+        Self::ALL.get(b as usize).copied()
+    }
+}
+
+use MachineState as S;
+
+const fn mask(states: &[MachineState]) -> u16 {
+    let mut m = 0;
+    let mut i = 0;
+    while i < states.len() {
+        m |= states[i] as u16;
+        i += 1;
+    }
+    m
+}
+
+/// Every state but `fatal`.
+const ANY: u16 = mask(&[
+    S::Instantiated,
+    S::ConfigurationMode,
+    S::InitializationMode,
+    S::EventMode,
+    S::StepMode,
+    S::IntermediateUpdateMode,
+    S::ReconfigurationMode,
+    S::Terminated,
+    S::Error,
+]);
+const GET: u16 = mask(&[
+    S::ConfigurationMode,
+    S::InitializationMode,
+    S::EventMode,
+    S::StepMode,
+    S::IntermediateUpdateMode,
+    S::ReconfigurationMode,
+    S::Terminated,
+    S::Error,
+]);
+const SET: u16 = mask(&[
+    S::Instantiated,
+    S::ConfigurationMode,
+    S::InitializationMode,
+    S::EventMode,
+    S::StepMode,
+    S::IntermediateUpdateMode,
+    S::ReconfigurationMode,
+]);
+const STATE: u16 = mask(&[
+    S::Instantiated,
+    S::InitializationMode,
+    S::EventMode,
+    S::StepMode,
+    S::Terminated,
+    S::Error,
+]);
+const NEVER: u16 = 0;
+
+/// The functions that take an instance, with the states each is allowed in.
+/// The setters and getters of types the units have no variable of (Float32,
+/// the 8-, 16-bit and unsigned integers, Binary, Clock) follow the same rules
+/// and refuse every value reference.
+pub const ALLOWED: &[(&str, u16)] = &[
+    ("fmi3SetDebugLogging", ANY),
+    ("fmi3FreeInstance", ANY | S::Fatal as u16),
+    ("fmi3EnterInitializationMode", S::Instantiated as u16),
+    ("fmi3ExitInitializationMode", S::InitializationMode as u16),
+    ("fmi3EnterEventMode", NEVER),
+    ("fmi3Terminate", mask(&[S::EventMode, S::StepMode])),
+    ("fmi3Reset", ANY),
+    ("fmi3GetFloat32", GET),
+    ("fmi3GetFloat64", GET),
+    ("fmi3GetInt8", GET),
+    ("fmi3GetUInt8", GET),
+    ("fmi3GetInt16", GET),
+    ("fmi3GetUInt16", GET),
+    ("fmi3GetInt32", GET),
+    ("fmi3GetUInt32", GET),
+    ("fmi3GetInt64", GET),
+    ("fmi3GetUInt64", GET),
+    ("fmi3GetBoolean", GET),
+    ("fmi3GetString", GET),
+    ("fmi3GetBinary", GET),
+    ("fmi3GetClock", NEVER),
+    ("fmi3SetFloat32", SET),
+    ("fmi3SetFloat64", SET),
+    ("fmi3SetInt8", SET),
+    ("fmi3SetUInt8", SET),
+    ("fmi3SetInt16", SET),
+    ("fmi3SetUInt16", SET),
+    ("fmi3SetInt32", SET),
+    ("fmi3SetUInt32", SET),
+    ("fmi3SetInt64", SET),
+    ("fmi3SetUInt64", SET),
+    ("fmi3SetBoolean", SET),
+    ("fmi3SetString", SET),
+    ("fmi3SetBinary", SET),
+    ("fmi3SetClock", NEVER),
+    ("fmi3GetNumberOfVariableDependencies", NEVER),
+    ("fmi3GetVariableDependencies", NEVER),
+    ("fmi3GetFMUState", STATE),
+    ("fmi3SetFMUState", STATE),
+    ("fmi3FreeFMUState", STATE),
+    ("fmi3SerializedFMUStateSize", STATE),
+    ("fmi3SerializeFMUState", STATE),
+    ("fmi3DeserializeFMUState", STATE),
+    ("fmi3GetDirectionalDerivative", NEVER),
+    ("fmi3GetAdjointDerivative", NEVER),
+    (
+        "fmi3EnterConfigurationMode",
+        mask(&[S::Instantiated, S::StepMode]),
+    ),
+    (
+        "fmi3ExitConfigurationMode",
+        mask(&[S::ConfigurationMode, S::ReconfigurationMode]),
+    ),
+    ("fmi3GetIntervalDecimal", NEVER),
+    ("fmi3GetIntervalFraction", NEVER),
+    ("fmi3GetShiftDecimal", NEVER),
+    ("fmi3GetShiftFraction", NEVER),
+    ("fmi3SetIntervalDecimal", NEVER),
+    ("fmi3SetIntervalFraction", NEVER),
+    ("fmi3SetShiftDecimal", NEVER),
+    ("fmi3SetShiftFraction", NEVER),
+    ("fmi3EvaluateDiscreteStates", NEVER),
+    ("fmi3UpdateDiscreteStates", NEVER),
+    ("fmi3EnterContinuousTimeMode", NEVER),
+    ("fmi3CompletedIntegratorStep", NEVER),
+    ("fmi3SetTime", NEVER),
+    ("fmi3SetContinuousStates", NEVER),
+    ("fmi3GetContinuousStateDerivatives", NEVER),
+    ("fmi3GetEventIndicators", NEVER),
+    ("fmi3GetContinuousStates", NEVER),
+    ("fmi3GetNominalsOfContinuousStates", NEVER),
+    ("fmi3GetNumberOfEventIndicators", NEVER),
+    ("fmi3GetNumberOfContinuousStates", NEVER),
+    ("fmi3EnterStepMode", NEVER),
+    (
+        "fmi3GetOutputDerivatives",
+        mask(&[S::StepMode, S::Terminated, S::Error]),
+    ),
+    ("fmi3DoStep", S::StepMode as u16),
+    ("fmi3ActivateModelPartition", NEVER),
+];
+
+/// The functions without an instance.
+pub const WITHOUT_INSTANCE: [&str; 4] = [
+    "fmi3GetVersion",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateScheduledExecution",
+];
+
+/// Whether `function` may be called in `state`.
+pub fn allowed(function: &str, state: MachineState) -> bool {
+    ALLOWED
+        .iter()
+        .find(|(f, _)| *f == function)
+        .is_some_and(|(_, m)| m & state as u16 != 0)
+}
+
+/// The states `function` may be called in, by name (for the refusal's message).
+pub fn allowed_states(function: &str) -> Vec<&'static str> {
+    MachineState::ALL
+        .iter()
+        .filter(|s| allowed(function, **s))
+        .map(|s| s.name())
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every function type the official header declares.
+    fn header_functions() -> Vec<String> {
+        let h = include_str!("../c/fmi3FunctionTypes.h");
+        h.split("typedef")
+            .filter_map(|t| {
+                let name = t.split("TYPE").next()?;
+                let name = name.rsplit(|c: char| !c.is_ascii_alphanumeric()).next()?;
+                (name.starts_with("fmi3") && t.contains(&format!("{name}TYPE")))
+                    .then(|| name.to_string())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_table_has_every_function_of_the_headers_once() {
+        let header = header_functions();
+        assert_eq!(header.len(), 75, "{header:?}");
+        let mut ours: Vec<&str> = ALLOWED.iter().map(|(f, _)| *f).collect();
+        ours.extend(WITHOUT_INSTANCE);
+        let mut sorted = ours.clone();
+        sorted.sort_unstable();
+        sorted.dedup();
+        assert_eq!(sorted.len(), ours.len(), "a function twice");
+        for f in &header {
+            assert!(ours.contains(&f.as_str()), "{f} missing from the table");
+        }
+        for f in &ours {
+            assert!(header.iter().any(|h| h == f), "{f} is not in the headers");
+        }
+    }
+
+    #[test]
+    fn the_co_simulation_path() {
+        use MachineState as S;
+        let path = [
+            ("fmi3EnterConfigurationMode", S::Instantiated),
+            ("fmi3SetInt64", S::ConfigurationMode),
+            ("fmi3ExitConfigurationMode", S::ConfigurationMode),
+            ("fmi3SetFloat64", S::Instantiated),
+            ("fmi3EnterInitializationMode", S::Instantiated),
+            ("fmi3GetFloat64", S::InitializationMode),
+            ("fmi3ExitInitializationMode", S::InitializationMode),
+            ("fmi3DoStep", S::StepMode),
+            ("fmi3GetOutputDerivatives", S::StepMode),
+            ("fmi3GetFMUState", S::StepMode),
+            ("fmi3EnterConfigurationMode", S::StepMode),
+            ("fmi3ExitConfigurationMode", S::ReconfigurationMode),
+            ("fmi3Terminate", S::StepMode),
+            ("fmi3GetFloat64", S::Terminated),
+            ("fmi3Reset", S::Terminated),
+            ("fmi3FreeInstance", S::Fatal),
+        ];
+        for (f, s) in path {
+            assert!(allowed(f, s), "{f} in {}", s.name());
+        }
+        for (f, s) in [
+            ("fmi3DoStep", S::InitializationMode),
+            ("fmi3DoStep", S::Terminated),
+            ("fmi3SetFloat64", S::Terminated),
+            ("fmi3GetFloat64", S::Instantiated),
+            ("fmi3ExitInitializationMode", S::StepMode),
+            ("fmi3GetFMUState", S::ConfigurationMode),
+            ("fmi3Reset", S::Fatal),
+            ("fmi3EnterEventMode", S::StepMode),
+            ("fmi3NoSuchFunction", S::StepMode),
+        ] {
+            assert!(!allowed(f, s), "{f} in {}", s.name());
+        }
+        assert_eq!(allowed_states("fmi3DoStep"), ["stepMode"]);
+        assert!(allowed_states("fmi3SetTime").is_empty());
+    }
+
+    #[test]
+    fn states_round_trip_through_a_byte() {
+        for s in MachineState::ALL {
+            assert_eq!(MachineState::from_u8(s.to_u8()), Some(s));
+        }
+        assert_eq!(MachineState::from_u8(10), None);
+    }
+}
