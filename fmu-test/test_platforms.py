@@ -285,6 +285,46 @@ def test_win64_reads_a_crlf_table_at_a_backslash_path(wine, wine_run, work):
         assert np.array_equal(read(out / f"T{t}.csv"), read(wine_run["dir"] / f"T{t}.csv")), t
 
 
+def test_the_system_flies_its_line_on_both_platforms(wine, linux_runs, work):
+    """RocketGuidance and RocketPlant, each from its own binary, coupled by the
+    C importer as a Jacobi master couples them (the plant's beta held at the
+    guidance's beta_hold over each 1-ms step), 25 s at 50 kN: inside glibc 2.17
+    and under Wine. The rocket stays within a millimetre of its line on both,
+    and the two deviations agree to rounding (measured: 4.0e-5 m at 25 s on
+    both, 2.3e-12 m apart)."""
+    runs = {}
+    for folder in ["linux64", "win64"]:
+        units = {}
+        for fmu in UNITS:
+            d = work / "system" / folder / fmu.stem
+            with zipfile.ZipFile(fmu) as z:
+                z.extractall(d)
+            suffix = {"linux64": ".so", "win64": ".dll"}[folder]
+            units[fmu.stem] = (d / "binaries" / folder / f"{fmu.stem}{suffix}", guid(fmu), d / "resources")
+        runs[folder] = units
+    out = {}
+    g, p = runs["linux64"]["RocketGuidance"], runs["linux64"]["RocketPlant"]
+    csv = work / "system" / "linux64.csv"
+    check(subprocess.run(linux_runs["glibc 2.17"]["base"][:4] + [str(g[0]), g[1], "file://" + str(g[2]), "system",
+                                                                  str(p[0]), p[1], "file://" + str(p[2]), str(csv)],
+                         capture_output=True, text=True), "system in glibc 2.17")
+    out["linux64"] = read(csv)
+    g, p = runs["win64"]["RocketGuidance"], runs["win64"]["RocketPlant"]
+    csv = work / "system" / "win64.csv"
+    uri = lambda d: "file:///" + windows_path(d).replace("\\", "/")
+    check(wine(windows_path(g[0]), g[1], uri(g[2]), "system", windows_path(p[0]), p[1], uri(p[2]),
+               windows_path(csv)), "system under Wine")
+    out["win64"] = read(csv)
+    a, b = out["linux64"], out["win64"]
+    assert a.shape == b.shape == (25000, 4)
+    for name, x in out.items():
+        assert np.max(np.abs(x[:, 1])) < 1e-3, f"{name}: the rocket left its line by {np.max(np.abs(x[:, 1]))} m"
+    gap = float(np.max(np.abs(a[:, 1] - b[:, 1])))
+    print(f"\nthe system at 25 s: deviation {a[-1, 1]:.3e} m (glibc 2.17), {b[-1, 1]:.3e} m (Wine); "
+          f"largest difference {gap:.1e} m")
+    assert gap < 1e-9
+
+
 # ---- without the cross tools --------------------------------------------------
 
 def test_without_the_cross_tools_the_fmus_carry_a_working_native_linux64(tmp_path):

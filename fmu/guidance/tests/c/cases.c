@@ -16,6 +16,11 @@
          bad call sequences and a bad table on two instances beside a clean
          one; each refused call must answer fmi2Error, and each instance must
          then fly 1 s to the clean one's bits.
+     cases LIB GUID RESOURCE_URI system PLANT_LIB PLANT_GUID PLANT_URI OUT_CSV
+         the system: RocketGuidance and RocketPlant (loaded from its own
+         binary) at 50 kN, coupled as a Jacobi master couples them (the
+         plant's beta held at the guidance's beta_hold over each 1-ms step),
+         25 s; every point's t, deviation, alpha, V of the plant to OUT_CSV.
 
    Exit status 0 when every check held, 1 on a failed check (with a FAIL line),
    2 when the library cannot be loaded. */
@@ -76,6 +81,35 @@ static fmi2DoStepTYPE *DoStep;
         }                                                         \
         memcpy(&f, &p_, sizeof p_);                               \
     } while (0)
+
+/* The plant's functions (the second library of the system mode). */
+static struct {
+    fmi2InstantiateTYPE *Instantiate;
+    fmi2FreeInstanceTYPE *FreeInstance;
+    fmi2SetupExperimentTYPE *SetupExperiment;
+    fmi2EnterInitializationModeTYPE *EnterInitializationMode;
+    fmi2ExitInitializationModeTYPE *ExitInitializationMode;
+    fmi2GetRealTYPE *GetReal;
+    fmi2SetRealTYPE *SetReal;
+    fmi2DoStepTYPE *DoStep;
+} plant;
+
+#define LOAD_INTO(s, f)                                           \
+    do {                                                          \
+        void *p_ = lib_symbol(h, "fmi2" #f);                      \
+        if (!p_) {                                                \
+            printf("missing fmi2%s\n", #f);                       \
+            return 0;                                             \
+        }                                                         \
+        memcpy(&s.f, &p_, sizeof p_);                             \
+    } while (0)
+
+static int load_plant(library h) {
+    LOAD_INTO(plant, Instantiate); LOAD_INTO(plant, FreeInstance); LOAD_INTO(plant, SetupExperiment);
+    LOAD_INTO(plant, EnterInitializationMode); LOAD_INTO(plant, ExitInitializationMode);
+    LOAD_INTO(plant, GetReal); LOAD_INTO(plant, SetReal); LOAD_INTO(plant, DoStep);
+    return 1;
+}
 
 static int load(library h) {
     LOAD(Instantiate); LOAD(FreeInstance); LOAD(SetupExperiment); LOAD(EnterInitializationMode);
@@ -249,9 +283,43 @@ static int misuse(void) {
     return 0;
 }
 
+static int system_run(const char *plant_lib, const char *plant_guid, const char *plant_uri, const char *out) {
+    library h = lib_open(plant_lib);
+    if (!h) { lib_error(); return 2; }
+    if (!load_plant(h)) return 2;
+    const double thrust = 50000.0;
+    const fmi2ValueReference BETA_HOLD = 53, PLANT_BETA = 20, PLANT_OUT[3] = {36, 34, 31}; /* deviation alpha V */
+    fmi2Component g = instantiate("guidance");
+    start(g, thrust, NULL);
+    fmi2Component p = plant.Instantiate("plant", fmi2CoSimulation, plant_guid, plant_uri, &callbacks, fmi2False, fmi2False);
+    if (!p) { printf("FAIL fmi2Instantiate plant\n"); return 1; }
+    CHECK(plant.SetReal(p, &T0_VR, 1, &thrust), fmi2OK);
+    CHECK(plant.SetupExperiment(p, fmi2False, 0.0, 0.0, fmi2True, STOP), fmi2OK);
+    CHECK(plant.EnterInitializationMode(p), fmi2OK);
+    CHECK(plant.ExitInitializationMode(p), fmi2OK);
+    FILE *f = fopen(out, "wb");
+    if (!f) { printf("FAIL cannot write %s\n", out); return 1; }
+    fprintf(f, "t,deviation,alpha,V\n");
+    double beta, w[3];
+    for (int k = 0; k < STEPS; k++) {
+        CHECK(GetReal(g, &BETA_HOLD, 1, &beta), fmi2OK);
+        CHECK(plant.SetReal(p, &PLANT_BETA, 1, &beta), fmi2OK);
+        CHECK(DoStep(g, k * H, H, fmi2True), fmi2OK);
+        CHECK(plant.DoStep(p, k * H, H, fmi2True), fmi2OK);
+        CHECK(plant.GetReal(p, PLANT_OUT, 3, w), fmi2OK);
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", (k + 1) * H, w[0], w[1], w[2]);
+    }
+    fclose(f);
+    FreeInstance(g);
+    plant.FreeInstance(p);
+    printf("system: deviation at 25 s %.17g m\n", w[0]);
+    return 0;
+}
+
 int main(int argc, char **argv) {
     if (argc < 5) {
-        printf("usage: cases LIB GUID RESOURCE_URI run OUTDIR [AERO_TABLE] | resume STATE_FILE | misuse\n");
+        printf("usage: cases LIB GUID RESOURCE_URI run OUTDIR [AERO_TABLE] | resume STATE_FILE | misuse"
+               " | system PLANT_LIB PLANT_GUID PLANT_URI OUT_CSV\n");
         return 2;
     }
     library h = lib_open(argv[1]);
@@ -262,6 +330,7 @@ int main(int argc, char **argv) {
     if (!strcmp(argv[4], "run") && (argc == 6 || argc == 7)) return run(argv[5], argc == 7 ? argv[6] : NULL);
     if (!strcmp(argv[4], "resume") && argc == 6) return resume(argv[5]);
     if (!strcmp(argv[4], "misuse") && argc == 5) return misuse();
+    if (!strcmp(argv[4], "system") && argc == 9) return system_run(argv[5], argv[6], argv[7], argv[8]);
     printf("unknown mode %s\n", argv[4]);
     return 2;
 }
