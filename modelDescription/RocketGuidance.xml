@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{7c860c9a-8886-978f-579e-51a98cf4e96b}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{8ef5a6a4-f3c1-2cb0-e720-f1c118f1e7f4}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -172,23 +172,23 @@
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="atmosphere" valueReference="1" description="Atmosphere model: paper (eqs. 28-29) or isa76 (U.S. Standard Atmosphere 1976)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="atmosphere" valueReference="101" description="Atmosphere model: paper (eqs. 28-29) or isa76 (U.S. Standard Atmosphere 1976)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Atmosphere" start="1"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="aeroTable" valueReference="1" description="Aerodynamic table CSV (header mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq; Mach strictly increasing, at least 4 rows; outside its Mach range the end values are held): a path, absolute or relative to the resources folder (the working directory for the command line)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="aeroTable" valueReference="201" description="Aerodynamic table CSV (header mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq; Mach strictly increasing, at least 4 rows; outside its Mach range the end values are held): a path, absolute or relative to the resources folder (the working directory for the command line)" causality="parameter" variability="fixed" initial="exact">
       <String start="aero.csv"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="massTable" valueReference="2" description="Mass-properties table CSV (header t,J,xi; t strictly increasing, at least 4 rows, covering [0, t_a]): a path, absolute or relative to the resources folder (the working directory for the command line)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="massTable" valueReference="202" description="Mass-properties table CSV (header t,J,xi; t strictly increasing, at least 4 rows, covering [0, t_a]): a path, absolute or relative to the resources folder (the working directory for the command line)" causality="parameter" variability="fixed" initial="exact">
       <String start="mass.csv"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="pathTable" valueReference="3" description="Commanded path CSV (header s,theta: arc length in m from the start of the path at altitude h0, the first row at s = 0, and the path angle in rad, -90 deg &lt; theta &lt; 90 deg; s strictly increasing, at least 4 rows; splined, straight beyond the last row; overrides theta), or empty for the straight line at theta; path.csv in the resources is the example pitch-over" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pathTable" valueReference="203" description="Commanded path CSV (header s,theta: arc length in m from the start of the path at altitude h0, the first row at s = 0, and the path angle in rad, -90 deg &lt; theta &lt; 90 deg; s strictly increasing, at least 4 rows; splined, straight beyond the last row; overrides theta), or empty for the straight line at theta; path.csv in the resources is the example pitch-over" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="stateSource" valueReference="2" description="internal: the solver&apos;s own x and V; measured: x and V reset to x_in and V_in at the start of each step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stateSource" valueReference="102" description="internal: the solver&apos;s own x and V; measured: x and V reset to x_in and V_in at the start of each step" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="StateSource" start="1"/>
     </ScalarVariable>
     <!-- index 30 -->
@@ -200,7 +200,7 @@
       <Real unit="m/s" start="900.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="lineFeedback" valueReference="3" description="off: the paper&apos;s feed-forward law; on: the loop on the measured deviation (deviation_in, gamma_in, x_in) commands a curvature on top of the path&apos;s" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lineFeedback" valueReference="103" description="off: the paper&apos;s feed-forward law; on: the loop on the measured deviation (deviation_in, gamma_in, x_in) commands a curvature on top of the path&apos;s" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="LineFeedback" start="1"/>
     </ScalarVariable>
     <!-- index 33 -->
@@ -284,11 +284,11 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="iterations" valueReference="30" description="Fixed-point iterations of the last internal step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="iterations" valueReference="130" description="Fixed-point iterations of the last internal step" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="stage" valueReference="31" description="Flight stage of the last internal step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="stage" valueReference="131" description="Flight stage of the last internal step" causality="output" variability="discrete" initial="calculated">
       <Enumeration declaredType="Stage"/>
     </ScalarVariable>
   </ModelVariables>

@@ -625,8 +625,9 @@ pub struct ChoiceParam {
     pub flag: &'static str,
     /// The FMU enumeration type's name.
     pub type_name: &'static str,
-    /// A stable number among the Integer and Enumeration variables (the FMU
-    /// value reference).
+    /// A stable number, unique among all the FMU variables: the value
+    /// reference (Integer and Enumeration variables from 101; FMI 3.0 wants
+    /// one value reference per variable across all types).
     pub id: u32,
     /// Default.
     pub default: Atmosphere,
@@ -639,7 +640,7 @@ pub const ATMOSPHERE: ChoiceParam = ChoiceParam {
     name: "atmosphere",
     flag: "atmosphere",
     type_name: "Atmosphere",
-    id: 1,
+    id: 101,
     default: Atmosphere::Paper,
     description: "Atmosphere model: paper (eqs. 28-29) or isa76 (U.S. Standard Atmosphere 1976)",
 };
@@ -651,7 +652,8 @@ pub struct TableParam {
     pub name: &'static str,
     /// The command line's flag.
     pub flag: &'static str,
-    /// A stable number among the String variables (the FMU value reference).
+    /// A stable number, unique among all the FMU variables: the value
+    /// reference (String variables from 201).
     pub id: u32,
     /// The bundled table's file name (in the FMU's `resources/`).
     pub resource: &'static str,
@@ -668,7 +670,7 @@ pub struct TableParam {
 pub const AERO_TABLE: TableParam = TableParam {
     name: "aeroTable",
     flag: "aero",
-    id: 1,
+    id: 201,
     resource: "aero.csv",
     start: "aero.csv",
     bundled: EXAMPLE_AERO_CSV,
@@ -679,7 +681,7 @@ pub const AERO_TABLE: TableParam = TableParam {
 pub const MASS_TABLE: TableParam = TableParam {
     name: "massTable",
     flag: "mass",
-    id: 2,
+    id: 202,
     resource: "mass.csv",
     start: "mass.csv",
     bundled: EXAMPLE_MASS_CSV,
@@ -690,7 +692,7 @@ pub const MASS_TABLE: TableParam = TableParam {
 pub const PATH_TABLE: TableParam = TableParam {
     name: "pathTable",
     flag: "path",
-    id: 3,
+    id: 203,
     resource: "path.csv",
     start: "",
     bundled: EXAMPLE_PATH_CSV,

@@ -246,7 +246,8 @@ impl ModelInfo {
     }
 
     /// Whether the description is consistent: the three standard log
-    /// categories declared, value references unique per base type, every
+    /// categories declared, value references unique across all variables and
+    /// not 0 (FMI 3.0's rules, stricter than 2.0's), every
     /// unit and enumeration a variable uses declared, and every start value
     /// of an enumeration one of its items. Each unit's tests call it.
     pub fn check(&self) -> Result<(), String> {
@@ -261,15 +262,20 @@ impl ModelInfo {
                 if a.name == b.name {
                     return Err(format!("{id}: two variables are called {}", a.name));
                 }
-                if a.vr == b.vr && a.base_type() == b.base_type() {
+                // FMI 2.0 asks for one value reference per variable of a
+                // type, FMI 3.0 for one across all types: kept to the latter.
+                if a.vr == b.vr {
                     return Err(format!(
-                        "{id}: {} and {} share the {} value reference {}",
-                        a.name,
-                        b.name,
-                        a.base_type().name(),
-                        a.vr
+                        "{id}: {} and {} share the value reference {}",
+                        a.name, b.name, a.vr
                     ));
                 }
+            }
+            if a.vr == 0 {
+                return Err(format!(
+                    "{id}: {} has the value reference 0, kept for FMI 3.0's independent variable (time)",
+                    a.name
+                ));
             }
             match a.kind {
                 Kind::Real { unit: Some(u), .. } if !self.units.iter().any(|x| x.name == u) => {

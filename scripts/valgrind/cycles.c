@@ -46,7 +46,7 @@ int main(int argc, char **argv) {
         free(b);
         fmi2FreeFMUstate(c, &s);
         fmi2FreeFMUstate(c, &r);
-        const fmi2ValueReference out = 31, str = 1;
+        const fmi2ValueReference out = 31, str = 201; /* beta, aeroTable */
         fmi2Real beta;
         fmi2GetReal(c, &out, 1, &beta);
         fmi2String name;

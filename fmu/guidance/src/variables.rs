@@ -41,11 +41,12 @@ pub mod vr {
     pub const DOWNRANGE: u32 = 52;
     pub const BETA_HOLD: u32 = 53;
     pub const KAPPA_LOOP: u32 = 54;
-    // Integer and Enumeration
-    pub const STATE_SOURCE: u32 = 2;
-    pub const LINE_FEEDBACK: u32 = 3;
-    pub const ITERATIONS: u32 = 30;
-    pub const STAGE: u32 = 31;
+    // Integer and Enumeration: 100 + n, unique across all types (as FMI 3.0
+    // asks; the registry's atmosphere is 101).
+    pub const STATE_SOURCE: u32 = 102;
+    pub const LINE_FEEDBACK: u32 = 103;
+    pub const ITERATIONS: u32 = 130;
+    pub const STAGE: u32 = 131;
 }
 
 const OWN: [Variable; 26] = [

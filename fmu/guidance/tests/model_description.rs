@@ -84,7 +84,8 @@ fn every_variable_has_a_description_and_unique_reference() {
 /// The unit's description passes the layer's consistency check (RocketPlant's
 /// and NullUnit's are checked in their crates), and the check refuses what it
 /// should: a missing standard log category, two
-/// variables sharing a value reference of one type, an undeclared unit, an
+/// variables sharing a value reference (of one type or of two), the value
+/// reference 0, an undeclared unit, an
 /// enumeration start that is not an item.
 #[test]
 fn the_descriptions_are_consistent_and_the_check_can_fail() {
@@ -98,7 +99,25 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
     let mut shared = INFO.clone();
     shared.variables = vars;
     let e = shared.check().unwrap_err();
-    assert!(e.contains("share the Real value reference 1"), "{e}");
+    assert!(e.contains("share the value reference 1"), "{e}");
+    // Across types too (FMI 3.0's rule): a String on a Real's number.
+    let vars: &'static mut [fmi2_slave::description::Variable] =
+        Box::leak(INFO.variables.to_vec().into_boxed_slice());
+    let string = vars.iter().position(|v| v.name == "aeroTable").unwrap();
+    vars[string].vr = 1;
+    let mut across = INFO.clone();
+    across.variables = vars;
+    let e = across.check().unwrap_err();
+    assert!(
+        e.contains("aeroTable") && e.contains("share the value reference 1"),
+        "{e}"
+    );
+    let vars: &'static mut [fmi2_slave::description::Variable] =
+        Box::leak(INFO.variables.to_vec().into_boxed_slice());
+    vars[0].vr = 0;
+    let mut zero = INFO.clone();
+    zero.variables = vars;
+    assert!(zero.check().unwrap_err().contains("kept for FMI 3.0"));
     let mut no_units = INFO.clone();
     no_units.units = &[];
     assert!(no_units.check().unwrap_err().contains("undeclared unit"));
@@ -109,7 +128,11 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
 
 /// The value references users' SSP files and scripts refer to, as published
 /// before the parameter registry (modelDescription of commit ebd86ab): every
-/// variable keeps its number.
+/// Real keeps its number. The Integer, Enumeration and String variables moved
+/// once, to 100 + and 200 + their old numbers, when the units became FMI 3.0
+/// ready (there, a value reference names one variable across all types; an
+/// importer still using an old number gets fmi2Error naming it, not another
+/// variable).
 #[test]
 fn published_value_references_are_kept() {
     let published: &[(&str, u32)] = &[
@@ -136,12 +159,12 @@ fn published_value_references_are_kept() {
         ("cmqFactor", 45),
         ("JFactor", 46),
         ("xiFactor", 47),
-        ("atmosphere", 1),
-        ("aeroTable", 1),
-        ("massTable", 2),
-        ("pathTable", 3),
+        ("atmosphere", 101),
+        ("aeroTable", 201),
+        ("massTable", 202),
+        ("pathTable", 203),
         ("alphaTolerance", 16),
-        ("stateSource", 2),
+        ("stateSource", 102),
         ("x_in", 20),
         ("V_in", 21),
         ("alpha", 30),
@@ -158,15 +181,15 @@ fn published_value_references_are_kept() {
         ("downrange", 52),
         ("beta_hold", 53),
         ("holdStep", 19),
-        ("lineFeedback", 3),
+        ("lineFeedback", 103),
         ("deviation_in", 22),
         ("gamma_in", 23),
         ("lineBandwidth", 24),
         ("lineDamping", 25),
         ("lineIntegral", 26),
         ("kappa_loop", 54),
-        ("iterations", 30),
-        ("stage", 31),
+        ("iterations", 130),
+        ("stage", 131),
     ];
     for (name, vr) in published {
         let v = INFO.variables.iter().find(|v| v.name == *name);

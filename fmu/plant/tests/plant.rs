@@ -224,7 +224,10 @@ fn a_restored_state_reads_the_restoring_instances_resources() {
 }
 
 /// The value references users' SSP files and scripts refer to, as published
-/// before the parameter registry (modelDescription of commit ebd86ab).
+/// before the parameter registry (modelDescription of commit ebd86ab): the
+/// Reals keep their numbers; the Enumeration and the Strings moved once, to
+/// 100 + and 200 + theirs, for FMI 3.0 (one value reference per variable
+/// across all types).
 #[test]
 fn published_value_references_are_kept() {
     let published: &[(&str, u32)] = &[
@@ -251,10 +254,10 @@ fn published_value_references_are_kept() {
         ("cmqFactor", 45),
         ("JFactor", 46),
         ("xiFactor", 47),
-        ("atmosphere", 1),
-        ("aeroTable", 1),
-        ("massTable", 2),
-        ("pathTable", 3),
+        ("atmosphere", 101),
+        ("aeroTable", 201),
+        ("massTable", 202),
+        ("pathTable", 203),
         ("thrustFactor", 16),
         ("beta", 20),
         ("x", 30),

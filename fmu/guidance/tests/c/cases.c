@@ -129,7 +129,7 @@ static int load(library h) {
     } while (0)
 
 static const char *guid, *resources;
-static const fmi2ValueReference T0_VR = 7, AERO_VR = 1;
+static const fmi2ValueReference T0_VR = 7, AERO_VR = 201;
 enum { N_OUT = 5 };
 static const fmi2ValueReference OUTPUTS[N_OUT] = {30, 31, 32, 33, 36}; /* alpha beta V x q */
 static const double H = 1e-3, STOP = 25.0;

@@ -42,7 +42,7 @@ int main(int argc, char **argv) {
     if (!c) { printf("FAIL instantiate\n"); return 1; }
     fmi2String cats[] = { "logStatusError", "logStatusWarning" };
     CHECK(fmi2SetDebugLogging(c, fmi2True, 2, cats), fmi2OK);
-    const fmi2ValueReference t0 = 7, atmosphere = 1;
+    const fmi2ValueReference t0 = 7, atmosphere = 101;
     const fmi2Real thrust = 50000.0;
     const fmi2Integer paper = 1;
     CHECK(fmi2SetReal(c, &t0, 1, &thrust), fmi2OK);
@@ -50,7 +50,7 @@ int main(int argc, char **argv) {
     fmi2Boolean b = 0;
     CHECK(fmi2SetBoolean(c, &t0, 0, &b), fmi2OK);
     fmi2String aero = "aero.csv";
-    const fmi2ValueReference aero_vr = 1;
+    const fmi2ValueReference aero_vr = 201;
     CHECK(fmi2SetString(c, &aero_vr, 1, &aero), fmi2OK);
     CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, 2.0), fmi2OK);
     CHECK(fmi2EnterInitializationMode(c), fmi2OK);
@@ -63,7 +63,7 @@ int main(int argc, char **argv) {
     const fmi2ValueReference out[4] = { 30, 31, 32, 33 };
     fmi2Real v[4];
     CHECK(fmi2GetReal(c, out, 4, v), fmi2OK);
-    const fmi2ValueReference ints[2] = { 30, 31 };
+    const fmi2ValueReference ints[2] = { 130, 131 };
     fmi2Integer iv[2];
     CHECK(fmi2GetInteger(c, ints, 2, iv), fmi2OK);
     CHECK(fmi2GetBoolean(c, ints, 0, &b), fmi2OK);
