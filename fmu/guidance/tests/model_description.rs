@@ -124,6 +124,44 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
     let mut no_enums = INFO.clone();
     no_enums.enumerations = &[];
     assert!(no_enums.check().unwrap_err().contains("undeclared type"));
+    // One variable wrong among the declared units and types.
+    use fmi2_slave::description::Kind;
+    let wrong = |name: &str, kind: Kind| {
+        let vars: &'static mut [fmi2_slave::description::Variable] =
+            Box::leak(INFO.variables.to_vec().into_boxed_slice());
+        vars.iter_mut().find(|v| v.name == name).unwrap().kind = kind;
+        let mut info = INFO.clone();
+        info.variables = vars;
+        info.check().unwrap_err()
+    };
+    let e = wrong(
+        "T0",
+        Kind::Real {
+            start: Some(1.0),
+            unit: Some("furlong"),
+            display_unit: None,
+        },
+    );
+    assert!(e.contains("T0 has the undeclared unit furlong"), "{e}");
+    let e = wrong(
+        "atmosphere",
+        Kind::Enumeration {
+            declared_type: "Weather",
+            start: Some(1),
+        },
+    );
+    assert!(
+        e.contains("atmosphere has the undeclared type Weather"),
+        "{e}"
+    );
+    let e = wrong(
+        "atmosphere",
+        Kind::Enumeration {
+            declared_type: "Atmosphere",
+            start: Some(7),
+        },
+    );
+    assert!(e.contains("atmosphere starts at 7, not an item"), "{e}");
 }
 
 /// The value references users' SSP files and scripts refer to, as published
