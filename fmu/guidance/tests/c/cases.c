@@ -72,15 +72,17 @@ static fmi2SerializeFMUstateTYPE *SerializeFMUstate;
 static fmi2DeSerializeFMUstateTYPE *DeSerializeFMUstate;
 static fmi2DoStepTYPE *DoStep;
 
-#define LOAD(f)                                                   \
+/* Looks up fmi2<name> in h into target (a function pointer), or fails. */
+#define LOAD_PTR(target, name)                                    \
     do {                                                          \
-        void *p_ = lib_symbol(h, "fmi2" #f);                      \
+        void *p_ = lib_symbol(h, "fmi2" #name);                   \
         if (!p_) {                                                \
-            printf("missing fmi2%s\n", #f);                       \
+            printf("missing fmi2%s\n", #name);                    \
             return 0;                                             \
         }                                                         \
-        memcpy(&f, &p_, sizeof p_);                               \
+        memcpy(&(target), &p_, sizeof p_);                        \
     } while (0)
+#define LOAD(f) LOAD_PTR(f, f)
 
 /* The plant's functions (the second library of the system mode). */
 static struct {
@@ -94,15 +96,7 @@ static struct {
     fmi2DoStepTYPE *DoStep;
 } plant;
 
-#define LOAD_INTO(s, f)                                           \
-    do {                                                          \
-        void *p_ = lib_symbol(h, "fmi2" #f);                      \
-        if (!p_) {                                                \
-            printf("missing fmi2%s\n", #f);                       \
-            return 0;                                             \
-        }                                                         \
-        memcpy(&s.f, &p_, sizeof p_);                             \
-    } while (0)
+#define LOAD_INTO(s, f) LOAD_PTR(s.f, f)
 
 static int load_plant(library h) {
     LOAD_INTO(plant, Instantiate); LOAD_INTO(plant, FreeInstance); LOAD_INTO(plant, SetupExperiment);
