@@ -127,7 +127,7 @@ impl<M: Model> Instance<M> {
                 self.data.last_successful_time = reached;
                 self.data.state = MachineState::StepFailed;
                 self.log().log(
-                    fmi2Status::fmi2Discard,
+                    fmi_unit::Status::Discard,
                     LOG_DISCARD,
                     &format!("{F}: step from {t} to {end} discarded at t = {reached}: {reason}"),
                 );
@@ -144,7 +144,7 @@ impl<M: Model> Instance<M> {
     /// `logStatusDiscard`; nothing changes.
     pub fn status_unavailable(&self, func: &str, why: &str) -> fmi2Status {
         self.log().log(
-            fmi2Status::fmi2Discard,
+            fmi_unit::Status::Discard,
             LOG_DISCARD,
             &format!("{func}: {why}"),
         );

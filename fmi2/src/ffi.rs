@@ -127,7 +127,7 @@ fn guard<M: Model>(
             if let Some(inst) = unsafe { get::<M>(c) } {
                 inst.data.state = MachineState::Fatal;
                 inst.log().log(
-                    fmi2Status::fmi2Fatal,
+                    fmi_unit::Status::Fatal,
                     LOG_ERROR,
                     &format!(
                         "{func}: internal error (panic: {}); the instance is unusable",
@@ -234,7 +234,7 @@ pub fn text<M: Model>(documentation: bool) -> *const c_char {
     let (cell, make): (_, fn(&crate::ModelInfo) -> String) = if documentation {
         (&DOC, crate::ModelInfo::documentation)
     } else {
-        (&XML, crate::ModelInfo::model_description)
+        (&XML, crate::description::model_description)
     };
     cell.get_or_init(|| CString::new(make(M::info())).unwrap_or_default())
         .as_ptr()

@@ -4,99 +4,16 @@
 //! Co-Simulation rules of the functions are in [`crate::cosim`].
 
 use crate::description::{
-    BaseType, Causality, Kind, LOG_ERROR, LOG_WARNING, ModelInfo, Variability, Variable,
+    BaseType, Causality, LOG_ERROR, LOG_WARNING, ModelInfo, Variability, Variable,
 };
 use crate::state::MachineState;
 use crate::types::*;
+use fmi_unit::StartValue;
+pub use fmi_unit::model::{Log, Model, START_VALUES_FILE, Status, StepOutcome};
+use fmi_unit::snapshot::Envelope;
+pub use fmi_unit::snapshot::SNAPSHOT_VERSION;
 use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
-
-/// A file in the resources folder whose `name = value` lines replace start values.
-pub const START_VALUES_FILE: &str = "startValues.txt";
-
-/// Where the model sends messages.
-pub trait Log {
-    /// Whether messages of `category` reach the importer (check before
-    /// formatting a debug message, so that a quiet step allocates nothing).
-    fn enabled(&self, category: &str) -> bool;
-    /// Sends one message.
-    fn log(&self, status: fmi2Status, category: &str, message: &str);
-}
-
-/// How a step ended.
-#[derive(Debug, Clone, PartialEq)]
-pub enum StepOutcome {
-    /// The whole step was done.
-    Done,
-    /// Only part of it: the model stands at `reached` (its last good point).
-    Discard {
-        /// Time reached, s (absolute, the importer's clock).
-        reached: f64,
-        /// Why, with the numbers.
-        reason: String,
-    },
-    /// The step failed and the model cannot go on.
-    Error(String),
-}
-
-/// What a unit implements: a safe, FMI-free contract. The layer checks value
-/// references, types, the state machine and the set rules before calling it.
-pub trait Model: Clone + Send + 'static {
-    /// The unit's description (variables, units, log categories).
-    fn info() -> &'static ModelInfo;
-    /// A fresh instance with the start values. (The resources folder belongs
-    /// to the instance, not to the model's state: it is passed to
-    /// [`Model::exit_initialization`], so that a state restored from another
-    /// instance reads this instance's files.)
-    fn new() -> Self;
-    /// A Real variable (called only with a valid Real value reference).
-    fn get_real(&self, vr: u32) -> f64;
-    /// An Integer or Enumeration variable.
-    fn get_integer(&self, vr: u32) -> i32;
-    /// A String variable.
-    fn get_string(&self, vr: u32) -> &str;
-    /// Sets a Real parameter or input (values are checked at initialization
-    /// and at each step).
-    fn set_real(&mut self, vr: u32, value: f64);
-    /// Sets an Integer or Enumeration parameter (enumeration values are checked
-    /// against the declared items by the layer).
-    fn set_integer(&mut self, vr: u32, value: i32);
-    /// Sets a String parameter.
-    fn set_string(&mut self, vr: u32, value: &str);
-    /// Leaves initialization mode at `start_time`: validate, load (relative
-    /// file names against `resources`, the instance's unpacked `resources/`
-    /// folder, if the importer gave one), compute the initial outputs. An
-    /// error message names the variable or file at fault.
-    fn exit_initialization(
-        &mut self,
-        start_time: f64,
-        resources: Option<&Path>,
-        log: &impl Log,
-    ) -> Result<(), String>;
-    /// Advances from `t` (the instance's current time) by `h`.
-    fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome;
-    /// The `order`-th time derivative (1 ..= the info's
-    /// `max_output_derivative_order`) of the Real output `vr` at the
-    /// current communication point; `None` where the unit provides none for
-    /// this variable (the layer refuses the call, naming it).
-    fn output_derivative(&self, _vr: u32, _order: i32) -> Option<f64> {
-        None
-    }
-    /// Whether the Real input `vr` takes an `order`-th derivative (the
-    /// layer checks `can_interpolate_inputs` first, and calls
-    /// [`Model::set_input_derivative`] only when every pair of the call is
-    /// accepted).
-    fn interpolates(_vr: u32, _order: i32) -> bool {
-        false
-    }
-    /// Sets the `order`-th derivative of the Real input `vr` for the next
-    /// step (called only for pairs [`Model::interpolates`] accepts).
-    fn set_input_derivative(&mut self, _vr: u32, _order: i32, _value: f64) {}
-    /// The model's part of a serialized snapshot.
-    fn to_bytes(&self) -> Vec<u8>;
-    /// The inverse of [`Model::to_bytes`]; refuses what it did not write.
-    fn from_bytes(bytes: &[u8]) -> Result<Self, String>;
-}
 
 /// What a snapshot captures: everything but the importer's callbacks.
 #[derive(Debug, Clone)]
@@ -192,7 +109,7 @@ impl Log for InstanceLog<'_> {
         i.is_some_and(|i| self.logger.enabled[i])
     }
 
-    fn log(&self, status: fmi2Status, category: &str, message: &str) {
+    fn log(&self, status: Status, category: &str, message: &str) {
         if !self.enabled(category) {
             return;
         }
@@ -201,7 +118,7 @@ impl Log for InstanceLog<'_> {
         crate::ffi::call_logger(
             &self.logger.callbacks,
             &self.logger.name,
-            status,
+            fmi2Status::from(status),
             &cat,
             &msg,
         );
@@ -280,55 +197,33 @@ impl<M: Model> Instance<M> {
         let Ok(text) = std::fs::read_to_string(&path) else {
             return;
         };
-        for (n, line) in text.lines().enumerate() {
-            let line = line.trim();
-            if line.is_empty() || line.starts_with('#') {
-                continue;
-            }
-            let problem = match line.split_once('=') {
-                None => Some("expected 'name = value'".to_string()),
-                Some((name, value)) => self.set_start(name.trim(), value.trim()).err(),
+        for (n, line) in fmi_unit::start_values(M::info(), &text) {
+            let problem = match line {
+                Err(e) => Some(e),
+                Ok((v, value)) => self.set_start(v, value).err(),
             };
             if let Some(p) = problem {
                 self.warning(
                     "fmi2Instantiate",
-                    &format!("{}, line {}: {p}; ignored", path.display(), n + 1),
+                    &format!("{}, line {n}: {p}; ignored", path.display()),
                 );
             }
         }
     }
 
-    fn set_start(&mut self, name: &str, value: &str) -> Result<(), String> {
-        let v = M::info()
-            .variables
-            .iter()
-            .find(|v| v.name == name && v.causality == Causality::Parameter)
-            .ok_or_else(|| format!("'{name}' is not a parameter"))?;
-        let bad = || format!("'{value}' is not a valid value of {name}");
-        let status = match v.kind {
-            Kind::Real { .. } => self.set(
-                "start values",
-                BaseType::Real,
-                &[v.vr],
-                Values::Real(&[value.parse::<f64>().map_err(|_| bad())?]),
-            ),
-            Kind::Integer { .. } | Kind::Enumeration { .. } => self.set(
-                "start values",
-                BaseType::Integer,
-                &[v.vr],
-                Values::Integer(&[value.parse::<i32>().map_err(|_| bad())?]),
-            ),
-            Kind::String { .. } => self.set(
-                "start values",
-                BaseType::String,
-                &[v.vr],
-                Values::String(&[value]),
-            ),
+    fn set_start(&mut self, v: &Variable, value: StartValue<'_>) -> Result<(), String> {
+        const F: &str = "start values";
+        let status = match value {
+            StartValue::Real(x) => self.set(F, BaseType::Real, &[v.vr], Values::Real(&[x])),
+            StartValue::Integer(x) => {
+                self.set(F, BaseType::Integer, &[v.vr], Values::Integer(&[x]))
+            }
+            StartValue::String(x) => self.set(F, BaseType::String, &[v.vr], Values::String(&[x])),
         };
         if status == fmi2Status::fmi2OK {
             Ok(())
         } else {
-            Err(format!("{name} = {value} was refused"))
+            Err(format!("{} = {value:?} was refused", v.name))
         }
     }
 
@@ -342,21 +237,15 @@ impl<M: Model> Instance<M> {
 
     /// Logs an error of function `func` (category `logStatusError`).
     pub fn error(&self, func: &str, message: &str) -> fmi2Status {
-        self.log().log(
-            fmi2Status::fmi2Error,
-            LOG_ERROR,
-            &format!("{func}: {message}"),
-        );
+        self.log()
+            .log(Status::Error, LOG_ERROR, &format!("{func}: {message}"));
         fmi2Status::fmi2Error
     }
 
     /// Logs a warning of function `func` (category `logStatusWarning`).
     pub fn warning(&self, func: &str, message: &str) {
-        self.log().log(
-            fmi2Status::fmi2Warning,
-            LOG_WARNING,
-            &format!("{func}: {message}"),
-        );
+        self.log()
+            .log(Status::Warning, LOG_WARNING, &format!("{func}: {message}"));
     }
 
     /// The resources directory.
@@ -488,28 +377,10 @@ impl<M: Model> Instance<M> {
             if let Err(e) = self.settable(v) {
                 return self.error(func, &e);
             }
-            if let (Kind::Enumeration { declared_type, .. }, Values::Integer(x)) = (v.kind, &values)
+            if let Values::Integer(x) = &values
+                && let Some(e) = info.enumeration_error(v, x[i])
             {
-                let items = info
-                    .enumerations
-                    .iter()
-                    .find(|e| e.name == declared_type)
-                    .map_or(&[][..], |e| e.items);
-                if !items.iter().any(|(_, value, _)| *value == x[i]) {
-                    let allowed: Vec<String> = items
-                        .iter()
-                        .map(|(n, val, _)| format!("{val} ({n})"))
-                        .collect();
-                    return self.error(
-                        func,
-                        &format!(
-                            "{} = {} is not an item of {declared_type}: allowed {}",
-                            v.name,
-                            x[i],
-                            allowed.join(", ")
-                        ),
-                    );
-                }
+                return self.error(func, &e);
             }
         }
         let m = &mut self.data.model;
@@ -640,158 +511,36 @@ pub enum Out<'a> {
 
 // ------------------------------------------------------------------ snapshots
 
+/// The magic bytes of an FMI 2.0 state (a 3.0 unit refuses it: the machine
+/// states differ).
 const MAGIC: &[u8; 8] = b"FMI2SNAP";
-/// Version of the serialized snapshot format (2: the guidance solver's state
-/// carries sin α and cos α; 3: the models' part in postcard's encoding, the
-/// atmosphere as its enumeration, no resources folder).
-pub const SNAPSHOT_VERSION: u32 = 5;
 
-/// Serializes a snapshot: a self-describing envelope (magic, format version,
-/// model identifier, GUID, machine state, times), the model's bytes, and a
-/// CRC-32 of all of it.
+/// Serializes a snapshot in the envelope of [`fmi_unit::snapshot`].
 pub fn serialize<M: Model>(data: &Data<M>) -> Vec<u8> {
-    let info = M::info();
-    let guid = info.guid();
-    let model = data.model.to_bytes();
-    let mut b = Vec::with_capacity(64 + model.len());
-    b.extend_from_slice(MAGIC);
-    b.extend_from_slice(&SNAPSHOT_VERSION.to_le_bytes());
-    b.extend_from_slice(&0u32.to_le_bytes()); // total length, filled in below
-    for s in [info.model_identifier, guid] {
-        b.extend_from_slice(&(s.len() as u16).to_le_bytes());
-        b.extend_from_slice(s.as_bytes());
-    }
-    b.push(data.state.to_u8());
-    for x in [
-        data.time,
-        data.start_time,
-        data.stop_time.unwrap_or(f64::NAN),
-        data.last_successful_time,
-    ] {
-        b.extend_from_slice(&x.to_le_bytes());
-    }
-    b.push(data.stop_time.is_some() as u8);
-    b.extend_from_slice(&(model.len() as u32).to_le_bytes());
-    b.extend_from_slice(&model);
-    let total = (b.len() + 4) as u32;
-    b[12..16].copy_from_slice(&total.to_le_bytes());
-    let crc = crc32fast::hash(&b);
-    b.extend_from_slice(&crc.to_le_bytes());
-    b
-}
-
-struct Reader<'a> {
-    b: &'a [u8],
-    at: usize,
-}
-
-impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
-        let end = self
-            .at
-            .checked_add(n)
-            .filter(|e| *e <= self.b.len())
-            .ok_or_else(|| {
-                format!(
-                    "truncated: {} bytes where at least {} are needed",
-                    self.b.len(),
-                    self.at.saturating_add(n)
-                )
-            })?;
-        let s = &self.b[self.at..end];
-        self.at = end;
-        Ok(s)
-    }
-    fn u16(&mut self) -> Result<u16, String> {
-        Ok(u16::from_le_bytes(
-            self.take(2)?.try_into().expect("2 bytes"),
-        ))
-    }
-    fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(
-            self.take(4)?.try_into().expect("4 bytes"),
-        ))
-    }
-    fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_le_bytes(
-            self.take(8)?.try_into().expect("8 bytes"),
-        ))
-    }
-    fn str(&mut self) -> Result<&'a str, String> {
-        let n = self.u16()? as usize;
-        std::str::from_utf8(self.take(n)?).map_err(|_| "a name is not UTF-8".to_string())
-    }
+    fmi_unit::snapshot::serialize::<M>(
+        MAGIC,
+        &Envelope {
+            state: data.state.to_u8(),
+            time: data.time,
+            start_time: data.start_time,
+            stop_time: data.stop_time,
+            last_successful_time: data.last_successful_time,
+        },
+        &data.model,
+    )
 }
 
 /// Reads what [`serialize`] wrote; refuses truncated, corrupted, other-version
 /// and other-unit byte strings with a message that says which.
 pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Data<M>, String> {
-    let info = M::info();
-    if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
-        return Err("not a serialized FMU state of this layer (bad magic bytes)".into());
-    }
-    let mut r = Reader {
-        b: bytes,
-        at: MAGIC.len(),
-    };
-    let version = r.u32()?;
-    if version != SNAPSHOT_VERSION {
-        return Err(format!(
-            "serialized with format version {version}; this unit reads version {SNAPSHOT_VERSION}"
-        ));
-    }
-    let total = r.u32()? as usize;
-    if bytes.len() != total {
-        let what = if bytes.len() < total {
-            "truncated"
-        } else {
-            "too long"
-        };
-        return Err(format!(
-            "{what}: {} bytes where the header says {total}",
-            bytes.len()
-        ));
-    }
-    let (body, crc) = bytes.split_at(bytes.len() - 4);
-    if crc32fast::hash(body).to_le_bytes() != crc {
-        return Err("corrupted: the CRC-32 checksum does not match".into());
-    }
-    let mut r = Reader {
-        b: body,
-        at: MAGIC.len() + 8,
-    };
-    let id = r.str()?;
-    if id != info.model_identifier {
-        return Err(format!(
-            "the state belongs to '{id}', not to '{}'",
-            info.model_identifier
-        ));
-    }
-    let guid = r.str()?;
-    if guid != info.guid() {
-        return Err(format!(
-            "the state was written by a unit with GUID {guid}; this one is {}",
-            info.guid()
-        ));
-    }
-    let state = MachineState::from_u8(r.take(1)?[0]).ok_or("unknown machine state")?;
-    let (time, start_time, stop, last) = (r.f64()?, r.f64()?, r.f64()?, r.f64()?);
-    let has_stop = r.take(1)?[0] != 0;
-    let n = r.u32()? as usize;
-    let model_bytes = r.take(n)?;
-    if r.at != body.len() {
-        return Err(format!(
-            "{} unexpected bytes after the state",
-            body.len() - r.at
-        ));
-    }
+    let (e, model) = fmi_unit::snapshot::deserialize::<M>(MAGIC, bytes)?;
     Ok(Data {
-        state,
-        model: M::from_bytes(model_bytes)?,
-        time,
-        start_time,
-        stop_time: has_stop.then_some(stop),
-        last_successful_time: last,
+        state: MachineState::from_u8(e.state).ok_or("unknown machine state")?,
+        model,
+        time: e.time,
+        start_time: e.start_time,
+        stop_time: e.stop_time,
+        last_successful_time: e.last_successful_time,
     })
 }
 

@@ -33,4 +33,4 @@ pub mod types;
 pub mod uri;
 
 pub use description::ModelInfo;
-pub use instance::{Log, Model, StepOutcome};
+pub use fmi_unit::{Log, Model, Status, StepOutcome};

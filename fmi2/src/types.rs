@@ -105,3 +105,16 @@ pub struct fmi2CallbackFunctions {
 pub const TYPES_PLATFORM: &std::ffi::CStr = c"default";
 /// `fmi2Version`.
 pub const VERSION: &std::ffi::CStr = c"2.0";
+
+impl From<fmi_unit::Status> for fmi2Status {
+    fn from(s: fmi_unit::Status) -> Self {
+        use fmi_unit::Status::*;
+        match s {
+            Ok => fmi2Status::fmi2OK,
+            Warning => fmi2Status::fmi2Warning,
+            Discard => fmi2Status::fmi2Discard,
+            Error => fmi2Status::fmi2Error,
+            Fatal => fmi2Status::fmi2Fatal,
+        }
+    }
+}

@@ -6,7 +6,7 @@
 //! serialized state.
 #![forbid(unsafe_code)]
 
-use fmi2_slave::description::{Causality::*, Enumeration, Kind, Unit, Variability::*, Variable};
+use fmi_unit::description::{Causality::*, Enumeration, Kind, Unit, Variability::*, Variable};
 use rocket_guidance::atmosphere::Atmosphere;
 use rocket_guidance::params::{self, ATMOSPHERE, Param, Parameters, REAL, Scope, TABLES};
 use rocket_guidance::tables::{self, AeroTable, MassTable, PathTable, Table};

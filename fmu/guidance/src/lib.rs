@@ -29,7 +29,7 @@ const SCOPE: rocket_guidance::params::Scope = rocket_guidance::params::Scope::Gu
 
 mod variables;
 
-use fmi2_slave::{Log, Model, StepOutcome, types::fmi2Status};
+use fmi_unit::{Log, Model, Status, StepOutcome};
 pub use rocket_fmu_common::bundled_tables;
 use rocket_fmu_common::{Rocket, SavedTables, Tables, decode, encode};
 use rocket_guidance::guidance::hold::Hold;
@@ -241,7 +241,7 @@ fn report_clamps(run: &mut Run, clamps: u64, log: &impl Log) {
     if run.clamps_reported == 0 && log.enabled("logStatusWarning") {
         let d = &run.solver.state().diagnostics;
         for w in d.warnings(run.solver.model()) {
-            log.log(fmi2Status::fmi2Warning, "logStatusWarning", &w);
+            log.log(Status::Warning, "logStatusWarning", &w);
         }
     }
     run.clamps_reported = clamps;
@@ -253,7 +253,7 @@ fn report_clamps(run: &mut Run, clamps: u64, log: &impl Log) {
 fn log_step(run: &Run, log: &impl Log) {
     let s = run.solver.current();
     log.log(
-        fmi2Status::fmi2OK,
+        Status::Ok,
         "logSolver",
         &format!(
             "t = {} s: alpha = {} rad, beta = {} rad, V = {} m/s, {} iterations, lambda = {:e}, stage {}",
@@ -326,7 +326,7 @@ fn outputs(s: &rocket_guidance::guidance::Sample) -> [f64; 9] {
 }
 
 impl Model for RocketGuidance {
-    fn info() -> &'static fmi2_slave::ModelInfo {
+    fn info() -> &'static fmi_unit::ModelInfo {
         &INFO
     }
 
@@ -472,7 +472,7 @@ impl Model for RocketGuidance {
         if log.enabled("logSolver") {
             let s = run.solver.current();
             log.log(
-                fmi2Status::fmi2OK,
+                Status::Ok,
                 "logSolver",
                 &format!(
                     "initialized on {}: alpha0 = {} rad, beta0 = {} rad ({} iterations)",

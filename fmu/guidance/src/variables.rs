@@ -1,7 +1,7 @@
 //! The variable table of RocketGuidance: the one place the unit's interface is
 //! written. `modelDescription.xml` is generated from it (`cargo xtask fmu`).
 
-use fmi2_slave::description::{
+use fmi_unit::description::{
     Causality::*, Enumeration, GuidCache, Kind, ModelInfo, Variability::*, Variable,
 };
 use rocket_fmu_common::{

@@ -197,7 +197,7 @@ fn every_refusal_names_the_variable_and_the_value() {
 /// Point 4: The model description says that the mass table must cover [0, t_a].
 #[test]
 fn the_descriptions_state_the_mass_tables_coverage() {
-    let xml = rocket_guidance_fmu::INFO.model_description();
+    let xml = fmi2_slave::description::model_description(&rocket_guidance_fmu::INFO);
     for name in ["t_a", "massTable"] {
         let at = xml.find(&format!("name=\"{name}\"")).unwrap();
         let line = &xml[at..at + xml[at..].find('\n').unwrap()];

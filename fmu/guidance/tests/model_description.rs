@@ -10,7 +10,7 @@ fn committed_model_description_is_up_to_date() {
     let committed =
         std::fs::read_to_string(&path).expect("modelDescription/RocketGuidance.xml exists");
     assert!(
-        committed == INFO.model_description(),
+        committed == fmi2_slave::description::model_description(&INFO),
         "modelDescription/RocketGuidance.xml is out of date: run `cargo xtask model-description` and commit it"
     );
 }
@@ -19,7 +19,7 @@ fn committed_model_description_is_up_to_date() {
 fn guid_is_stable_and_changes_with_the_table() {
     let g = INFO.guid();
     assert_eq!(g.len(), 38);
-    assert!(INFO.model_description().contains(&format!("guid=\"{g}\"")));
+    assert!(fmi2_slave::description::model_description(&INFO).contains(&format!("guid=\"{g}\"")));
     let mut other = INFO.clone();
     other.default_experiment.1 = 30.0;
     assert_ne!(other.guid(), g);
@@ -243,7 +243,7 @@ fn published_value_references_are_kept() {
 #[test]
 fn the_model_structure_declares_the_real_dependencies() {
     use fmi2_slave::description::Causality;
-    let xml = INFO.model_description();
+    let xml = fmi2_slave::description::model_description(&INFO);
     let index = |c: Causality| -> Vec<usize> {
         INFO.variables
             .iter()

@@ -23,7 +23,7 @@ fn valid() -> &'static (Vec<u8>, Vec<u8>) {
             fn enabled(&self, _: &str) -> bool {
                 false
             }
-            fn log(&self, _: fmi2_slave::types::fmi2Status, _: &str, _: &str) {}
+            fn log(&self, _: fmi2_slave::Status, _: &str, _: &str) {}
         }
         m.exit_initialization(0.0, Some(&d), &Quiet).unwrap();
         m.do_step(0.0, 0.5, &Quiet);

@@ -4,8 +4,8 @@
 
 #![deny(unsafe_code)]
 
-use fmi2_slave::description::{Causality, GuidCache, Kind, ModelInfo, Variability, Variable};
-use fmi2_slave::{Log, Model, StepOutcome};
+use fmi_unit::description::{Causality, GuidCache, Kind, ModelInfo, Variability, Variable};
+use fmi_unit::{Log, Model, StepOutcome};
 use std::path::Path;
 
 const VARIABLES: &[Variable] = &[

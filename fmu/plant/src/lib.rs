@@ -30,8 +30,8 @@
 /// The registry parameters this unit carries.
 const SCOPE: rocket_guidance::params::Scope = rocket_guidance::params::Scope::Both;
 
-use fmi2_slave::description::{Enumeration, GuidCache, Kind, ModelInfo, Variable};
-use fmi2_slave::{Log, Model, StepOutcome};
+use fmi_unit::description::{Enumeration, GuidCache, Kind, ModelInfo, Variable};
+use fmi_unit::{Log, Model, Status, StepOutcome};
 use rocket_fmu_common::{
     ATMOSPHERE_ENUM, Rocket, SavedTables, Tables, UNITS, concat, decode, encode, input, of_unit,
     output, param, parameter_count, parameters, real,
@@ -329,7 +329,7 @@ impl Model for RocketPlant {
         if log.enabled("logPlant") {
             let o = run.plant.outputs();
             log.log(
-                fmi2_slave::types::fmi2Status::fmi2OK,
+                Status::Ok,
                 "logPlant",
                 &format!(
                     "t = {} s: x = {} m, deviation = {} m, alpha = {} rad, beta = {beta} rad",

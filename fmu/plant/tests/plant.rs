@@ -47,7 +47,7 @@ fn committed_model_description_is_up_to_date() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../modelDescription/RocketPlant.xml");
     assert!(
-        std::fs::read_to_string(path).unwrap() == INFO.model_description(),
+        std::fs::read_to_string(path).unwrap() == fmi2_slave::description::model_description(&INFO),
         "modelDescription/RocketPlant.xml is out of date: run `cargo xtask model-description`"
     );
 }

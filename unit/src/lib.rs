@@ -1,0 +1,18 @@
+//! # fmi-unit
+//!
+//! The contract of a Co-Simulation unit, independent of the FMI version. A
+//! unit is a [`Model`] with its [`ModelInfo`] (the variables, units,
+//! enumerations, log categories and capability flags, as data); the FMI 2.0
+//! layer (`fmi2-slave`) and the FMI 3.0 layer (`fmi3-slave`) each turn that
+//! into their standard's C functions and `modelDescription.xml`. A unit
+//! written against this crate is exported in both versions by two macro
+//! calls, from one binary.
+
+#![forbid(unsafe_code)]
+
+pub mod description;
+pub mod model;
+pub mod snapshot;
+
+pub use description::ModelInfo;
+pub use model::{Log, Model, START_VALUES_FILE, StartValue, Status, StepOutcome, start_values};

@@ -1,0 +1,157 @@
+//! The unit's side of the contract: what a model implements ([`Model`]),
+//! where it logs ([`Log`]) and how a step ends ([`StepOutcome`]). Nothing
+//! here is of one FMI version: the FMI 2.0 and 3.0 layers check value
+//! references, types, the state machine and the set rules, then call these.
+
+use crate::description::{Causality, Kind, ModelInfo, Variable};
+use std::path::Path;
+
+/// A file in the resources folder whose `name = value` lines replace start values.
+pub const START_VALUES_FILE: &str = "startValues.txt";
+
+/// The status of a log message; the same numbers as `fmi2Status` and
+/// `fmi3Status` (OK 0 to Fatal 4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    /// Information.
+    Ok = 0,
+    /// Something the user should know; the call succeeded.
+    Warning = 1,
+    /// A step not completed.
+    Discard = 2,
+    /// A failed call.
+    Error = 3,
+    /// The instance is beyond use.
+    Fatal = 4,
+}
+
+/// Where the model sends messages.
+pub trait Log {
+    /// Whether messages of `category` reach the importer (check before
+    /// formatting a debug message, so that a quiet step allocates nothing).
+    fn enabled(&self, category: &str) -> bool;
+    /// Sends one message.
+    fn log(&self, status: Status, category: &str, message: &str);
+}
+
+/// How a step ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepOutcome {
+    /// The whole step was done.
+    Done,
+    /// Only part of it: the model stands at `reached` (its last good point).
+    Discard {
+        /// Time reached, s (absolute, the importer's clock).
+        reached: f64,
+        /// Why, with the numbers.
+        reason: String,
+    },
+    /// The step failed and the model cannot go on.
+    Error(String),
+}
+
+/// What a unit implements: a safe, FMI-free contract. The layer checks value
+/// references, types, the state machine and the set rules before calling it.
+pub trait Model: Clone + Send + 'static {
+    /// The unit's description (variables, units, log categories).
+    fn info() -> &'static ModelInfo;
+    /// A fresh instance with the start values. (The resources folder belongs
+    /// to the instance, not to the model's state: it is passed to
+    /// [`Model::exit_initialization`], so that a state restored from another
+    /// instance reads this instance's files.)
+    fn new() -> Self;
+    /// A Real variable (called only with a valid Real value reference).
+    fn get_real(&self, vr: u32) -> f64;
+    /// An Integer or Enumeration variable.
+    fn get_integer(&self, vr: u32) -> i32;
+    /// A String variable.
+    fn get_string(&self, vr: u32) -> &str;
+    /// Sets a Real parameter or input (values are checked at initialization
+    /// and at each step).
+    fn set_real(&mut self, vr: u32, value: f64);
+    /// Sets an Integer or Enumeration parameter (enumeration values are checked
+    /// against the declared items by the layer).
+    fn set_integer(&mut self, vr: u32, value: i32);
+    /// Sets a String parameter.
+    fn set_string(&mut self, vr: u32, value: &str);
+    /// Leaves initialization mode at `start_time`: validate, load (relative
+    /// file names against `resources`, the instance's unpacked `resources/`
+    /// folder, if the importer gave one), compute the initial outputs. An
+    /// error message names the variable or file at fault.
+    fn exit_initialization(
+        &mut self,
+        start_time: f64,
+        resources: Option<&Path>,
+        log: &impl Log,
+    ) -> Result<(), String>;
+    /// Advances from `t` (the instance's current time) by `h`.
+    fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome;
+    /// The `order`-th time derivative (1 ..= the info's
+    /// `max_output_derivative_order`) of the Real output `vr` at the
+    /// current communication point; `None` where the unit provides none for
+    /// this variable (the layer refuses the call, naming it).
+    fn output_derivative(&self, _vr: u32, _order: i32) -> Option<f64> {
+        None
+    }
+    /// Whether the Real input `vr` takes an `order`-th derivative (the
+    /// layer checks `can_interpolate_inputs` first, and calls
+    /// [`Model::set_input_derivative`] only when every pair of the call is
+    /// accepted).
+    fn interpolates(_vr: u32, _order: i32) -> bool {
+        false
+    }
+    /// Sets the `order`-th derivative of the Real input `vr` for the next
+    /// step (called only for pairs [`Model::interpolates`] accepts).
+    fn set_input_derivative(&mut self, _vr: u32, _order: i32, _value: f64) {}
+    /// The model's part of a serialized snapshot.
+    fn to_bytes(&self) -> Vec<u8>;
+    /// The inverse of [`Model::to_bytes`]; refuses what it did not write.
+    fn from_bytes(bytes: &[u8]) -> Result<Self, String>;
+}
+
+/// A start value of [`START_VALUES_FILE`], typed by its parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StartValue<'a> {
+    /// For a Real parameter.
+    Real(f64),
+    /// For an Integer or Enumeration parameter.
+    Integer(i32),
+    /// For a String parameter.
+    String(&'a str),
+}
+
+/// The `name = value` lines of a [`START_VALUES_FILE`] (blank lines and
+/// `#` comments skipped): for each, its line number (from 1) and the
+/// parameter with its typed value, or why the line cannot be used. The layer
+/// then sets each value through its own set rules.
+pub fn start_values<'a>(
+    info: &'static ModelInfo,
+    text: &'a str,
+) -> Vec<(usize, Result<(&'static Variable, StartValue<'a>), String>)> {
+    let one = |line: &'a str| -> Result<(&'static Variable, StartValue<'a>), String> {
+        let (name, value) = line
+            .split_once('=')
+            .ok_or_else(|| "expected 'name = value'".to_string())?;
+        let (name, value) = (name.trim(), value.trim());
+        let v = info
+            .variables
+            .iter()
+            .find(|v| v.name == name && v.causality == Causality::Parameter)
+            .ok_or_else(|| format!("'{name}' is not a parameter"))?;
+        let bad = || format!("'{value}' is not a valid value of {name}");
+        let typed = match v.kind {
+            Kind::Real { .. } => StartValue::Real(value.parse().map_err(|_| bad())?),
+            Kind::Integer { .. } | Kind::Enumeration { .. } => {
+                StartValue::Integer(value.parse().map_err(|_| bad())?)
+            }
+            Kind::String { .. } => StartValue::String(value),
+        };
+        Ok((v, typed))
+    };
+    text.lines()
+        .enumerate()
+        .map(|(n, l)| (n + 1, l.trim()))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
+        .map(|(n, l)| (n, one(l)))
+        .collect()
+}
