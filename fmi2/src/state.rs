@@ -161,40 +161,18 @@ pub const ALLOWED: &[(&str, u16)] = &[
     ("fmi2GetStringStatus", STATUS),
 ];
 
-const fn same(a: &str, b: &str) -> bool {
-    let (a, b) = (a.as_bytes(), b.as_bytes());
-    if a.len() != b.len() {
-        return false;
-    }
-    let mut i = 0;
-    while i < a.len() {
-        if a[i] != b[i] {
-            return false;
-        }
-        i += 1;
-    }
-    true
-}
-
 /// The mask of `function` in [`ALLOWED`], for use in constants (a name not in
 /// the table fails to compile).
 pub const fn mask_of(function: &str) -> u16 {
-    let mut i = 0;
-    while i < ALLOWED.len() {
-        if same(ALLOWED[i].0, function) {
-            return ALLOWED[i].1;
-        }
-        i += 1;
+    match fmi_unit::machine::mask_in(ALLOWED, function) {
+        Some(m) => m,
+        None => panic!("not an FMI 2.0 function with an instance"),
     }
-    panic!("not an FMI 2.0 function with an instance")
 }
 
 /// Whether `function` may be called in `state`.
 pub fn allowed(function: &str, state: MachineState) -> bool {
-    ALLOWED
-        .iter()
-        .find(|(f, _)| *f == function)
-        .is_some_and(|(_, m)| m & state as u16 != 0)
+    fmi_unit::machine::allowed_in(ALLOWED, function, state as u16)
 }
 
 /// The states `function` is allowed in, for messages.

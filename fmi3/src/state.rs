@@ -216,6 +216,49 @@ pub const ALLOWED: &[(&str, u16)] = &[
     ("fmi3ActivateModelPartition", NEVER),
 ];
 
+/// Why a function the table allows in no state is not provided, for its
+/// refusal (`fmi3Error` with this reason in `logStatusError`).
+pub fn not_provided(function: &str) -> &'static str {
+    const MODEL_EXCHANGE: [&str; 11] = [
+        "fmi3EnterContinuousTimeMode",
+        "fmi3CompletedIntegratorStep",
+        "fmi3SetTime",
+        "fmi3SetContinuousStates",
+        "fmi3GetContinuousStateDerivatives",
+        "fmi3GetEventIndicators",
+        "fmi3GetContinuousStates",
+        "fmi3GetNominalsOfContinuousStates",
+        "fmi3GetNumberOfEventIndicators",
+        "fmi3GetNumberOfContinuousStates",
+        "fmi3InstantiateModelExchange",
+    ];
+    if MODEL_EXCHANGE.contains(&function) {
+        "a Model Exchange function: this unit is Co-Simulation only"
+    } else if function == "fmi3ActivateModelPartition"
+        || function == "fmi3InstantiateScheduledExecution"
+    {
+        "a Scheduled Execution function: this unit is Co-Simulation only"
+    } else if function.contains("Interval")
+        || function.contains("Shift")
+        || function.contains("Clock")
+    {
+        "the unit has no clocks"
+    } else if function.contains("DiscreteStates")
+        || function == "fmi3EnterEventMode"
+        || function == "fmi3EnterStepMode"
+    {
+        "the unit has no event mode (hasEventMode=\"false\")"
+    } else if function.contains("VariableDependencies") {
+        "the dependencies are in modelDescription.xml (providesPerElementDependencies=\"false\")"
+    } else if function.contains("DirectionalDerivative") {
+        "providesDirectionalDerivatives=\"false\""
+    } else if function.contains("AdjointDerivative") {
+        "providesAdjointDerivatives=\"false\""
+    } else {
+        "not a function of this unit"
+    }
+}
+
 /// The functions without an instance.
 pub const WITHOUT_INSTANCE: [&str; 4] = [
     "fmi3GetVersion",
@@ -224,12 +267,18 @@ pub const WITHOUT_INSTANCE: [&str; 4] = [
     "fmi3InstantiateScheduledExecution",
 ];
 
+/// The mask of `function` in [`ALLOWED`], for use in constants (a name not in
+/// the table fails to compile).
+pub const fn mask_of(function: &str) -> u16 {
+    match fmi_unit::machine::mask_in(ALLOWED, function) {
+        Some(m) => m,
+        None => panic!("not an FMI 3.0 function with an instance"),
+    }
+}
+
 /// Whether `function` may be called in `state`.
 pub fn allowed(function: &str, state: MachineState) -> bool {
-    ALLOWED
-        .iter()
-        .find(|(f, _)| *f == function)
-        .is_some_and(|(_, m)| m & state as u16 != 0)
+    fmi_unit::machine::allowed_in(ALLOWED, function, state as u16)
 }
 
 /// The states `function` may be called in, by name (for the refusal's message).

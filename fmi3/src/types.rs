@@ -91,6 +91,22 @@ pub type fmi3DependencyKind = i32;
 /// `fmi3IntervalQualifier` as received.
 pub type fmi3IntervalQualifier = i32;
 
+/// What fmi3GetVersion returns.
+pub const VERSION: &std::ffi::CStr = c"3.0";
+
+impl From<fmi_unit::Status> for fmi3Status {
+    fn from(s: fmi_unit::Status) -> Self {
+        use fmi_unit::Status::*;
+        match s {
+            Ok => fmi3Status::fmi3OK,
+            Warning => fmi3Status::fmi3Warning,
+            Discard => fmi3Status::fmi3Discard,
+            Error => fmi3Status::fmi3Error,
+            Fatal => fmi3Status::fmi3Fatal,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -120,15 +120,15 @@ pub enum StartValue<'a> {
     String(&'a str),
 }
 
+/// One line of a [`START_VALUES_FILE`]: the parameter and its value, or why not.
+pub type StartLine<'a> = Result<(&'static Variable, StartValue<'a>), String>;
+
 /// The `name = value` lines of a [`START_VALUES_FILE`] (blank lines and
 /// `#` comments skipped): for each, its line number (from 1) and the
 /// parameter with its typed value, or why the line cannot be used. The layer
 /// then sets each value through its own set rules.
-pub fn start_values<'a>(
-    info: &'static ModelInfo,
-    text: &'a str,
-) -> Vec<(usize, Result<(&'static Variable, StartValue<'a>), String>)> {
-    let one = |line: &'a str| -> Result<(&'static Variable, StartValue<'a>), String> {
+pub fn start_values<'a>(info: &'static ModelInfo, text: &'a str) -> Vec<(usize, StartLine<'a>)> {
+    let one = |line: &'a str| -> StartLine<'a> {
         let (name, value) = line
             .split_once('=')
             .ok_or_else(|| "expected 'name = value'".to_string())?;

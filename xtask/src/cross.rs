@@ -17,6 +17,7 @@
 //! The tools are looked for in `ROCKET_CROSS_TOOLS` (default `.cross/`) and
 //! under `ROCKET_WIN64_PREFIX` (default `/usr`, Debian's layout).
 
+use crate::package::Version;
 use crate::{root, run};
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
@@ -30,12 +31,16 @@ pub enum Platform {
 }
 
 impl Platform {
-    /// The folder's name in the FMU (FMI 2.0, section 2.2.6).
-    pub fn folder(self) -> &'static str {
-        match self {
-            Platform::Linux64 => "linux64",
-            Platform::Win64 => "win64",
-        }
+    /// The folder's name in an FMU of `version` (FMI 2.0, section 2.2.6;
+    /// FMI 3.0, section 2.5.1.1), or `None` if that version names no folder
+    /// for the platform.
+    pub fn folder(self, version: Version) -> Option<&'static str> {
+        Some(match (self, version) {
+            (Platform::Linux64, Version::Fmi2) => "linux64",
+            (Platform::Win64, Version::Fmi2) => "win64",
+            (Platform::Linux64, Version::Fmi3) => "x86_64-linux",
+            (Platform::Win64, Version::Fmi3) => "x86_64-windows",
+        })
     }
 
     /// The file a cargo cdylib named `lib` is built as.
@@ -254,8 +259,16 @@ mod tests {
 
     #[test]
     fn the_fmi_names_of_each_platform() {
-        assert_eq!(Platform::Linux64.folder(), "linux64");
-        assert_eq!(Platform::Win64.folder(), "win64");
+        assert_eq!(Platform::Linux64.folder(Version::Fmi2), Some("linux64"));
+        assert_eq!(Platform::Win64.folder(Version::Fmi2), Some("win64"));
+        assert_eq!(
+            Platform::Linux64.folder(Version::Fmi3),
+            Some("x86_64-linux")
+        );
+        assert_eq!(
+            Platform::Win64.folder(Version::Fmi3),
+            Some("x86_64-windows")
+        );
         assert_eq!(Platform::Linux64.built_file("a_b"), "liba_b.so");
         assert_eq!(Platform::Win64.built_file("a_b"), "a_b.dll");
         assert_eq!(Platform::Linux64.packaged_file("Unit"), "Unit.so");

@@ -41,9 +41,20 @@ pub fn target_dir() -> PathBuf {
         .unwrap_or_else(|| root().join("target"))
 }
 
-/// The XML and the documentation, read from the built binary itself (its
-/// non-standard exports `fmi2slaveModelDescription` and `fmi2slaveDocumentation`).
-fn texts(so: &Path) -> Result<(String, String), String> {
+/// What the packager reads from a built binary.
+struct Texts {
+    /// The FMI 2.0 modelDescription.xml.
+    xml2: String,
+    /// The FMI 3.0 modelDescription.xml.
+    xml3: String,
+    /// documentation/index.html (the same for both versions).
+    doc: String,
+}
+
+/// The two XML files and the documentation, read from the built binary
+/// itself (its non-standard exports `fmi2slaveModelDescription`,
+/// `fmi3slaveModelDescription` and `fmi2slaveDocumentation`).
+fn texts(so: &Path) -> Result<Texts, String> {
     // SAFETY: our own cdylib; the two functions take nothing and return
     // static NUL-terminated strings.
     unsafe {
@@ -54,27 +65,32 @@ fn texts(so: &Path) -> Result<(String, String), String> {
                 .map_err(|e| format!("{}: {e}", so.display()))?;
             Ok(CStr::from_ptr(f()).to_string_lossy().into_owned())
         };
-        Ok((
-            get(b"fmi2slaveModelDescription\0")?,
-            get(b"fmi2slaveDocumentation\0")?,
-        ))
+        Ok(Texts {
+            xml2: get(b"fmi2slaveModelDescription\0")?,
+            xml3: get(b"fmi3slaveModelDescription\0")?,
+            doc: get(b"fmi2slaveDocumentation\0")?,
+        })
     }
 }
 
-/// Regenerates `modelDescription/<Unit>.xml` for every unit.
+/// Regenerates `modelDescription/<Unit>.xml` (FMI 2.0) and
+/// `modelDescription/fmi3/<Unit>.xml` (FMI 3.0) for every unit; gives the
+/// paths, two per unit.
 pub fn write_model_description() -> Result<Vec<PathBuf>, String> {
-    build()?
-        .into_iter()
-        .map(|(u, so)| {
-            let (xml, _) = texts(&so)?;
+    let mut paths = Vec::new();
+    for (u, so) in build()? {
+        let t = texts(&so)?;
+        for (dir, xml) in [("", t.xml2), ("fmi3", t.xml3)] {
             let p = root()
                 .join("modelDescription")
+                .join(dir)
                 .join(format!("{}.xml", u.id));
             std::fs::create_dir_all(p.parent().unwrap()).map_err(|e| e.to_string())?;
             std::fs::write(&p, xml).map_err(|e| format!("{}: {e}", p.display()))?;
-            Ok(p)
-        })
-        .collect()
+            paths.push(p);
+        }
+    }
+    Ok(paths)
 }
 
 fn build() -> Result<Vec<(&'static Unit, PathBuf)>, String> {
@@ -106,43 +122,76 @@ pub fn fmu(out: Option<PathBuf>) -> Result<Vec<PathBuf>, String> {
     let packages: Vec<&str> = UNITS.iter().map(|u| u.package).collect();
     let platforms = cross::build(&packages, &target_dir().join("release"))?;
     for b in &platforms {
-        eprintln!("xtask: binaries/{}: {}", b.platform.folder(), b.how);
+        eprintln!("xtask: {:?}: {}", b.platform, b.how);
     }
     let mut out_paths = Vec::new();
-    for ((u, so), xml_path) in native.into_iter().zip(md) {
-        let (_, doc) = texts(&so)?;
-        let xml = std::fs::read(&xml_path).map_err(|e| e.to_string())?;
-        let out = out_dir.join(format!("{}.fmu", u.id));
-        std::fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
-        let file = std::fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-        let mut z = zip::ZipWriter::new(file);
-        let opts = zip::write::SimpleFileOptions::default()
-            .compression_method(zip::CompressionMethod::Deflated);
-        let mut add = |name: &str, data: &[u8]| -> Result<(), String> {
-            z.start_file(name, opts).map_err(|e| e.to_string())?;
-            z.write_all(data).map_err(|e| e.to_string())
-        };
-        add("modelDescription.xml", &xml)?;
-        // Each platform's cdylib, renamed to the model identifier.
-        for Binaries { platform, dir, .. } in &platforms {
-            let built = dir.join(platform.built_file(u.lib));
-            let binary = std::fs::read(&built).map_err(|e| format!("{}: {e}", built.display()))?;
-            let name = format!(
-                "binaries/{}/{}",
-                platform.folder(),
-                platform.packaged_file(u.id)
-            );
-            add(&name, &binary)?;
+    for ((u, so), xml_paths) in native.into_iter().zip(md.chunks(2)) {
+        let doc = texts(&so)?.doc;
+        for (version, xml_path) in [
+            (Version::Fmi2, &xml_paths[0]),
+            (Version::Fmi3, &xml_paths[1]),
+        ] {
+            let xml = std::fs::read(xml_path).map_err(|e| e.to_string())?;
+            let out = match version {
+                Version::Fmi2 => out_dir.join(format!("{}.fmu", u.id)),
+                Version::Fmi3 => out_dir.join("fmi3").join(format!("{}.fmu", u.id)),
+            };
+            write_fmu(&out, u, version, &xml, &doc, &platforms)?;
+            out_paths.push(out);
         }
-        // The bundled tables: aero.csv, mass.csv, and the example path.csv.
-        for t in rocket_guidance::params::TABLES {
-            add(&format!("resources/{}", t.resource), t.bundled.as_bytes())?;
-        }
-        add("documentation/index.html", doc.as_bytes())?;
-        z.finish().map_err(|e| e.to_string())?;
-        out_paths.push(out);
     }
     Ok(out_paths)
+}
+
+/// The FMI version of a package.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    /// FMI 2.0.
+    Fmi2,
+    /// FMI 3.0.
+    Fmi3,
+}
+
+/// One `.fmu`: the description, each platform's binary (one binary serves
+/// both versions: it exports the 2.0 and the 3.0 functions), the bundled
+/// tables, the documentation.
+fn write_fmu(
+    out: &Path,
+    u: &Unit,
+    version: Version,
+    xml: &[u8],
+    doc: &str,
+    platforms: &[Binaries],
+) -> Result<(), String> {
+    std::fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
+    let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut z = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated);
+    let mut add = |name: &str, data: &[u8]| -> Result<(), String> {
+        z.start_file(name, opts).map_err(|e| e.to_string())?;
+        z.write_all(data).map_err(|e| e.to_string())
+    };
+    add("modelDescription.xml", xml)?;
+    // Each platform's cdylib, renamed to the model identifier.
+    for Binaries { platform, dir, .. } in platforms {
+        let Some(folder) = platform.folder(version) else {
+            continue;
+        };
+        let built = dir.join(platform.built_file(u.lib));
+        let binary = std::fs::read(&built).map_err(|e| format!("{}: {e}", built.display()))?;
+        add(
+            &format!("binaries/{folder}/{}", platform.packaged_file(u.id)),
+            &binary,
+        )?;
+    }
+    // The bundled tables: aero.csv, mass.csv, and the example path.csv.
+    for t in rocket_guidance::params::TABLES {
+        add(&format!("resources/{}", t.resource), t.bundled.as_bytes())?;
+    }
+    add("documentation/index.html", doc.as_bytes())?;
+    z.finish().map_err(|e| e.to_string())?;
+    Ok(())
 }
 
 /// A variable's value reference and the GUID, read from a modelDescription.

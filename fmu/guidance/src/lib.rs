@@ -627,3 +627,4 @@ impl Model for RocketGuidance {
 }
 
 fmi2_slave::export_fmi2!(crate::RocketGuidance);
+fmi3_slave::export_fmi3!(crate::RocketGuidance);

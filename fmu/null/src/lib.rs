@@ -113,6 +113,7 @@ impl Model for NullUnit {
 }
 
 fmi2_slave::export_fmi2!(crate::NullUnit);
+fmi3_slave::export_fmi3!(crate::NullUnit);
 
 #[cfg(test)]
 mod tests {

@@ -384,3 +384,4 @@ impl Model for RocketPlant {
 }
 
 fmi2_slave::export_fmi2!(crate::RocketPlant);
+fmi3_slave::export_fmi3!(crate::RocketPlant);

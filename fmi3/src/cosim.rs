@@ -1,0 +1,235 @@
+//! The Co-Simulation rules of FMI 3.0, in safe code: what each function does
+//! once [`crate::ffi`] has checked the instance pointer, the state machine
+//! and the argument pointers. The policy is the FMI 2.0 layer's (see
+//! `fmi2_slave::cosim`): a call refused for its arguments or its place in
+//! the call sequence changes nothing; a failure of the model moves the
+//! instance to `error`, from which fmi3Reset, fmi3SetFMUState and
+//! fmi3FreeInstance lead out.
+//!
+//! What 3.0 changes here:
+//!
+//! * the experiment (start, stop, tolerance) comes with
+//!   fmi3EnterInitializationMode; there is no fmi3SetupExperiment;
+//! * fmi3DoStep reports through its out-arguments: `eventHandlingNeeded`
+//!   (always false: the unit has no event mode), `terminateSimulation`
+//!   (always false: the unit never asks the importer to stop), `earlyReturn`
+//!   (always false: the unit neither returns early nor offers intermediate
+//!   updates) and `lastSuccessfulTime`: the end of the step, or, for a
+//!   discarded step (`fmi3Discard`), the last point the model reached, where
+//!   the instance now stands;
+//! * the status functions of 2.0 are gone (`lastSuccessfulTime` replaces
+//!   fmi2GetRealStatus).
+
+use crate::instance::{Data, Instance, Model, StepOutcome};
+use crate::state::MachineState;
+use crate::types::*;
+use fmi_unit::Log;
+use fmi_unit::description::LOG_DISCARD;
+use std::path::PathBuf;
+
+/// Relative slack when comparing communication times, s per s (as in 2.0).
+pub const TIME_SLACK: f64 = 1e-9;
+
+/// What fmi3DoStep writes through its out-arguments.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepReport {
+    /// `eventHandlingNeeded`.
+    pub event_handling_needed: bool,
+    /// `terminateSimulation`.
+    pub terminate_simulation: bool,
+    /// `earlyReturn`.
+    pub early_return: bool,
+    /// `lastSuccessfulTime`, s.
+    pub last_successful_time: f64,
+}
+
+impl<M: Model> Instance<M> {
+    /// fmi3EnterInitializationMode: the experiment's start and optional
+    /// stop time (the tolerance is not used: the solver's own tolerances
+    /// are parameters).
+    pub fn enter_initialization(&mut self, start: f64, stop: Option<f64>) -> fmi3Status {
+        const F: &str = "fmi3EnterInitializationMode";
+        if !start.is_finite() {
+            return self.error(F, &format!("startTime = {start} is not finite"));
+        }
+        if let Some(s) = stop
+            && (s.is_nan() || s < start)
+        {
+            return self.error(F, &format!("stopTime = {s} is before startTime = {start}"));
+        }
+        let d = &mut self.data;
+        d.start_time = start;
+        d.time = start;
+        d.last_successful_time = start;
+        d.stop_time = stop;
+        d.state = MachineState::InitializationMode;
+        fmi3Status::fmi3OK
+    }
+
+    /// fmi3ExitInitializationMode: the model validates its parameters and
+    /// loads its tables; on to `stepMode` (no event mode). On failure the
+    /// model is left as it was and the instance is in the error state.
+    pub fn exit_initialization(&mut self) -> fmi3Status {
+        let start = self.data.start_time;
+        let mut model = self.data.model.clone();
+        match model.exit_initialization(start, self.resources(), &self.log()) {
+            Ok(()) => {
+                self.data.model = model;
+                self.data.state = MachineState::StepMode;
+                fmi3Status::fmi3OK
+            }
+            Err(e) => {
+                self.data.state = MachineState::Error;
+                self.error("fmi3ExitInitializationMode", &e)
+            }
+        }
+    }
+
+    /// fmi3EnterConfigurationMode: from `instantiated` to
+    /// `configurationMode`; from `stepMode` (reconfiguration) refused: the
+    /// unit has no tunable structural parameter.
+    pub fn enter_configuration(&mut self) -> fmi3Status {
+        match self.data.state {
+            MachineState::Instantiated => {
+                self.data.state = MachineState::ConfigurationMode;
+                fmi3Status::fmi3OK
+            }
+            s => self.error(
+                "fmi3EnterConfigurationMode",
+                &format!(
+                    "not provided in state {}: the unit has no tunable structural parameter to reconfigure",
+                    s.name()
+                ),
+            ),
+        }
+    }
+
+    /// fmi3ExitConfigurationMode: back to `instantiated`.
+    pub fn exit_configuration(&mut self) -> fmi3Status {
+        self.data.state = MachineState::Instantiated;
+        fmi3Status::fmi3OK
+    }
+
+    /// fmi3Terminate.
+    pub fn terminate(&mut self) -> fmi3Status {
+        self.data.state = MachineState::Terminated;
+        fmi3Status::fmi3OK
+    }
+
+    /// fmi3DoStep from `t` over `h`: `t` must be the current time (to a
+    /// relative [`TIME_SLACK`]), `h` finite and positive, and the step must
+    /// not pass the stop time. The report is written for every status but
+    /// `fmi3Error`'s refusals, where `lastSuccessfulTime` is the current
+    /// time and nothing moved.
+    pub fn do_step(&mut self, t: f64, h: f64) -> (fmi3Status, StepReport) {
+        const F: &str = "fmi3DoStep";
+        let now = self.data.time;
+        let report = |last| StepReport {
+            event_handling_needed: false,
+            terminate_simulation: false,
+            early_return: false,
+            last_successful_time: last,
+        };
+        let slack = TIME_SLACK * now.abs().max(1.0);
+        if !(h.is_finite() && h > 0.0) {
+            let s = self.error(
+                F,
+                &format!("communicationStepSize = {h} must be finite and > 0"),
+            );
+            return (s, report(now));
+        }
+        if !t.is_finite() || (t - now).abs() > slack {
+            let s = self.error(
+                F,
+                &format!("expected currentCommunicationPoint = {now} but was {t}"),
+            );
+            return (s, report(now));
+        }
+        let end = t + h;
+        if let Some(stop) = self.data.stop_time
+            && end > stop + TIME_SLACK * stop.abs().max(1.0)
+        {
+            let s = self.error(
+                F,
+                &format!(
+                    "the step to {end} passes the stop time {stop} set by fmi3EnterInitializationMode"
+                ),
+            );
+            return (s, report(now));
+        }
+        match self.step(now, end - now) {
+            StepOutcome::Done => {
+                self.data.time = end;
+                self.data.last_successful_time = end;
+                (fmi3Status::fmi3OK, report(end))
+            }
+            StepOutcome::Discard { reached, reason } => {
+                // The instance stays in stepMode at `reached`: the importer
+                // may retry from there or restore a state.
+                self.data.time = reached;
+                self.data.last_successful_time = reached;
+                self.log().log(
+                    fmi_unit::Status::Discard,
+                    LOG_DISCARD,
+                    &format!("{F}: step from {t} to {end} discarded at t = {reached}: {reason}"),
+                );
+                (fmi3Status::fmi3Discard, report(reached))
+            }
+            StepOutcome::Error(e) => {
+                self.data.state = MachineState::Error;
+                (self.error(F, &e), report(now))
+            }
+        }
+    }
+
+    /// fmi3GetFMUState: a copy of everything but the importer's callbacks
+    /// and the resources folder, which belong to the instance.
+    pub fn snapshot(&self) -> Data<M> {
+        self.data.clone()
+    }
+
+    /// fmi3SetFMUState: the state, from this instance or another of the same
+    /// unit; this instance keeps its own resources folder and logger.
+    pub fn restore(&mut self, data: &Data<M>) -> fmi3Status {
+        self.data = data.clone();
+        fmi3Status::fmi3OK
+    }
+}
+
+/// fmi3InstantiateCoSimulation's checks: the instantiation token of this
+/// binary, a resource path that is a folder. Gives the resources folder and
+/// the warnings to log, or the reason to refuse.
+pub fn check_instantiation<M: Model>(
+    name_is_null: bool,
+    token: Option<&str>,
+    resource_path: Option<&str>,
+) -> Result<(Option<PathBuf>, Vec<String>), String> {
+    let info = M::info();
+    if name_is_null {
+        return Err("instanceName is NULL".into());
+    }
+    let expected = info.guid();
+    match token {
+        Some(g) if g == expected => {}
+        Some(g) => {
+            return Err(format!(
+                "instantiationToken {g} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds"
+            ));
+        }
+        None => return Err("instantiationToken is NULL".into()),
+    }
+    match resource_path {
+        None => Ok((
+            None,
+            vec!["resourcePath is NULL: table paths must be absolute".into()],
+        )),
+        Some(p) => {
+            let dir = PathBuf::from(p);
+            if dir.is_dir() {
+                Ok((Some(dir), Vec::new()))
+            } else {
+                Err(format!("resourcePath '{p}' is not a folder"))
+            }
+        }
+    }
+}

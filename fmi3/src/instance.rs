@@ -1,0 +1,639 @@
+//! The FMI 3.0 instance: logging, value access with the standard's rules,
+//! and state snapshots, in safe code (the importer's logger is called
+//! through `ffi::call_logger`). The Co-Simulation rules of the functions are
+//! in [`crate::cosim`]; the model is the same [`Model`] the FMI 2.0 layer
+//! serves.
+//!
+//! How the unit's variables map to 3.0's types: Real → `Float64`, Integer →
+//! `Int32`, Enumeration → `Int64` (the standard reads and writes
+//! enumerations as it; values outside `i32` are no item and are refused),
+//! String → `String`; `time` (value reference 0) is a `Float64` that can be
+//! read in every state that allows a get. The unit has no variable of the
+//! other types: their getters and setters refuse every value reference.
+
+use crate::description::{
+    Causality, Kind, LOG_ERROR, LOG_WARNING, ModelInfo, TIME_VR, Variability, Variable,
+};
+use crate::state::MachineState;
+use crate::types::*;
+pub use fmi_unit::model::{Log, Model, START_VALUES_FILE, StartValue, Status, StepOutcome};
+use fmi_unit::snapshot::Envelope;
+use std::ffi::CString;
+use std::path::{Path, PathBuf};
+
+/// What a snapshot captures: everything but the importer's callbacks.
+#[derive(Debug, Clone)]
+pub struct Data<M> {
+    /// Machine state.
+    pub state: MachineState,
+    /// The model.
+    pub model: M,
+    /// Current time, s.
+    pub time: f64,
+    /// Experiment start, s.
+    pub start_time: f64,
+    /// Experiment stop, if defined, s.
+    pub stop_time: Option<f64>,
+    /// Last time a step ended successfully, s.
+    pub last_successful_time: f64,
+}
+
+impl<M: Model> Data<M> {
+    fn new(model: M) -> Self {
+        Data {
+            state: MachineState::Instantiated,
+            model,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+        }
+    }
+}
+
+/// The importer's logger and the enabled categories.
+pub struct Logger {
+    environment: fmi3InstanceEnvironment,
+    callback: fmi3LogMessageCallback,
+    logging_on: bool,
+    /// Enabled categories (indices into the model's log categories).
+    enabled: Vec<bool>,
+}
+
+impl Logger {
+    /// A logger calling `callback` with the importer's `environment`.
+    pub fn new(
+        environment: fmi3InstanceEnvironment,
+        callback: fmi3LogMessageCallback,
+        logging_on: bool,
+        categories: usize,
+    ) -> Self {
+        Logger {
+            environment,
+            callback,
+            logging_on,
+            enabled: vec![true; categories],
+        }
+    }
+
+    /// Sets what fmi3SetDebugLogging asked: with no categories, all of them.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<usize>]) {
+        self.logging_on = on;
+        if categories.is_empty() {
+            self.enabled.iter_mut().for_each(|e| *e = true);
+        } else {
+            self.enabled.iter_mut().for_each(|e| *e = false);
+            for i in categories.iter().flatten() {
+                self.enabled[*i] = true;
+            }
+        }
+    }
+}
+
+/// The logger as seen by a model.
+pub struct InstanceLog<'a> {
+    logger: &'a Logger,
+    info: &'static ModelInfo,
+}
+
+impl Log for InstanceLog<'_> {
+    fn enabled(&self, category: &str) -> bool {
+        // Errors always reach the importer, as in the FMI 2.0 layer.
+        if category == LOG_ERROR {
+            return true;
+        }
+        if !self.logger.logging_on {
+            return false;
+        }
+        let i = self
+            .info
+            .log_categories
+            .iter()
+            .position(|(c, _)| *c == category);
+        i.is_some_and(|i| self.logger.enabled[i])
+    }
+
+    fn log(&self, status: Status, category: &str, message: &str) {
+        if !self.enabled(category) {
+            return;
+        }
+        let cat = CString::new(category).unwrap_or_default();
+        let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
+        crate::ffi::call_logger(
+            self.logger.callback,
+            self.logger.environment,
+            fmi3Status::from(status),
+            &cat,
+            &msg,
+        );
+    }
+}
+
+/// The FMI 3.0 types a getter or setter is for. The unit's variables are of
+/// the first four; the others exist in the API only.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Type3 {
+    /// Reals and `time`.
+    Float64,
+    /// Integers.
+    Int32,
+    /// Enumerations.
+    Int64,
+    /// Strings.
+    String,
+    /// A type the unit has no variable of (named for the message).
+    Other(&'static str),
+}
+
+impl Type3 {
+    fn name(self) -> &'static str {
+        match self {
+            Type3::Float64 => "Float64",
+            Type3::Int32 => "Int32",
+            Type3::Int64 => "Int64",
+            Type3::String => "String",
+            Type3::Other(n) => n,
+        }
+    }
+
+    /// The 3.0 type `v` is read and written as.
+    pub fn of(v: &Variable) -> Type3 {
+        match v.kind {
+            Kind::Real { .. } => Type3::Float64,
+            Kind::Integer { .. } => Type3::Int32,
+            Kind::Enumeration { .. } => Type3::Int64,
+            Kind::String { .. } => Type3::String,
+        }
+    }
+}
+
+/// One instance of a unit.
+pub struct Instance<M: Model> {
+    /// The model and its machine state.
+    pub data: Data<M>,
+    logger: Logger,
+    resources: Option<PathBuf>,
+    strings: Vec<CString>,
+    /// Value reference → index into the model's variables (value references
+    /// are unique across types in FMI 3.0).
+    index: Vec<Option<u16>>,
+}
+
+fn build_index(info: &ModelInfo) -> Vec<Option<u16>> {
+    let mut index = Vec::new();
+    for (i, v) in info.variables.iter().enumerate() {
+        let vr = v.vr as usize;
+        if vr >= index.len() {
+            index.resize(vr + 1, None);
+        }
+        index[vr] = Some(i as u16);
+    }
+    index
+}
+
+impl<M: Model> Instance<M> {
+    /// A new instance, with the start values of [`START_VALUES_FILE`] in the
+    /// resources folder applied as by the FMI 2.0 layer.
+    pub fn new(logger: Logger, resources: Option<PathBuf>) -> Self {
+        let mut inst = Instance {
+            data: Data::new(M::new()),
+            logger,
+            resources,
+            strings: Vec::new(),
+            index: build_index(M::info()),
+        };
+        inst.apply_start_values();
+        inst
+    }
+
+    fn apply_start_values(&mut self) {
+        let Some(path) = self.resources.as_ref().map(|r| r.join(START_VALUES_FILE)) else {
+            return;
+        };
+        let Ok(text) = std::fs::read_to_string(&path) else {
+            return;
+        };
+        for (n, line) in fmi_unit::start_values(M::info(), &text) {
+            let problem = match line {
+                Err(e) => Some(e),
+                Ok((v, value)) => {
+                    let ok = match value {
+                        StartValue::Real(x) => self.set_float64("start values", &[v.vr], &[x]),
+                        StartValue::Integer(x) => {
+                            self.set_integers("start values", Type3::of(v), &[v.vr], &[x as i64])
+                        }
+                        StartValue::String(x) => self.set_strings("start values", &[v.vr], &[x]),
+                    };
+                    (ok != fmi3Status::fmi3OK)
+                        .then(|| format!("{} = {value:?} was refused", v.name))
+                }
+            };
+            if let Some(p) = problem {
+                self.warning(
+                    "fmi3InstantiateCoSimulation",
+                    &format!("{}, line {n}: {p}; ignored", path.display()),
+                );
+            }
+        }
+    }
+
+    /// The model's logger.
+    pub fn log(&self) -> InstanceLog<'_> {
+        InstanceLog {
+            logger: &self.logger,
+            info: M::info(),
+        }
+    }
+
+    /// Logs an error of function `func` (category `logStatusError`).
+    pub fn error(&self, func: &str, message: &str) -> fmi3Status {
+        self.log()
+            .log(Status::Error, LOG_ERROR, &format!("{func}: {message}"));
+        fmi3Status::fmi3Error
+    }
+
+    /// Logs a warning of function `func` (category `logStatusWarning`).
+    pub fn warning(&self, func: &str, message: &str) {
+        self.log()
+            .log(Status::Warning, LOG_WARNING, &format!("{func}: {message}"));
+    }
+
+    /// The resources directory.
+    pub fn resources(&self) -> Option<&Path> {
+        self.resources.as_deref()
+    }
+
+    /// fmi3SetDebugLogging with category names already read.
+    pub fn set_debug_logging(&mut self, on: bool, names: &[&str]) -> fmi3Status {
+        let cats = M::info().log_categories;
+        let idx: Vec<Option<usize>> = names
+            .iter()
+            .map(|n| cats.iter().position(|(c, _)| c == n))
+            .collect();
+        self.logger.set_debug_logging(on, &idx);
+        let unknown: Vec<&str> = names
+            .iter()
+            .zip(&idx)
+            .filter(|(_, i)| i.is_none())
+            .map(|(n, _)| *n)
+            .collect();
+        if unknown.is_empty() {
+            fmi3Status::fmi3OK
+        } else {
+            let known: Vec<&str> = cats.iter().map(|(c, _)| *c).collect();
+            self.warning(
+                "fmi3SetDebugLogging",
+                &format!(
+                    "unknown log categories {unknown:?} ignored; the categories are {known:?}"
+                ),
+            );
+            fmi3Status::fmi3Warning
+        }
+    }
+
+    /// The variable for `vr` accessed as `ty` (`None` for `time`), or a
+    /// message saying what is wrong.
+    fn lookup(&self, ty: Type3, vr: u32) -> Result<Option<&'static Variable>, String> {
+        let info = M::info();
+        if vr == TIME_VR {
+            return if ty == Type3::Float64 {
+                Ok(None)
+            } else {
+                Err(format!(
+                    "value reference {vr} is 'time', a Float64, not an {}",
+                    ty.name()
+                ))
+            };
+        }
+        let v = self
+            .index
+            .get(vr as usize)
+            .copied()
+            .flatten()
+            .map(|i| &info.variables[i as usize])
+            .ok_or_else(|| {
+                format!(
+                    "value reference {vr} is no variable of {}",
+                    info.model_identifier
+                )
+            })?;
+        if Type3::of(v) == ty {
+            Ok(Some(v))
+        } else {
+            Err(format!(
+                "value reference {vr} is '{}', a {}, not a {}",
+                v.name,
+                Type3::of(v).name(),
+                ty.name()
+            ))
+        }
+    }
+
+    /// Checks that `n_values` is the number of values `vrs` take (one each:
+    /// the unit's variables are scalars).
+    fn count(&self, func: &str, vrs: &[u32], n_values: usize) -> Result<(), fmi3Status> {
+        if n_values == vrs.len() {
+            Ok(())
+        } else {
+            Err(self.error(
+                func,
+                &format!(
+                    "nValues = {n_values}, but the {} value references take {} values (all are scalars)",
+                    vrs.len(),
+                    vrs.len()
+                ),
+            ))
+        }
+    }
+
+    /// fmi3GetFloat64: reals and `time`.
+    pub fn get_float64(&self, func: &str, vrs: &[u32], out: &mut [f64]) -> fmi3Status {
+        if let Err(s) = self.count(func, vrs, out.len()) {
+            return s;
+        }
+        let mut vars = Vec::with_capacity(vrs.len());
+        for vr in vrs {
+            match self.lookup(Type3::Float64, *vr) {
+                Ok(v) => vars.push(v),
+                Err(e) => return self.error(func, &e),
+            }
+        }
+        for (v, o) in vars.iter().zip(out) {
+            *o = match v {
+                None => self.data.time,
+                Some(v) => self.data.model.get_real(v.vr),
+            };
+        }
+        fmi3Status::fmi3OK
+    }
+
+    /// fmi3GetInt32 (integers) and fmi3GetInt64 (enumerations).
+    pub fn get_integers(&self, func: &str, ty: Type3, vrs: &[u32], out: &mut [i64]) -> fmi3Status {
+        if let Err(s) = self.count(func, vrs, out.len()) {
+            return s;
+        }
+        for vr in vrs {
+            if let Err(e) = self.lookup(ty, *vr) {
+                return self.error(func, &e);
+            }
+        }
+        for (vr, o) in vrs.iter().zip(out) {
+            *o = self.data.model.get_integer(*vr) as i64;
+        }
+        fmi3Status::fmi3OK
+    }
+
+    /// A getter or setter of a type the unit has no variable of: refuses any
+    /// value reference, accepts an empty call.
+    pub fn no_variables(&self, func: &str, ty: &'static str, vrs: &[u32]) -> fmi3Status {
+        match vrs.first() {
+            None => fmi3Status::fmi3OK,
+            Some(vr) => {
+                let what = match self.lookup(Type3::Other(ty), *vr) {
+                    Err(e) => e,
+                    Ok(_) => format!("value reference {vr} is not a {ty}"),
+                };
+                self.error(
+                    func,
+                    &format!(
+                        "{what}: {} has no {ty} variable",
+                        M::info().model_identifier
+                    ),
+                )
+            }
+        }
+    }
+
+    /// fmi3GetString: the returned pointers live until the next call.
+    pub fn get_strings(
+        &mut self,
+        func: &str,
+        vrs: &[u32],
+        n_values: usize,
+    ) -> Result<Vec<*const std::ffi::c_char>, fmi3Status> {
+        self.count(func, vrs, n_values)?;
+        for vr in vrs {
+            if let Err(e) = self.lookup(Type3::String, *vr) {
+                return Err(self.error(func, &e));
+            }
+        }
+        self.strings = vrs
+            .iter()
+            .map(|vr| {
+                CString::new(self.data.model.get_string(*vr).replace('\0', " ")).unwrap_or_default()
+            })
+            .collect();
+        Ok(self.strings.iter().map(|s| s.as_ptr()).collect())
+    }
+
+    /// Whether `v` may be set in the current state (FMI 3.0 section 2.3.1's
+    /// table, with the FMI 2.0 layer's leniency for inputs): fixed
+    /// parameters in `instantiated` and `initializationMode`; inputs in every
+    /// state that allows a set but `configurationMode` (only structural
+    /// parameters are set there, and the unit has none yet); `time` never.
+    fn settable(&self, v: Option<&Variable>) -> Result<(), String> {
+        let s = self.data.state;
+        let Some(v) = v else {
+            return Err("'time' is the independent variable and cannot be set".into());
+        };
+        if matches!(
+            s,
+            MachineState::ConfigurationMode | MachineState::ReconfigurationMode
+        ) {
+            return Err(format!(
+                "'{}' is not a structural parameter: in state {} only those can be set",
+                v.name,
+                s.name()
+            ));
+        }
+        match v.causality {
+            Causality::Output => Err(format!("'{}' is an output and cannot be set", v.name)),
+            Causality::Input => Ok(()),
+            Causality::Parameter if v.variability == Variability::Fixed => match s {
+                MachineState::Instantiated | MachineState::InitializationMode => Ok(()),
+                _ => Err(format!(
+                    "'{}' is a fixed parameter: it can be set only before fmi3ExitInitializationMode (the instance is in state {})",
+                    v.name,
+                    s.name()
+                )),
+            },
+            Causality::Parameter => Ok(()),
+        }
+    }
+
+    fn check_set(&self, func: &str, ty: Type3, vrs: &[u32]) -> Result<(), fmi3Status> {
+        for vr in vrs {
+            let v = self.lookup(ty, *vr).map_err(|e| self.error(func, &e))?;
+            self.settable(v).map_err(|e| self.error(func, &e))?;
+        }
+        Ok(())
+    }
+
+    /// fmi3SetFloat64: all values checked first, then all set, so a refused
+    /// call changes nothing.
+    pub fn set_float64(&mut self, func: &str, vrs: &[u32], values: &[f64]) -> fmi3Status {
+        if let Err(s) = self
+            .count(func, vrs, values.len())
+            .and_then(|()| self.check_set(func, Type3::Float64, vrs))
+        {
+            return s;
+        }
+        let m = &mut self.data.model;
+        vrs.iter().zip(values).for_each(|(r, v)| m.set_real(*r, *v));
+        fmi3Status::fmi3OK
+    }
+
+    /// fmi3SetInt32 (integers) and fmi3SetInt64 (enumerations: the value
+    /// must be one of the type's items).
+    pub fn set_integers(
+        &mut self,
+        func: &str,
+        ty: Type3,
+        vrs: &[u32],
+        values: &[i64],
+    ) -> fmi3Status {
+        if let Err(s) = self
+            .count(func, vrs, values.len())
+            .and_then(|()| self.check_set(func, ty, vrs))
+        {
+            return s;
+        }
+        let info = M::info();
+        for (vr, x) in vrs.iter().zip(values) {
+            let Ok(Some(v)) = self.lookup(ty, *vr) else {
+                continue;
+            };
+            let x32 = i32::try_from(*x);
+            let problem = match x32 {
+                Err(_) => Some(format!("{} = {x} is out of range", v.name)),
+                Ok(x) => info.enumeration_error(v, x),
+            };
+            if let Some(p) = problem {
+                return self.error(func, &p);
+            }
+        }
+        let m = &mut self.data.model;
+        vrs.iter()
+            .zip(values)
+            .for_each(|(r, v)| m.set_integer(*r, *v as i32));
+        fmi3Status::fmi3OK
+    }
+
+    /// fmi3SetString.
+    pub fn set_strings(&mut self, func: &str, vrs: &[u32], values: &[&str]) -> fmi3Status {
+        if let Err(s) = self
+            .count(func, vrs, values.len())
+            .and_then(|()| self.check_set(func, Type3::String, vrs))
+        {
+            return s;
+        }
+        let m = &mut self.data.model;
+        vrs.iter()
+            .zip(values)
+            .for_each(|(r, v)| m.set_string(*r, v));
+        fmi3Status::fmi3OK
+    }
+
+    /// fmi3GetOutputDerivatives: every (vr, order) is checked first (a
+    /// Float64 output, 1 <= order <= maxOutputDerivativeOrder, one the unit
+    /// provides), then all are written.
+    pub fn get_output_derivatives(
+        &self,
+        func: &str,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> fmi3Status {
+        if let Err(s) = self.count(func, vrs, out.len()) {
+            return s;
+        }
+        let max = M::info().max_output_derivative_order;
+        for (vr, order) in vrs.iter().zip(orders) {
+            let v = match self.lookup(Type3::Float64, *vr) {
+                Ok(Some(v)) => v,
+                Ok(None) => return self.error(func, "'time' is not an output"),
+                Err(e) => return self.error(func, &e),
+            };
+            if v.causality != Causality::Output {
+                return self.error(func, &format!("'{}' is not an output", v.name));
+            }
+            if !(1..=max as i32).contains(order) {
+                return self.error(
+                    func,
+                    &format!(
+                        "order = {order} for '{}': this unit provides orders 1 to {max} (maxOutputDerivativeOrder)",
+                        v.name
+                    ),
+                );
+            }
+            if self.data.model.output_derivative(*vr, *order).is_none() {
+                return self.error(
+                    func,
+                    &format!(
+                        "no derivative of '{}' is available (this unit gives derivatives of the outputs its documentation lists, once initialized)",
+                        v.name
+                    ),
+                );
+            }
+        }
+        for ((vr, order), o) in vrs.iter().zip(orders).zip(out) {
+            *o = self
+                .data
+                .model
+                .output_derivative(*vr, *order)
+                .unwrap_or(f64::NAN);
+        }
+        fmi3Status::fmi3OK
+    }
+
+    /// Runs the model's step with the instance's logger.
+    pub fn step(&mut self, t: f64, h: f64) -> StepOutcome {
+        let log = InstanceLog {
+            logger: &self.logger,
+            info: M::info(),
+        };
+        self.data.model.do_step(t, h, &log)
+    }
+
+    /// fmi3Reset: back to the start values, as after instantiation
+    /// (`startValues.txt` applied again).
+    pub fn reset(&mut self) -> fmi3Status {
+        self.data = Data::new(M::new());
+        self.apply_start_values();
+        fmi3Status::fmi3OK
+    }
+}
+
+// ------------------------------------------------------------------ snapshots
+
+/// The magic bytes of an FMI 3.0 state (the 2.0 layer refuses it).
+const MAGIC: &[u8; 8] = b"FMI3SNAP";
+
+/// Serializes a snapshot in the envelope of [`fmi_unit::snapshot`].
+pub fn serialize<M: Model>(data: &Data<M>) -> Vec<u8> {
+    fmi_unit::snapshot::serialize::<M>(
+        MAGIC,
+        &Envelope {
+            state: data.state.to_u8(),
+            time: data.time,
+            start_time: data.start_time,
+            stop_time: data.stop_time,
+            last_successful_time: data.last_successful_time,
+        },
+        &data.model,
+    )
+}
+
+/// Reads what [`serialize`] wrote; refuses truncated, corrupted, other-version,
+/// other-layer and other-unit byte strings with a message that says which.
+pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Data<M>, String> {
+    let (e, model) = fmi_unit::snapshot::deserialize::<M>(MAGIC, bytes)?;
+    Ok(Data {
+        state: MachineState::from_u8(e.state).ok_or("unknown machine state")?,
+        model,
+        time: e.time,
+        start_time: e.start_time,
+        stop_time: e.stop_time,
+        last_successful_time: e.last_successful_time,
+    })
+}
