@@ -15,43 +15,69 @@ from pathlib import Path
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 
 ROOT = Path(__file__).resolve().parent.parent
 FMU_DIR = ROOT / "target" / "fmu"
 GUIDANCE = FMU_DIR / "RocketGuidance.fmu"
 PLANT = FMU_DIR / "RocketPlant.fmu"
+# The same units as FMI 3.0 Co-Simulation FMUs (the same binaries).
+GUIDANCE3 = FMU_DIR / "fmi3" / "RocketGuidance.fmu"
+PLANT3 = FMU_DIR / "fmi3" / "RocketPlant.fmu"
 
 
 class Unit:
-    """One instance of an FMU through fmpy's FMU2Slave."""
+    """One instance of an FMU through fmpy's FMU2Slave or FMU3Slave (by the
+    FMU's fmiVersion); the same calls for both."""
 
     def __init__(self, path, name, start_values=None):
         self.md = read_model_description(str(path))
+        self.version = int(self.md.fmiVersion[0])
         self.dir = extract(str(path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        slave = FMU2Slave if self.version == 2 else FMU3Slave
+        self.fmu = slave(guid=self.md.guid, unzipDirectory=self.dir,
+                         modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
         self.fmu.instantiate()
         for k, v in (start_values or {}).items():
             self.set(k, v)
 
     def set(self, name, value):
-        t = self.types[name]
-        if t == "Real":
-            self.fmu.setReal([self.vr[name]], [float(value)])
-        elif t in ("Integer", "Enumeration"):
-            self.fmu.setInteger([self.vr[name]], [int(value)])
+        t, vr = self.types[name], [self.vr[name]]
+        if t in ("Real", "Float64"):
+            (self.fmu.setReal if self.version == 2 else self.fmu.setFloat64)(vr, [float(value)])
+        elif t == "Integer":
+            self.fmu.setInteger(vr, [int(value)])
+        elif t == "Int32":
+            self.fmu.setInt32(vr, [int(value)])
+        elif t == "Enumeration":
+            (self.fmu.setInteger if self.version == 2 else self.fmu.setInt64)(vr, [int(value)])
         elif t == "String":
-            self.fmu.setString([self.vr[name]], [str(value)])
+            self.fmu.setString(vr, [str(value)])
 
     def get(self, *names):
-        return self.fmu.getReal([self.vr[n] for n in names])
+        vrs = [self.vr[n] for n in names]
+        return self.fmu.getReal(vrs) if self.version == 2 else self.fmu.getFloat64(vrs)
 
     def initialize(self, stop_time):
-        self.fmu.setupExperiment(startTime=0.0, stopTime=stop_time)
-        self.fmu.enterInitializationMode()
+        if self.version == 2:
+            self.fmu.setupExperiment(startTime=0.0, stopTime=stop_time)
+            self.fmu.enterInitializationMode()
+        else:
+            self.fmu.enterInitializationMode(startTime=0.0, stopTime=stop_time)
         self.fmu.exitInitializationMode()
+
+    def step(self, t, h):
+        """One doStep; for FMI 3.0, also checks its out-arguments: no event,
+        no termination request, no early return, lastSuccessfulTime = t + h."""
+        if self.version == 2:
+            self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            return
+        event, terminate, early, last = self.fmu.doStep(currentCommunicationPoint=t,
+                                                        communicationStepSize=h)
+        assert not (event or terminate or early), (event, terminate, early)
+        assert last == t + h, (last, t + h)
 
     def close(self):
         self.fmu.terminate()
@@ -61,7 +87,7 @@ class Unit:
 
 def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0,
                      zero_first_input=False, path_table="", hold=False, feedback=False, plant_start=None,
-                     derivatives=False, guidance_start=None):
+                     derivatives=False, guidance_start=None, version=2):
     """The closed loop on a Python master; returns a dict of arrays over time.
     With zero_first_input, the plant's beta is 0 during the first step, as on
     fmpy's SSP master (whose connectors start at 0 and are applied after each step).
@@ -71,11 +97,14 @@ def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.
     plant_start: more start values of the plant (its model errors). With
     derivatives, the master also passes beta's first and second derivatives
     (fmi2GetRealOutputDerivatives -> fmi2SetRealInputDerivatives): the plant
-    follows their polynomial over the step."""
+    follows their polynomial over the step. version: 2, or 3 for the FMI 3.0
+    units (no input derivatives in 3.0)."""
     shared = {"T0": thrust, "pathTable": path_table}
-    g = Unit(GUIDANCE, "guidance", {**shared, "stateSource": 2 if measured else 1,
+    assert not (derivatives and version == 3), "FMI 3.0 has no input derivatives"
+    guidance, plant = (GUIDANCE, PLANT) if version == 2 else (GUIDANCE3, PLANT3)
+    g = Unit(guidance, "guidance", {**shared, "stateSource": 2 if measured else 1,
                                     "lineFeedback": 2 if feedback else 1, **(guidance_start or {})})
-    p = Unit(PLANT, "plant", {**shared, "thrustFactor": thrust_factor, **(plant_start or {})})
+    p = Unit(plant, "plant", {**shared, "thrustFactor": thrust_factor, **(plant_start or {})})
     g.initialize(stop_time)
     p.initialize(stop_time)
     n = int(round(stop_time / step))
@@ -101,8 +130,8 @@ def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.
             g.set("V_in", v)
             g.set("deviation_in", dev)
             g.set("gamma_in", gamma)
-        g.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-        p.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+        g.step(t, step)
+        p.step(t, step)
         record(k + 1, (k + 1) * step)
     g.close()
     p.close()

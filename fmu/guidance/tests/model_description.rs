@@ -16,10 +16,26 @@ fn committed_model_description_is_up_to_date() {
 }
 
 #[test]
+fn committed_fmi3_model_description_is_up_to_date() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../modelDescription/fmi3/RocketGuidance.xml");
+    let committed =
+        std::fs::read_to_string(&path).expect("modelDescription/fmi3/RocketGuidance.xml exists");
+    assert!(
+        committed == fmi3_slave::description::model_description(&INFO),
+        "modelDescription/fmi3/RocketGuidance.xml is out of date: run `cargo xtask model-description` and commit it"
+    );
+}
+
+#[test]
 fn guid_is_stable_and_changes_with_the_table() {
     let g = INFO.guid();
     assert_eq!(g.len(), 38);
     assert!(fmi2_slave::description::model_description(&INFO).contains(&format!("guid=\"{g}\"")));
+    assert!(
+        fmi3_slave::description::model_description(&INFO)
+            .contains(&format!("instantiationToken=\"{g}\""))
+    );
     let mut other = INFO.clone();
     other.default_experiment.1 = 30.0;
     assert_ne!(other.guid(), g);

@@ -50,6 +50,13 @@ fn committed_model_description_is_up_to_date() {
         std::fs::read_to_string(path).unwrap() == fmi2_slave::description::model_description(&INFO),
         "modelDescription/RocketPlant.xml is out of date: run `cargo xtask model-description`"
     );
+    let path3 = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../modelDescription/fmi3/RocketPlant.xml");
+    assert!(
+        std::fs::read_to_string(path3).unwrap()
+            == fmi3_slave::description::model_description(&INFO),
+        "modelDescription/fmi3/RocketPlant.xml is out of date: run `cargo xtask model-description`"
+    );
 }
 
 /// The guidance's β fed to the plant at each 1-ms communication point (held

@@ -1,0 +1,453 @@
+"""The FMI 3.0 units (target/fmu/fmi3/*.fmu) through fmpy: valid, described
+as the FMI 2.0 units are (fmpy's own parser reads both descriptions), the
+same outputs to the bit, the same closed loop, and the reliability checks of
+the 2.0 units: misuse, states, threads."""
+import ctypes
+import os
+import random
+import subprocess
+import sys
+import threading
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.validation import validate_fmu
+
+import rocketsim
+from conftest import THRUSTS
+
+FMU_DIR = rocketsim.FMU_DIR
+UNITS = ["RocketGuidance", "RocketPlant", "NullUnit"]
+FMI3 = {u: FMU_DIR / "fmi3" / f"{u}.fmu" for u in UNITS}
+FMI2 = {u: FMU_DIR / f"{u}.fmu" for u in UNITS}
+HEADER = rocketsim.ROOT / "fmi3" / "c" / "fmi3FunctionTypes.h"
+
+
+def header_functions():
+    text = HEADER.read_text()
+    names = set()
+    for part in text.split("typedef")[1:]:
+        head = part.split("(")[0].split()
+        if head and head[-1].startswith("fmi3") and head[-1].endswith("TYPE"):
+            names.add(head[-1][:-4])
+    return sorted(names)
+
+
+@pytest.mark.parametrize("unit", UNITS)
+def test_validation_finds_no_problems(unit):
+    assert validate_fmu(str(FMI3[unit])) == []
+
+
+@pytest.mark.parametrize("unit", UNITS)
+def test_every_function_of_the_header_is_exported_and_the_layout_is_3_0(unit, tmp_path):
+    functions = header_functions()
+    assert len(functions) == 75
+    with zipfile.ZipFile(FMI3[unit]) as z:
+        names = z.namelist()
+    for entry in ["modelDescription.xml", f"binaries/x86_64-linux/{unit}.so", "resources/aero.csv",
+                  "documentation/index.html"]:
+        assert entry in names, names
+    assert not any(n.startswith(("binaries/linux64", "binaries/win64")) for n in names), names
+    d = extract(str(FMI3[unit]), str(tmp_path))
+    nm = subprocess.run(["nm", "-D", "--defined-only", os.path.join(d, "binaries", "x86_64-linux", unit + ".so")],
+                        capture_output=True, text=True, check=True).stdout
+    symbols = {line.split()[-1] for line in nm.splitlines() if line.strip()}
+    missing = [f for f in functions if f not in symbols]
+    assert not missing, missing
+
+
+def described(path):
+    """What a description says, version-neutral, as fmpy reads it."""
+    md = read_model_description(str(path))
+    variables = {}
+    for v in md.modelVariables:
+        variables[v.name] = dict(vr=v.valueReference, causality=v.causality, variability=v.variability,
+                                 initial=v.initial, unit=v.unit, display=v.displayUnit,
+                                 start=v.start, description=v.description,
+                                 declared=v.declaredType.name if v.declaredType else None,
+                                 type={"Real": "Float64", "Integer": "Int32"}.get(v.type, v.type))
+    units = {u.name: (u.baseUnit.kg, u.baseUnit.m, u.baseUnit.s, u.baseUnit.rad,
+                      [(d.name, d.factor) for d in u.displayUnits]) for u in md.unitDefinitions}
+    enums = {t.name: [(i.name, int(i.value), i.description) for i in t.items] for t in md.typeDefinitions}
+    structure = {
+        "outputs": sorted((u.variable.name, sorted(d.name for d in (u.dependencies or []))) for u in md.outputs),
+        "initial": sorted((u.variable.name, sorted(d.name for d in (u.dependencies or [])))
+                          for u in md.initialUnknowns),
+    }
+    de = md.defaultExperiment
+    return dict(md=md, variables=variables, units=units, enums=enums, structure=structure,
+                experiment=(de.startTime, de.stopTime, de.stepSize),
+                categories=[(c.name, c.description) for c in md.logCategories])
+
+
+@pytest.mark.parametrize("unit", UNITS)
+def test_the_two_descriptions_say_the_same(unit):
+    """Same names, value references, causalities, variabilities, initial,
+    units, display units, start values, descriptions, enumerations, log
+    categories, default experiment, model structure, and the GUID as the
+    instantiation token; 3.0 adds only `time`, and names the types its way
+    (Real -> Float64, Integer -> Int32)."""
+    two, three = described(FMI2[unit]), described(FMI3[unit])
+    assert two["md"].fmiVersion == "2.0" and three["md"].fmiVersion == "3.0"
+    assert three["md"].instantiationToken == two["md"].guid
+    assert set(three["variables"]) == set(two["variables"]) | {"time"}
+    time = three["variables"]["time"]
+    assert (time["vr"], time["causality"], time["variability"]) == (0, "independent", "continuous")
+    for name, v2 in two["variables"].items():
+        assert three["variables"][name] == v2, name
+    for key in ["units", "enums", "structure", "experiment", "categories"]:
+        assert three[key] == two[key], key
+    c2, c3 = two["md"].coSimulation, three["md"].coSimulation
+    assert c3.maxOutputDerivativeOrder == c2.maxOutputDerivativeOrder
+    assert c3.canGetAndSetFMUstate and c3.canSerializeFMUstate
+    assert c3.canHandleVariableCommunicationStepSize
+    assert not c3.providesIntermediateUpdate and not c3.mightReturnEarlyFromDoStep
+
+
+OUTPUTS = ["alpha", "beta", "V", "x", "h", "mach", "q", "thrust", "mass", "gamma", "beta_hold", "downrange",
+           "iterations", "stage"]
+
+
+@pytest.mark.parametrize("thrust", THRUSTS)
+def test_the_paper_cases_equal_the_fmi2_unit_to_the_bit(thrust):
+    """25 s at H = 1 ms, every communication point: the same binary behind
+    both interfaces, so equal bits, not a tolerance."""
+    run = lambda p: simulate_fmu(str(p), start_values={"T0": thrust}, stop_time=25.0, step_size=1e-3,
+                                 output_interval=1e-3, output=OUTPUTS)
+    a, b = run(FMI2["RocketGuidance"]), run(FMI3["RocketGuidance"])
+    assert len(a) == len(b) == 25001
+    for name in ["time"] + OUTPUTS:
+        assert np.array_equal(a[name], b[name]), name
+
+
+@pytest.mark.parametrize("flags", [
+    dict(hold=True, step=1e-2),
+    dict(measured=True, hold=True, feedback=True, thrust_factor=1.05, step=1e-2),
+    dict(path_table="path.csv", measured=True, hold=True, feedback=True, step=1e-2),
+], ids=["beta_hold", "feedback-thrust-error", "curved-feedback"])
+def test_the_closed_loop_as_fmi3_units_gives_the_same_deviations(flags):
+    """The system tests' loop, both units as FMI 3.0 (doStep's out-arguments
+    checked at every step by rocketsim.Unit.step): the same deviation, to the
+    bit, as with the 2.0 units."""
+    two = rocketsim.closed_loop_fmpy(**flags)
+    three = rocketsim.closed_loop_fmpy(version=3, **flags)
+    for k in ["deviation", "beta", "x", "V"]:
+        assert np.array_equal(two[k], three[k]), k
+    assert np.max(np.abs(three["deviation"])) < 0.1
+
+
+def test_output_derivatives_equal_the_fmi2_ones():
+    """fmi3GetOutputDerivatives of beta (orders 1, 2) against
+    fmi2GetRealOutputDerivatives over 2 s of the paper's case."""
+    g2 = rocketsim.Unit(FMI2["RocketGuidance"], "g2")
+    g3 = rocketsim.Unit(FMI3["RocketGuidance"], "g3")
+    for u in (g2, g3):
+        u.initialize(3.0)
+    vr = g2.vr["beta"]
+    assert g3.vr["beta"] == vr
+    for k in range(200):
+        for u in (g2, g3):
+            u.step(k * 0.01, 0.01)
+        d2 = g2.fmu.getRealOutputDerivatives([vr, vr], [1, 2])
+        d3 = g3.fmu.getOutputDerivatives([vr, vr], [1, 2])
+        assert list(d2) == list(d3)
+    with pytest.raises(FMICallException):
+        g3.fmu.getOutputDerivatives([vr], [3])
+    g2.close()
+    g3.close()
+
+
+def fly(u, t0, t1, h=1e-3):
+    n = int(round((t1 - t0) / h))
+    for k in range(n):
+        u.step(t0 + k * h, h)
+    return u.get("alpha", "beta", "V", "x")
+
+
+def test_states_roll_back_and_resume_in_another_instance():
+    """fmi3GetFMUState at 1 s, on to 2 s, back, on to 2 s again: the same
+    bits; the serialized state resumed by a second instance: the same bits;
+    a 2.0 state is refused by the 3.0 unit with the reason, and so is a
+    corrupted one."""
+    u = rocketsim.Unit(FMI3["RocketGuidance"], "a")
+    u.initialize(3.0)
+    fly(u, 0.0, 1.0)
+    s = u.fmu.getFMUState()
+    first = fly(u, 1.0, 2.0)
+    u.fmu.setFMUState(s)
+    assert fly(u, 1.0, 2.0) == first
+    data = u.fmu.serializeFMUState(s)
+    other = rocketsim.Unit(FMI3["RocketGuidance"], "b")
+    other.fmu.setFMUState(other.fmu.deserializeFMUState(data))
+    assert fly(other, 1.0, 2.0) == first
+    for bad in [bytes(data[:-1]), bytes(data[:40]) + bytes([data[40] ^ 1]) + bytes(data[41:])]:
+        with pytest.raises(FMICallException):
+            other.fmu.deserializeFMUState(bad)
+    v2 = rocketsim.Unit(FMI2["RocketGuidance"], "v2")
+    v2.initialize(3.0)
+    state2 = v2.fmu.serializeFMUState(v2.fmu.getFMUstate())
+    assert state2[:8] == b"FMI2SNAP" and bytes(data[:8]) == b"FMI3SNAP"
+    with pytest.raises(FMICallException):
+        other.fmu.deserializeFMUState(state2)
+    assert fly(other, 2.0, 2.1) == fly(u, 2.0, 2.1)
+    for x in (u, other, v2):
+        x.close()
+
+
+def test_a_discarded_step_reports_the_last_good_point():
+    """A NaN deviation with the loop on: fmi3DoStep returns fmi3Discard with
+    lastSuccessfulTime at the last good point and earlyReturn false (an
+    early return is not an error's), the reason in the log."""
+    messages = []
+    g = rocketsim.Unit(FMI3["RocketGuidance"], "g", {"lineFeedback": 2})
+    g.initialize(1.0)
+    g.step(0.0, 0.01)
+    g.set("deviation_in", float("nan"))
+    fmu = g.fmu
+    event, terminate, early, last = (ctypes.c_bool(), ctypes.c_bool(), ctypes.c_bool(), ctypes.c_double())
+    status = fmu.dll.fmi3DoStep(ctypes.c_void_p(fmu.component), ctypes.c_double(0.01), ctypes.c_double(0.01),
+                                ctypes.c_bool(True), ctypes.byref(event), ctypes.byref(terminate),
+                                ctypes.byref(early), ctypes.byref(last))
+    assert status == 2  # fmi3Discard
+    assert last.value == pytest.approx(0.01) and not early.value and not event.value and not terminate.value
+    assert g.get("time")[0] == last.value
+    g.close()
+
+
+# ------------------------------------------------------------------ misuse
+
+
+class Raw:
+    """fmi3 calls through ctypes with the statuses returned, not raised, and
+    the log collected."""
+
+    def __init__(self, unit="RocketGuidance", token=None):
+        self.md = read_model_description(str(FMI3[unit]))
+        self.dir = extract(str(FMI3[unit]))
+        self.dll = ctypes.CDLL(os.path.join(self.dir, "binaries", "x86_64-linux", unit + ".so"))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.log = []
+        proto = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p)
+        self.callback = proto(lambda env, status, cat, msg: self.log.append((status, cat.decode(), msg.decode())))
+        f = self.dll.fmi3InstantiateCoSimulation
+        f.restype = ctypes.c_void_p
+        self.c = f(b"raw", (token or self.md.instantiationToken).encode(),
+                   (os.path.join(self.dir, "resources") + os.sep).encode(), False, True, False, False, None,
+                   ctypes.c_size_t(0), None, self.callback, None)
+        self.c = ctypes.c_void_p(self.c) if self.c else None
+
+    def __call__(self, name, *args):
+        return getattr(self.dll, name)(self.c, *args)
+
+    def set(self, name, value):
+        vr = (ctypes.c_uint32 * 1)(self.vr[name])
+        return self("fmi3SetFloat64", vr, ctypes.c_size_t(1), (ctypes.c_double * 1)(value), ctypes.c_size_t(1))
+
+    def get(self, name, ty="Float64", n_values=1):
+        vr = (ctypes.c_uint32 * 1)(self.vr[name])
+        c = {"Float64": ctypes.c_double, "Int32": ctypes.c_int32, "Int64": ctypes.c_int64}[ty]
+        out = (c * max(n_values, 1))()
+        status = self(f"fmi3Get{ty}", vr, ctypes.c_size_t(1), out, ctypes.c_size_t(n_values))
+        return status, out[0]
+
+    def init(self, stop=2.0):
+        assert self("fmi3EnterInitializationMode", False, ctypes.c_double(0), ctypes.c_double(0), True,
+                    ctypes.c_double(stop)) == 0
+        assert self("fmi3ExitInitializationMode") == 0
+
+    def step(self, t, h):
+        b = [ctypes.c_bool() for _ in range(3)]
+        last = ctypes.c_double()
+        return self("fmi3DoStep", ctypes.c_double(t), ctypes.c_double(h), True, *map(ctypes.byref, b),
+                    ctypes.byref(last))
+
+    def errors(self):
+        return [m for s, c, m in self.log if s == 3]
+
+    def free(self):
+        self.dll.fmi3FreeInstance(self.c)
+
+
+def clean_run(n=200):
+    r = Raw()
+    r.init()
+    for k in range(n):
+        assert r.step(k * 1e-3, 1e-3) == 0
+    out = r.get("beta")[1], r.get("x")[1]
+    r.free()
+    return out
+
+
+def test_misuse_is_refused_with_a_reason_and_leaves_the_instance_usable():
+    """Each wrong call answers fmi3Error (3) with a message naming what is
+    wrong, changes nothing, and the instance then flies to a clean run's
+    bits."""
+    r = Raw()
+    assert r.c
+    vr = lambda n: (ctypes.c_uint32 * 1)(r.vr[n])
+    one = ctypes.c_size_t(1)
+    calls = [
+        ("a step before initialization", lambda: r.step(0.0, 1e-3), "not allowed in state instantiated"),
+        ("a get before initialization", lambda: r.get("beta")[0], "not allowed in state instantiated"),
+        ("setting an output", lambda: r.set("beta", 1.0), "is an output"),
+        ("setting time", lambda: r("fmi3SetFloat64", (ctypes.c_uint32 * 1)(0), one, (ctypes.c_double * 1)(1.0),
+                                   one), "independent variable"),
+        ("an Int32 set on a Float64", lambda: r("fmi3SetInt32", vr("T0"), one, (ctypes.c_int32 * 1)(1), one),
+         "a Float64, not a Int32"),
+        ("an enumeration item that is none", lambda: r("fmi3SetInt64", vr("atmosphere"), one,
+                                                      (ctypes.c_int64 * 1)(7), one), "not an item"),
+        ("an enumeration beyond i32", lambda: r("fmi3SetInt64", vr("atmosphere"), one,
+                                               (ctypes.c_int64 * 1)(1 << 40), one), "out of range"),
+        ("a Boolean variable that does not exist", lambda: r("fmi3SetBoolean", vr("T0"), one,
+                                                             (ctypes.c_bool * 1)(True), one), "no Boolean"),
+        ("nValues that is not nvr", lambda: r("fmi3SetFloat64", vr("T0"), one, (ctypes.c_double * 2)(1, 2),
+                                              ctypes.c_size_t(2)), "nValues = 2"),
+        ("an unknown value reference", lambda: r("fmi3SetFloat64", (ctypes.c_uint32 * 1)(9999), one,
+                                                 (ctypes.c_double * 1)(1.0), one), "9999"),
+        ("a NULL array", lambda: r("fmi3SetFloat64", None, one, None, one), "is NULL"),
+        ("Model Exchange's fmi3SetTime", lambda: r("fmi3SetTime", ctypes.c_double(1.0)), "Model Exchange"),
+        ("event mode", lambda: r("fmi3EnterEventMode"), "no event mode"),
+        ("clocks", lambda: r("fmi3GetClock", vr("T0"), one, (ctypes.c_bool * 1)()), "no clocks"),
+        ("directional derivatives", lambda: r("fmi3GetDirectionalDerivative", None, 0, None, 0, None, 0, None, 0),
+         "providesDirectionalDerivatives"),
+        ("reconfiguration from instantiated's exit", lambda: r("fmi3ExitConfigurationMode"),
+         "not allowed in state instantiated"),
+    ]
+    for what, call, needle in calls:
+        before = len(r.log)
+        assert call() == 3, what
+        new = [m for s, c, m in r.log[before:] if s == 3]
+        assert new and needle in new[-1], (what, new)
+    r.init()
+    for what, call, needle in [
+        ("a fixed parameter after initialization", lambda: r.set("T0", 1.0), "fixed parameter"),
+        ("the wrong time", lambda: r.step(0.5, 1e-3), "expected currentCommunicationPoint = 0"),
+        ("a negative step", lambda: r.step(0.0, -1e-3), "must be finite and > 0"),
+        ("a step past the stop time", lambda: r.step(0.0, 5.0), "passes the stop time"),
+        ("an order beyond maxOutputDerivativeOrder", lambda: r("fmi3GetOutputDerivatives", vr("beta"), one,
+                                                              (ctypes.c_int32 * 1)(3), (ctypes.c_double * 1)(),
+                                                              one), "orders 1 to 2"),
+        ("reconfiguration", lambda: r("fmi3EnterConfigurationMode"), "no tunable structural parameter"),
+    ]:
+        before = len(r.log)
+        assert call() == 3, what
+        new = [m for s, c, m in r.log[before:] if s == 3]
+        assert new and needle in new[-1], (what, new)
+    for k in range(200):
+        assert r.step(k * 1e-3, 1e-3) == 0
+    assert (r.get("beta")[1], r.get("x")[1]) == clean_run()
+    r.free()
+
+
+def test_instantiation_is_refused_for_a_wrong_token_and_other_interfaces():
+    r = Raw(token="{00000000-0000-0000-0000-000000000000}")
+    assert r.c is None
+    assert any("does not match this binary" in m for m in r.errors()), r.log
+    d = extract(str(FMI3["RocketGuidance"]))
+    dll = ctypes.CDLL(os.path.join(d, "binaries", "x86_64-linux", "RocketGuidance.so"))
+    log = []
+    proto = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_char_p)
+    cb = proto(lambda env, s, c, m: log.append(m.decode()))
+    dll.fmi3InstantiateModelExchange.restype = ctypes.c_void_p
+    token = read_model_description(str(FMI3["RocketGuidance"])).instantiationToken.encode()
+    assert not dll.fmi3InstantiateModelExchange(b"me", token, None, False, False, None, cb)
+    assert any("Co-Simulation only" in m for m in log), log
+
+
+def test_a_failed_initialization_goes_to_error_and_reset_recovers():
+    r = Raw()
+    s = ctypes.c_char_p(b"no-such-table.csv")
+    vr = (ctypes.c_uint32 * 1)(r.vr["aeroTable"])
+    assert r("fmi3SetString", vr, ctypes.c_size_t(1), (ctypes.c_char_p * 1)(s.value), ctypes.c_size_t(1)) == 0
+    assert r("fmi3EnterInitializationMode", False, ctypes.c_double(0), ctypes.c_double(0), True,
+             ctypes.c_double(2.0)) == 0
+    assert r("fmi3ExitInitializationMode") == 3
+    assert any("no-such-table.csv" in m for m in r.errors())
+    assert r.step(0.0, 1e-3) == 3  # in the error state
+    assert r("fmi3Reset") == 0
+    r.init()
+    for k in range(200):
+        assert r.step(k * 1e-3, 1e-3) == 0
+    assert (r.get("beta")[1], r.get("x")[1]) == clean_run()
+    r.free()
+
+
+def test_random_bytes_as_a_serialized_state_are_refused_without_a_crash():
+    """10000 mutations of a valid serialized state (bit flips, truncations,
+    extensions, random bytes), in a child process so that a crash would show
+    as its exit status: each refused or accepted, the instance then flies on
+    to the clean bits."""
+    code = r"""
+import ctypes, random, sys
+sys.path.insert(0, sys.argv[1])
+from test_fmi3 import Raw, clean_run
+r = Raw(); r.init()
+for k in range(100):
+    r.step(k * 1e-3, 1e-3)
+s = ctypes.c_void_p()
+assert r("fmi3GetFMUState", ctypes.byref(s)) == 0
+n = ctypes.c_size_t()
+r("fmi3SerializedFMUStateSize", s, ctypes.byref(n))
+good = (ctypes.c_uint8 * n.value)()
+r("fmi3SerializeFMUState", s, good, n)
+good = bytes(good)
+rng = random.Random(7)
+refused = accepted = 0
+for i in range(10000):
+    b = bytearray(good)
+    kind = i % 4
+    if kind == 0:
+        for _ in range(rng.randint(1, 4)):
+            p = rng.randrange(len(b)); b[p] ^= 1 << rng.randrange(8)
+    elif kind == 1:
+        b = b[:rng.randrange(len(b))]
+    elif kind == 2:
+        b += bytes(rng.randrange(256) for _ in range(rng.randint(1, 16)))
+    else:
+        b = bytearray(rng.randrange(256) for _ in range(rng.randint(0, 2 * len(good))))
+    out = ctypes.c_void_p()
+    st = r("fmi3DeserializeFMUState", (ctypes.c_uint8 * len(b)).from_buffer_copy(bytes(b)) if b else None,
+           ctypes.c_size_t(len(b)), ctypes.byref(out))
+    if st == 0:
+        accepted += 1
+        r("fmi3FreeFMUState", ctypes.byref(out))
+    else:
+        refused += 1
+assert r("fmi3SetFMUState", s) == 0
+for k in range(100, 200):
+    assert r.step(k * 1e-3, 1e-3) == 0
+assert (r.get("beta")[1], r.get("x")[1]) == clean_run()
+print(refused, accepted)
+"""
+    p = subprocess.run([sys.executable, "-c", code, os.path.dirname(__file__)], capture_output=True, text=True,
+                       cwd=os.path.dirname(__file__))
+    assert p.returncode == 0, p.stderr[-3000:]
+    refused, accepted = map(int, p.stdout.split())
+    assert refused == 10000 and accepted == 0
+
+
+def test_instances_in_threads_match_serial_runs():
+    """Eight instances in eight threads at once (ctypes releases the GIL in
+    each call), each its own thrust: the same bits as one at a time."""
+    thrusts = [23000.0 + 5000.0 * k for k in range(8)]
+
+    def run(thrust, out, i):
+        u = rocketsim.Unit(FMI3["RocketGuidance"], f"t{i}", {"T0": thrust})
+        u.initialize(3.0)
+        out[i] = fly(u, 0.0, 2.0)
+        u.close()
+
+    serial = [None] * 8
+    for i, t in enumerate(thrusts):
+        run(t, serial, i)
+    threaded = [None] * 8
+    threads = [threading.Thread(target=run, args=(t, threaded, i)) for i, t in enumerate(thrusts)]
+    for th in threads:
+        th.start()
+    for th in threads:
+        th.join()
+    assert threaded == serial
+    assert len({tuple(s) for s in serial}) == 8
