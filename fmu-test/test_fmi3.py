@@ -59,8 +59,9 @@ def test_every_function_of_the_header_is_exported_and_the_layout_is_3_0(unit, tm
     assert not missing, missing
 
 
-def described(path):
-    """What a description says, version-neutral, as fmpy reads it."""
+def described(path, leave_out=()):
+    """What a description says, version-neutral, as fmpy reads it
+    (dependencies on the variables `leave_out` left out)."""
     md = read_model_description(str(path))
     variables = {}
     for v in md.modelVariables:
@@ -73,9 +74,10 @@ def described(path):
                       [(d.name, d.factor) for d in u.displayUnits]) for u in md.unitDefinitions}
     enums = {t.name: [(i.name, int(i.value), i.description) for i in t.items] for t in md.typeDefinitions}
     structure = {
-        "outputs": sorted((u.variable.name, sorted(d.name for d in (u.dependencies or []))) for u in md.outputs),
-        "initial": sorted((u.variable.name, sorted(d.name for d in (u.dependencies or [])))
-                          for u in md.initialUnknowns),
+        "outputs": sorted((u.variable.name, sorted(d.name for d in (u.dependencies or [])
+                                                   if d.name not in leave_out)) for u in md.outputs),
+        "initial": sorted((u.variable.name, sorted(d.name for d in (u.dependencies or [])
+                                                   if d.name not in leave_out)) for u in md.initialUnknowns),
     }
     de = md.defaultExperiment
     return dict(md=md, variables=variables, units=units, enums=enums, structure=structure,
@@ -88,12 +90,17 @@ def test_the_two_descriptions_say_the_same(unit):
     """Same names, value references, causalities, variabilities, initial,
     units, display units, start values, descriptions, enumerations, log
     categories, default experiment, model structure, and the GUID as the
-    instantiation token; 3.0 adds only `time`, and names the types its way
+    instantiation token; 3.0 adds only `time` and, for the rocket units, the
+    aerodynamic table as arrays (aero.n and the nine aero.* columns, on
+    which the initial outputs also depend), and names the types its way
     (Real -> Float64, Integer -> Int32)."""
-    two, three = described(FMI2[unit]), described(FMI3[unit])
+    arrays = {f"aero.{c}" for c in AERO_COLUMNS} | {"aero.n"} if unit != "NullUnit" else set()
+    two, three = described(FMI2[unit]), described(FMI3[unit], leave_out=arrays)
     assert two["md"].fmiVersion == "2.0" and three["md"].fmiVersion == "3.0"
     assert three["md"].instantiationToken == two["md"].guid
-    assert set(three["variables"]) == set(two["variables"]) | {"time"}
+    assert set(three["variables"]) == set(two["variables"]) | {"time"} | arrays
+    n = three["variables"].get("aero.n")
+    assert n is None or (n["causality"], n["type"]) == ("structuralParameter", "UInt64")
     time = three["variables"]["time"]
     assert (time["vr"], time["causality"], time["variability"]) == (0, "independent", "continuous")
     for name, v2 in two["variables"].items():
@@ -451,3 +458,146 @@ def test_instances_in_threads_match_serial_runs():
         th.join()
     assert threaded == serial
     assert len({tuple(s) for s in serial}) == 8
+
+
+# ------------------------------------------------------------------ the aerodynamic table as arrays
+
+AERO_COLUMNS = ["mach", "CD0", "kD", "CDfd", "CLa", "CLb", "Cma", "Cmb", "Cmq"]
+
+
+def read_aero(path):
+    lines = [l.strip() for l in open(path) if l.strip() and not l.startswith("#")]
+    assert lines[0].split(",") == AERO_COLUMNS
+    rows = [[float(c) for c in l.split(",")] for l in lines[1:]]
+    return np.array(rows)
+
+
+def write_aero(path, rows):
+    with open(path, "w") as f:
+        f.write(",".join(AERO_COLUMNS) + "\n")
+        for r in rows:
+            f.write(",".join(repr(float(x)) for x in r) + "\n")
+
+
+def flight(unit="RocketGuidance", rows=None, table_file=None, configure=False, t1=8.0, h=1e-2):
+    """The unit over [0, t1] at H = h with the aerodynamic table from the
+    arrays (rows), from a file, or the bundled one; returns the outputs at
+    every point."""
+    r = Raw(unit)
+    if configure:
+        assert r("fmi3EnterConfigurationMode") == 0
+        n = (ctypes.c_uint64 * 1)(len(rows))
+        assert r("fmi3SetUInt64", (ctypes.c_uint32 * 1)(r.vr["aero.n"]), ctypes.c_size_t(1), n,
+                 ctypes.c_size_t(1)) == 0, r.errors()
+        assert r("fmi3ExitConfigurationMode") == 0
+    if rows is not None:
+        vrs = (ctypes.c_uint32 * 9)(*[r.vr[f"aero.{c}"] for c in AERO_COLUMNS])
+        flat = np.ascontiguousarray(np.asarray(rows, dtype=float).T).ravel()
+        assert r("fmi3SetFloat64", vrs, ctypes.c_size_t(9), (ctypes.c_double * len(flat))(*flat),
+                 ctypes.c_size_t(len(flat))) == 0, r.errors()
+    if table_file is not None:
+        vr = (ctypes.c_uint32 * 1)(r.vr["aeroTable"])
+        assert r("fmi3SetString", vr, ctypes.c_size_t(1), (ctypes.c_char_p * 1)(str(table_file).encode()),
+                 ctypes.c_size_t(1)) == 0
+    r.init(stop=t1)
+    names = ["alpha", "beta", "V", "x"] if unit == "RocketGuidance" else ["alpha", "V", "x", "deviation"]
+    out = []
+    for k in range(int(round(t1 / h))):
+        assert r.step(k * h, h) == 0, r.errors()
+        out.append([r.get(n)[1] for n in names])
+    r.free()
+    return np.array(out)
+
+
+@pytest.mark.parametrize("unit", ["RocketGuidance", "RocketPlant"])
+def test_the_table_as_arrays_equals_the_same_table_from_a_file(unit, tmp_path):
+    """A changed table (canard lift and moment slopes +20 %, drag -10 %),
+    given once as a file through aeroTable and once as the nine aero.*
+    arrays: the same bits, and not the bundled table's."""
+    rows = read_aero(rocketsim.ROOT / "data" / "aero.csv")
+    rows[:, AERO_COLUMNS.index("CLb")] *= 1.2
+    rows[:, AERO_COLUMNS.index("Cmb")] *= 1.2
+    rows[:, AERO_COLUMNS.index("CD0")] *= 0.9
+    path = tmp_path / "aero.csv"
+    write_aero(path, rows)
+    from_file = flight(unit, table_file=path)
+    from_arrays = flight(unit, rows=rows)
+    assert np.array_equal(from_file, from_arrays)
+    assert not np.array_equal(from_file, flight(unit))
+
+
+def test_a_table_of_another_length_through_configuration_mode(tmp_path):
+    """aero.n = 11 (every third Mach row) in configuration mode, then the
+    arrays: the same bits as that table from a file."""
+    rows = read_aero(rocketsim.ROOT / "data" / "aero.csv")[::3]
+    assert len(rows) != len(read_aero(rocketsim.ROOT / "data" / "aero.csv"))
+    path = tmp_path / "coarse.csv"
+    write_aero(path, rows)
+    assert np.array_equal(flight(rows=rows, configure=True), flight(table_file=path))
+
+
+def test_wrong_arrays_get_errors_naming_the_variable():
+    r = Raw()
+    n = len(read_aero(rocketsim.ROOT / "data" / "aero.csv"))
+    mach = (ctypes.c_uint32 * 1)(r.vr["aero.mach"])
+    one = ctypes.c_size_t(1)
+    dim = (ctypes.c_uint32 * 1)(r.vr["aero.n"])
+    for what, call, needle in [
+        ("too few values", lambda: r("fmi3SetFloat64", mach, one, (ctypes.c_double * 3)(0, 1, 2), ctypes.c_size_t(3)),
+         f"aero.mach has {n} values (aero.n = {n})"),
+        ("too many values", lambda: r("fmi3SetFloat64", mach, one, (ctypes.c_double * (n + 1))(),
+                                      ctypes.c_size_t(n + 1)), "aero.mach"),
+        ("aero.n outside configuration mode", lambda: r("fmi3SetUInt64", dim, one, (ctypes.c_uint64 * 1)(10), one),
+         "only in configuration mode"),
+        ("aero.n as an Int32", lambda: r("fmi3SetInt32", dim, one, (ctypes.c_int32 * 1)(10), one),
+         "a UInt64, not a Int32"),
+        ("an array as an Int64", lambda: r("fmi3SetInt64", mach, one, (ctypes.c_int64 * 1)(), one), "a Float64"),
+    ]:
+        before = len(r.log)
+        assert call() == 3, what
+        new = [m for s, c, m in r.log[before:] if s == 3]
+        assert new and needle in new[-1], (what, new)
+    assert r("fmi3EnterConfigurationMode") == 0
+    before = len(r.log)
+    assert r("fmi3SetUInt64", dim, one, (ctypes.c_uint64 * 1)(2), one) == 3
+    assert "aero.n = 2 is outside [4, 100000]" in r.errors()[-1]
+    assert r("fmi3SetUInt64", dim, one, (ctypes.c_uint64 * 1)(5), one) == 0
+    assert r("fmi3ExitConfigurationMode") == 0
+    out = (ctypes.c_uint64 * 1)()
+    assert r("fmi3EnterInitializationMode", False, ctypes.c_double(0), ctypes.c_double(0), False,
+             ctypes.c_double(0)) == 0
+    assert r("fmi3GetUInt64", dim, one, out, one) == 0 and out[0] == 5
+    # Resized and not set: initialization names the first unset array.
+    assert r("fmi3ExitInitializationMode") == 3
+    assert "aero.mach[0] is not set" in r.errors()[-1], r.errors()
+    r.free()
+    # A table the file rules refuse (Mach not increasing), as arrays.
+    rows = read_aero(rocketsim.ROOT / "data" / "aero.csv")
+    rows[[3, 4], 0] = rows[[4, 3], 0]
+    r = Raw()
+    flat = np.ascontiguousarray(rows.T).ravel()
+    vrs = (ctypes.c_uint32 * 9)(*[r.vr[f"aero.{c}"] for c in AERO_COLUMNS])
+    assert r("fmi3SetFloat64", vrs, ctypes.c_size_t(9), (ctypes.c_double * len(flat))(*flat),
+             ctypes.c_size_t(len(flat))) == 0
+    assert r("fmi3EnterInitializationMode", False, ctypes.c_double(0), ctypes.c_double(0), False,
+             ctypes.c_double(0)) == 0
+    assert r("fmi3ExitInitializationMode") == 3
+    assert "the aero.* arrays" in r.errors()[-1] and "mach" in r.errors()[-1], r.errors()
+    r.free()
+
+
+def test_the_arrays_read_back_and_start_as_the_bundled_table():
+    r = Raw()
+    r.init()
+    rows = read_aero(rocketsim.ROOT / "data" / "aero.csv")
+    for i, c in enumerate(AERO_COLUMNS):
+        st, _ = r.get(f"aero.{c}", n_values=1)
+        assert st == 3  # an array takes aero.n values
+        vr = (ctypes.c_uint32 * 1)(r.vr[f"aero.{c}"])
+        out = (ctypes.c_double * len(rows))()
+        assert r("fmi3GetFloat64", vr, ctypes.c_size_t(1), out, ctypes.c_size_t(len(rows))) == 0
+        assert list(out) == list(rows[:, i]), c
+    md = read_model_description(str(FMI3["RocketGuidance"]))
+    starts = {v.name: v.start for v in md.modelVariables}
+    assert [float(x) for x in starts["aero.CLb"].split()] == list(rows[:, AERO_COLUMNS.index("CLb")])
+    r.free()

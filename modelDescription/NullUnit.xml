@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NullUnit" guid="{0150f414-5bb3-fb0f-6c2e-d3636755f64e}" description="Does no work: y = u (a benchmark floor)" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NullUnit" guid="{1f3514a4-731d-f409-c837-7910d4774d1e}" description="Does no work: y = u (a benchmark floor)" version="0.1.0" generationTool="fmi2-slave (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NullUnit" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <LogCategories>
     <Category name="logStatusError" description="Errors"/>

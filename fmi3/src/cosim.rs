@@ -86,10 +86,14 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi3EnterConfigurationMode: from `instantiated` to
-    /// `configurationMode`; from `stepMode` (reconfiguration) refused: the
-    /// unit has no tunable structural parameter.
+    /// `configurationMode`, if the unit has structural parameters; from
+    /// `stepMode` (reconfiguration) refused: it has no tunable one.
     pub fn enter_configuration(&mut self) -> fmi3Status {
         match self.data.state {
+            _ if M::info().dimensions.is_empty() => self.error(
+                "fmi3EnterConfigurationMode",
+                "not provided: the unit has no structural parameter",
+            ),
             MachineState::Instantiated => {
                 self.data.state = MachineState::ConfigurationMode;
                 fmi3Status::fmi3OK

@@ -9,7 +9,9 @@
 //!   `String` (its start value as a `<Start>` child) instead of
 //!   `ScalarVariable` with a type element;
 //! * `EnumerationType` in the type definitions;
-//! * the model structure by value reference instead of index.
+//! * the model structure by value reference instead of index;
+//! * the array parameters and their lengths ([`ModelInfo::arrays`],
+//!   [`ModelInfo::dimensions`]), which 2.0 cannot declare.
 
 pub use fmi_unit::description::*;
 use quick_xml::Writer;
@@ -210,6 +212,38 @@ pub fn model_description(info: &ModelInfo) -> String {
                 }
             }
         }
+        for d in info.dimensions {
+            let mut e = BytesStart::new("UInt64");
+            e.push_attribute(("name", d.name));
+            e.push_attribute(("valueReference", d.vr.to_string().as_str()));
+            e.push_attribute(("description", d.description));
+            e.push_attribute(("causality", "structuralParameter"));
+            e.push_attribute(("variability", "fixed"));
+            e.push_attribute(("initial", "exact"));
+            e.push_attribute(("min", d.min.to_string().as_str()));
+            e.push_attribute(("max", d.max.to_string().as_str()));
+            e.push_attribute(("start", d.start.to_string().as_str()));
+            w.write_event(Event::Empty(e))?;
+        }
+        for a in info.arrays {
+            let mut e = BytesStart::new("Float64");
+            e.push_attribute(("name", a.name));
+            e.push_attribute(("valueReference", a.vr.to_string().as_str()));
+            e.push_attribute(("description", a.description));
+            e.push_attribute(("causality", "parameter"));
+            e.push_attribute(("variability", "fixed"));
+            e.push_attribute(("initial", "exact"));
+            if let Some(u) = a.unit {
+                e.push_attribute(("unit", u));
+            }
+            let start: Vec<String> = a.start.iter().map(|x| format!("{x:?}")).collect();
+            e.push_attribute(("start", start.join(" ").as_str()));
+            w.write_event(Event::Start(e))?;
+            let mut d = BytesStart::new("Dimension");
+            d.push_attribute(("valueReference", a.dimension.to_string().as_str()));
+            w.write_event(Event::Empty(d))?;
+            w.write_event(Event::End(BytesEnd::new("Float64")))?;
+        }
         w.write_event(Event::End(BytesEnd::new("ModelVariables")))?;
 
         // The dependencies, as in the FMI 2.0 description: no output depends
@@ -225,7 +259,10 @@ pub fn model_description(info: &ModelInfo) -> String {
                 .collect()
         };
         let outputs = vrs(Causality::Output);
-        let parameters = vrs(Causality::Parameter).join(" ");
+        let mut parameters = vrs(Causality::Parameter);
+        parameters.extend(info.dimensions.iter().map(|d| d.vr.to_string()));
+        parameters.extend(info.arrays.iter().map(|a| a.vr.to_string()));
+        let parameters = parameters.join(" ");
         for (tag, dependencies) in [("Output", ""), ("InitialUnknown", parameters.as_str())] {
             for vr in &outputs {
                 let mut u = BytesStart::new(tag);

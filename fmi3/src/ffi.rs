@@ -597,6 +597,40 @@ pub unsafe fn fmi3SetInt64<M: Model>(
     }
 }
 
+pub unsafe fn fmi3GetUInt64<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n: usize,
+    values: *mut u64,
+    n_values: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3GetUInt64";
+    guarded!(c, "fmi3GetUInt64", |inst| {
+        // SAFETY: the importer's arrays of n and n_values elements.
+        let vrs = tri!(unsafe { slice(inst, F, "valueReferences[]", vr, n) });
+        // SAFETY: as above, writable.
+        let out = tri!(unsafe { slice_mut(inst, F, "values[]", values, n_values) });
+        inst.get_uint64(F, vrs, out)
+    })
+}
+
+pub unsafe fn fmi3SetUInt64<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n: usize,
+    values: *const u64,
+    n_values: usize,
+) -> fmi3Status {
+    const F: &str = "fmi3SetUInt64";
+    guarded!(c, "fmi3SetUInt64", |inst| {
+        // SAFETY: the importer's arrays.
+        let vrs = tri!(unsafe { slice(inst, F, "valueReferences[]", vr, n) });
+        // SAFETY: as above.
+        let v = tri!(unsafe { slice(inst, F, "values[]", values, n_values) });
+        inst.set_uint64(F, vrs, v)
+    })
+}
+
 pub unsafe fn fmi3SetString<M: Model>(
     c: fmi3Instance,
     vr: *const fmi3ValueReference,
@@ -648,7 +682,6 @@ no_variables! {
     fmi3GetInt16("Int16", *mut i16);
     fmi3GetUInt16("UInt16", *mut u16);
     fmi3GetUInt32("UInt32", *mut u32);
-    fmi3GetUInt64("UInt64", *mut u64);
     fmi3GetBoolean("Boolean", *mut bool);
     fmi3GetBinary("Binary", *mut fmi3Binary, _sizes: *mut usize);
     fmi3SetFloat32("Float32", *const f32);
@@ -657,7 +690,6 @@ no_variables! {
     fmi3SetInt16("Int16", *const i16);
     fmi3SetUInt16("UInt16", *const u16);
     fmi3SetUInt32("UInt32", *const u32);
-    fmi3SetUInt64("UInt64", *const u64);
     fmi3SetBoolean("Boolean", *const fmi3BooleanIn);
     fmi3SetBinary("Binary", *const fmi3Binary, _sizes: *const usize);
 }

@@ -12,7 +12,8 @@
 //! other types: their getters and setters refuse every value reference.
 
 use crate::description::{
-    Causality, Kind, LOG_ERROR, LOG_WARNING, ModelInfo, TIME_VR, Variability, Variable,
+    ArrayVariable, Causality, Dimension, Kind, LOG_ERROR, LOG_WARNING, ModelInfo, TIME_VR,
+    Variability, Variable,
 };
 use crate::state::MachineState;
 use crate::types::*;
@@ -139,6 +140,8 @@ pub enum Type3 {
     Int32,
     /// Enumerations.
     Int64,
+    /// Array lengths (structural parameters).
+    UInt64,
     /// Strings.
     String,
     /// A type the unit has no variable of (named for the message).
@@ -151,6 +154,7 @@ impl Type3 {
             Type3::Float64 => "Float64",
             Type3::Int32 => "Int32",
             Type3::Int64 => "Int64",
+            Type3::UInt64 => "UInt64",
             Type3::String => "String",
             Type3::Other(n) => n,
         }
@@ -174,20 +178,61 @@ pub struct Instance<M: Model> {
     logger: Logger,
     resources: Option<PathBuf>,
     strings: Vec<CString>,
-    /// Value reference → index into the model's variables (value references
-    /// are unique across types in FMI 3.0).
-    index: Vec<Option<u16>>,
+    /// Value reference → the variable (value references are unique across
+    /// types in FMI 3.0), built once so that a get or set looks up in O(1).
+    index: Vec<Option<Entry>>,
 }
 
-fn build_index(info: &ModelInfo) -> Vec<Option<u16>> {
+/// What a value reference names.
+#[derive(Debug, Clone, Copy)]
+pub enum Entry {
+    /// `time`.
+    Time,
+    /// A scalar variable.
+    Scalar(&'static Variable),
+    /// An array parameter.
+    Array(&'static ArrayVariable),
+    /// An array's length (a structural parameter, UInt64).
+    Dimension(&'static Dimension),
+}
+
+impl Entry {
+    /// The 3.0 type it is read and written as.
+    pub fn type3(self) -> Type3 {
+        match self {
+            Entry::Time | Entry::Array(_) => Type3::Float64,
+            Entry::Scalar(v) => Type3::of(v),
+            Entry::Dimension(_) => Type3::UInt64,
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Entry::Time => "time",
+            Entry::Scalar(v) => v.name,
+            Entry::Array(a) => a.name,
+            Entry::Dimension(d) => d.name,
+        }
+    }
+}
+
+fn build_index(info: &'static ModelInfo) -> Vec<Option<Entry>> {
     let mut index = Vec::new();
-    for (i, v) in info.variables.iter().enumerate() {
-        let vr = v.vr as usize;
+    let mut put = |vr: u32, e: Entry| {
+        let vr = vr as usize;
         if vr >= index.len() {
             index.resize(vr + 1, None);
         }
-        index[vr] = Some(i as u16);
-    }
+        index[vr] = Some(e);
+    };
+    put(TIME_VR, Entry::Time);
+    info.variables
+        .iter()
+        .for_each(|v| put(v.vr, Entry::Scalar(v)));
+    info.arrays.iter().for_each(|a| put(a.vr, Entry::Array(a)));
+    info.dimensions
+        .iter()
+        .for_each(|d| put(d.vr, Entry::Dimension(d)));
     index
 }
 
@@ -291,41 +336,49 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// The variable for `vr` accessed as `ty` (`None` for `time`), or a
-    /// message saying what is wrong.
-    fn lookup(&self, ty: Type3, vr: u32) -> Result<Option<&'static Variable>, String> {
+    /// What `vr` names, accessed as `ty`, or a message saying what is wrong.
+    fn lookup(&self, ty: Type3, vr: u32) -> Result<Entry, String> {
         let info = M::info();
-        if vr == TIME_VR {
-            return if ty == Type3::Float64 {
-                Ok(None)
-            } else {
-                Err(format!(
-                    "value reference {vr} is 'time', a Float64, not an {}",
-                    ty.name()
-                ))
-            };
-        }
-        let v = self
+        let e = self
             .index
             .get(vr as usize)
             .copied()
             .flatten()
-            .map(|i| &info.variables[i as usize])
             .ok_or_else(|| {
                 format!(
                     "value reference {vr} is no variable of {}",
                     info.model_identifier
                 )
             })?;
-        if Type3::of(v) == ty {
-            Ok(Some(v))
+        if e.type3() == ty {
+            Ok(e)
         } else {
             Err(format!(
                 "value reference {vr} is '{}', a {}, not a {}",
-                v.name,
-                Type3::of(v).name(),
+                e.name(),
+                e.type3().name(),
                 ty.name()
             ))
+        }
+    }
+
+    /// The scalar variable for `vr` (`None` for `time`) accessed as `ty`.
+    fn scalar(&self, ty: Type3, vr: u32) -> Result<Option<&'static Variable>, String> {
+        match self.lookup(ty, vr)? {
+            Entry::Scalar(v) => Ok(Some(v)),
+            Entry::Time => Ok(None),
+            e => Err(format!(
+                "'{}' is an array: read it with fmi3GetFloat64",
+                e.name()
+            )),
+        }
+    }
+
+    /// How many values `e` takes: 1, or an array's current length.
+    fn length(&self, e: Entry) -> usize {
+        match e {
+            Entry::Array(a) => self.data.model.dimension(a.dimension) as usize,
+            _ => 1,
         }
     }
 
@@ -346,23 +399,131 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// fmi3GetFloat64: reals and `time`.
+    /// The Float64 entries of `vrs` and the number of values they take
+    /// together; a refusal names the first wrong one, and an array whose
+    /// length `n_values` does not match.
+    fn float64_entries(
+        &self,
+        func: &str,
+        vrs: &[u32],
+        n_values: usize,
+    ) -> Result<Vec<Entry>, fmi3Status> {
+        let mut entries = Vec::with_capacity(vrs.len());
+        let mut total = 0;
+        for vr in vrs {
+            let e = self
+                .lookup(Type3::Float64, *vr)
+                .map_err(|e| self.error(func, &e))?;
+            total += self.length(e);
+            entries.push(e);
+        }
+        if total != n_values {
+            let arrays: Vec<String> = entries
+                .iter()
+                .filter_map(|e| match e {
+                    Entry::Array(a) => Some(format!(
+                        "{} has {} values ({} = {})",
+                        a.name,
+                        self.length(*e),
+                        M::info()
+                            .dimensions
+                            .iter()
+                            .find(|d| d.vr == a.dimension)
+                            .map_or("its dimension", |d| d.name),
+                        self.length(*e)
+                    )),
+                    _ => None,
+                })
+                .collect();
+            let detail = if arrays.is_empty() {
+                "all are scalars".to_string()
+            } else {
+                arrays.join(", ")
+            };
+            return Err(self.error(
+                func,
+                &format!(
+                    "nValues = {n_values}, but the {} value references take {total} values ({detail})",
+                    vrs.len()
+                ),
+            ));
+        }
+        Ok(entries)
+    }
+
+    /// fmi3GetFloat64: reals, arrays and `time`.
     pub fn get_float64(&self, func: &str, vrs: &[u32], out: &mut [f64]) -> fmi3Status {
+        let entries = match self.float64_entries(func, vrs, out.len()) {
+            Ok(e) => e,
+            Err(s) => return s,
+        };
+        let mut at = 0;
+        for e in entries {
+            match e {
+                Entry::Time => out[at] = self.data.time,
+                Entry::Scalar(v) => out[at] = self.data.model.get_real(v.vr),
+                Entry::Array(a) => {
+                    let values = self.data.model.real_array(a.vr);
+                    out[at..at + values.len()].copy_from_slice(values);
+                    at += values.len();
+                    continue;
+                }
+                Entry::Dimension(_) => unreachable!("a dimension is no Float64"),
+            }
+            at += 1;
+        }
+        fmi3Status::fmi3OK
+    }
+
+    /// fmi3GetUInt64: the array lengths.
+    pub fn get_uint64(&self, func: &str, vrs: &[u32], out: &mut [u64]) -> fmi3Status {
         if let Err(s) = self.count(func, vrs, out.len()) {
             return s;
         }
-        let mut vars = Vec::with_capacity(vrs.len());
-        for vr in vrs {
-            match self.lookup(Type3::Float64, *vr) {
-                Ok(v) => vars.push(v),
+        for (vr, o) in vrs.iter().zip(out) {
+            match self.lookup(Type3::UInt64, *vr) {
+                Ok(Entry::Dimension(d)) => *o = self.data.model.dimension(d.vr),
+                Ok(_) => unreachable!("only dimensions are UInt64"),
                 Err(e) => return self.error(func, &e),
             }
         }
-        for (v, o) in vars.iter().zip(out) {
-            *o = match v {
-                None => self.data.time,
-                Some(v) => self.data.model.get_real(v.vr),
+        fmi3Status::fmi3OK
+    }
+
+    /// fmi3SetUInt64: an array length, in configuration mode only, within
+    /// the dimension's bounds; all checked first.
+    pub fn set_uint64(&mut self, func: &str, vrs: &[u32], values: &[u64]) -> fmi3Status {
+        if let Err(s) = self.count(func, vrs, values.len()) {
+            return s;
+        }
+        let mut dims = Vec::with_capacity(vrs.len());
+        for (vr, x) in vrs.iter().zip(values) {
+            let d = match self.lookup(Type3::UInt64, *vr) {
+                Ok(Entry::Dimension(d)) => d,
+                Ok(_) => unreachable!("only dimensions are UInt64"),
+                Err(e) => return self.error(func, &e),
             };
+            let s = self.data.state;
+            if s != MachineState::ConfigurationMode {
+                return self.error(
+                    func,
+                    &format!(
+                        "'{}' is a structural parameter: it can be set only in configuration mode (fmi3EnterConfigurationMode after instantiation; the instance is in state {})",
+                        d.name,
+                        s.name()
+                    ),
+                );
+            }
+            if !(d.min..=d.max).contains(x) {
+                return self.error(
+                    func,
+                    &format!("{} = {x} is outside [{}, {}]", d.name, d.min, d.max),
+                );
+            }
+            dims.push(d.vr);
+        }
+        for (vr, x) in dims.iter().zip(values) {
+            self.data.model.set_dimension(*vr, *x);
         }
         fmi3Status::fmi3OK
     }
@@ -373,7 +534,7 @@ impl<M: Model> Instance<M> {
             return s;
         }
         for vr in vrs {
-            if let Err(e) = self.lookup(ty, *vr) {
+            if let Err(e) = self.scalar(ty, *vr) {
                 return self.error(func, &e);
             }
         }
@@ -413,7 +574,7 @@ impl<M: Model> Instance<M> {
     ) -> Result<Vec<*const std::ffi::c_char>, fmi3Status> {
         self.count(func, vrs, n_values)?;
         for vr in vrs {
-            if let Err(e) = self.lookup(Type3::String, *vr) {
+            if let Err(e) = self.scalar(Type3::String, *vr) {
                 return Err(self.error(func, &e));
             }
         }
@@ -431,10 +592,27 @@ impl<M: Model> Instance<M> {
     /// parameters in `instantiated` and `initializationMode`; inputs in every
     /// state that allows a set but `configurationMode` (only structural
     /// parameters are set there, and the unit has none yet); `time` never.
-    fn settable(&self, v: Option<&Variable>) -> Result<(), String> {
+    fn settable(&self, e: Entry) -> Result<(), String> {
         let s = self.data.state;
-        let Some(v) = v else {
-            return Err("'time' is the independent variable and cannot be set".into());
+        let v = match e {
+            Entry::Time => {
+                return Err("'time' is the independent variable and cannot be set".into());
+            }
+            Entry::Dimension(d) => unreachable!("{} is set by set_uint64", d.name),
+            // Arrays are fixed parameters.
+            Entry::Array(a) => &Variable {
+                name: a.name,
+                vr: a.vr,
+                description: a.description,
+                causality: Causality::Parameter,
+                variability: Variability::Fixed,
+                kind: Kind::Real {
+                    start: None,
+                    unit: a.unit,
+                    display_unit: None,
+                },
+            },
+            Entry::Scalar(v) => v,
         };
         if matches!(
             s,
@@ -463,23 +641,37 @@ impl<M: Model> Instance<M> {
 
     fn check_set(&self, func: &str, ty: Type3, vrs: &[u32]) -> Result<(), fmi3Status> {
         for vr in vrs {
-            let v = self.lookup(ty, *vr).map_err(|e| self.error(func, &e))?;
-            self.settable(v).map_err(|e| self.error(func, &e))?;
+            let e = self.lookup(ty, *vr).map_err(|e| self.error(func, &e))?;
+            if ty != Type3::Float64 && !matches!(e, Entry::Scalar(_)) {
+                return Err(self.error(func, &format!("'{}' is not a scalar", e.name())));
+            }
+            self.settable(e).map_err(|e| self.error(func, &e))?;
         }
         Ok(())
     }
 
-    /// fmi3SetFloat64: all values checked first, then all set, so a refused
-    /// call changes nothing.
+    /// fmi3SetFloat64: reals and arrays (each array with its dimension's
+    /// length); all values checked first, then all set, so a refused call
+    /// changes nothing.
     pub fn set_float64(&mut self, func: &str, vrs: &[u32], values: &[f64]) -> fmi3Status {
-        if let Err(s) = self
-            .count(func, vrs, values.len())
-            .and_then(|()| self.check_set(func, Type3::Float64, vrs))
+        let entries = match self
+            .float64_entries(func, vrs, values.len())
+            .and_then(|e| self.check_set(func, Type3::Float64, vrs).map(|()| e))
         {
-            return s;
+            Ok(e) => e,
+            Err(s) => return s,
+        };
+        let mut at = 0;
+        for e in entries {
+            let n = self.length(e);
+            let m = &mut self.data.model;
+            match e {
+                Entry::Scalar(v) => m.set_real(v.vr, values[at]),
+                Entry::Array(a) => m.set_real_array(a.vr, &values[at..at + n]),
+                Entry::Time | Entry::Dimension(_) => unreachable!("refused by check_set"),
+            }
+            at += n;
         }
-        let m = &mut self.data.model;
-        vrs.iter().zip(values).for_each(|(r, v)| m.set_real(*r, *v));
         fmi3Status::fmi3OK
     }
 
@@ -500,7 +692,7 @@ impl<M: Model> Instance<M> {
         }
         let info = M::info();
         for (vr, x) in vrs.iter().zip(values) {
-            let Ok(Some(v)) = self.lookup(ty, *vr) else {
+            let Ok(Some(v)) = self.scalar(ty, *vr) else {
                 continue;
             };
             let x32 = i32::try_from(*x);
@@ -549,7 +741,7 @@ impl<M: Model> Instance<M> {
         }
         let max = M::info().max_output_derivative_order;
         for (vr, order) in vrs.iter().zip(orders) {
-            let v = match self.lookup(Type3::Float64, *vr) {
+            let v = match self.scalar(Type3::Float64, *vr) {
                 Ok(Some(v)) => v,
                 Ok(None) => return self.error(func, "'time' is not an output"),
                 Err(e) => return self.error(func, &e),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RocketPlant" instantiationToken="{86583f1d-2b99-ecf9-e9d4-2bc43984a8b2}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi3-slave (rocket-guidance workspace)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RocketPlant" instantiationToken="{eb39e0c3-d601-4239-f572-47618da0fda1}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi3-slave (rocket-guidance workspace)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RocketPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -99,6 +99,34 @@
     <Float64 name="deviation" valueReference="36" description="Signed normal distance from the commanded path, positive to the left of the direction of flight (above a climbing path)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="pathDistance" valueReference="37" description="Arc length along the commanded path of the foot of the normal from the rocket" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="downrange" valueReference="38" description="Horizontal distance from the start of the path" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <UInt64 name="aero.n" valueReference="300" description="Rows of the aerodynamic table given as the aero.* arrays (FMI 3.0, set in configuration mode)" causality="structuralParameter" variability="fixed" initial="exact" min="4" max="100000" start="29"/>
+    <Float64 name="aero.mach" valueReference="301" description="Aerodynamic table as arrays: Mach number (strictly increasing, &gt;= 0)" causality="parameter" variability="fixed" initial="exact" start="0.3 0.4 0.5 0.6 0.7 0.8 0.85 0.9 0.95 1.0 1.05 1.1 1.15 1.2 1.25 1.4 1.6 1.8 2.0 2.25 2.5 2.75 3.0 3.25 3.5 3.75 4.0 4.25 4.5">
+      <Dimension valueReference="300"/>
+    </Float64>
+    <Float64 name="aero.CD0" valueReference="302" description="Aerodynamic table as arrays: zero-lift drag coefficient CD0" causality="parameter" variability="fixed" initial="exact" start="0.0300317 0.0305125 0.0314582 0.0328087 0.0345342 0.0366185 0.037792 0.0402821 0.0447667 0.0504174 0.0564059 0.0619043 0.0660843 0.0681181 0.0671775 0.0603944 0.0539693 0.0492447 0.0455813 0.0419898 0.0391516 0.0368437 0.0349263 0.0333063 0.0319187 0.030717 0.0296664 0.0287404 0.0279186">
+      <Dimension valueReference="300"/>
+    </Float64>
+    <Float64 name="aero.kD" valueReference="303" description="Aerodynamic table as arrays: induced-drag factor kD, 1/rad" causality="parameter" variability="fixed" initial="exact" start="0.98557 0.991262 0.998841 1.00854 1.02067 1.03571 1.04452 1.06555 1.10489 1.15475 1.20736 1.25494 1.28971 1.30389 1.2897 1.18258 1.05713 0.961623 0.887499 0.815234 0.758512 0.712655 0.674718 0.642756 0.615422 0.591757 0.571051 0.552771 0.536508">
+      <Dimension valueReference="300"/>
+    </Float64>
+    <Float64 name="aero.CDfd" valueReference="304" description="Aerodynamic table as arrays: canard drag factor CDfd, 1/rad" causality="parameter" variability="fixed" initial="exact" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension valueReference="300"/>
+    </Float64>
+    <Float64 name="aero.CLa" valueReference="305" description="Aerodynamic table as arrays: lift slope CLa, 1/rad" causality="parameter" variability="fixed" initial="exact" start="0.98557 0.991262 0.998841 1.00854 1.02067 1.03571 1.04452 1.06555 1.10489 1.15475 1.20736 1.25494 1.28971 1.30389 1.2897 1.18258 1.05713 0.961623 0.887499 0.815234 0.758512 0.712655 0.674718 0.642756 0.615422 0.591757 0.571051 0.552771 0.536508">
+      <Dimension valueReference="300"/>
+    </Float64>
+    <Float64 name="aero.CLb" valueReference="306" description="Aerodynamic table as arrays: canard lift slope CLb, 1/rad" causality="parameter" variability="fixed" initial="exact" start="0.159954 0.161691 0.164031 0.167071 0.170953 0.175889 0.178848 0.184298 0.193157 0.203627 0.213911 0.222215 0.22674 0.225691 0.217271 0.18479 0.155157 0.134607 0.119349 0.104893 0.0937793 0.08492 0.0776663 0.0716031 0.0664504 0.0620118 0.0581448 0.0547431 0.0517259">
+      <Dimension valueReference="300"/>
+    </Float64>
+    <Float64 name="aero.Cma" valueReference="307" description="Aerodynamic table as arrays: moment slope Cma about F, 1/rad" causality="parameter" variability="fixed" initial="exact" start="0.155938 0.15395 0.151397 0.148294 0.14468 0.140646 0.138528 0.123751 0.0876152 0.0359249 -0.024947 -0.0875534 -0.143284 -0.182689 -0.196228 -0.146452 -0.0577641 0.0170391 0.0775936 0.13815 0.186522 0.226086 0.259087 0.287066 0.31111 0.332011 0.350356 0.366596 0.381079">
+      <Dimension valueReference="300"/>
+    </Float64>
+    <Float64 name="aero.Cmb" valueReference="308" description="Aerodynamic table as arrays: canard moment slope Cmb about F, 1/rad" causality="parameter" variability="fixed" initial="exact" start="0.337046 0.340706 0.345638 0.352043 0.360223 0.370623 0.376858 0.387947 0.4055 0.425849 0.445394 0.460643 0.468208 0.464763 0.446957 0.380139 0.31918 0.276905 0.245517 0.21578 0.192917 0.174693 0.159771 0.147298 0.136698 0.127567 0.119612 0.112614 0.106408">
+      <Dimension valueReference="300"/>
+    </Float64>
+    <Float64 name="aero.Cmq" valueReference="309" description="Aerodynamic table as arrays: pitch damping Cmq, per unit q l/(2V)" causality="parameter" variability="fixed" initial="exact" start="-7.68587 -7.7301 -7.78885 -7.86372 -7.957 -8.07182 -8.13864 -8.33741 -8.74544 -9.29226 -9.90331 -10.4954 -10.9752 -11.242 -11.193 -10.2778 -9.14356 -8.26504 -7.57808 -6.90523 -6.37536 -5.94605 -5.59033 -5.29027 -5.03343 -4.81088 -4.61604 -4.44394 -4.29076">
+      <Dimension valueReference="300"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="30" dependencies=""/>
@@ -110,14 +138,14 @@
     <Output valueReference="36" dependencies=""/>
     <Output valueReference="37" dependencies=""/>
     <Output valueReference="38" dependencies=""/>
-    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16"/>
-    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16"/>
-    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16"/>
-    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16"/>
-    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16"/>
-    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16"/>
-    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16"/>
-    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16"/>
-    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -133,6 +133,44 @@ impl Variable {
     }
 }
 
+/// A structural parameter that is an array's length (FMI 3.0's `UInt64`
+/// with causality `structuralParameter`, set in configuration mode only).
+/// FMI 2.0 has no arrays: its description leaves these out.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dimension {
+    /// Name.
+    pub name: &'static str,
+    /// Value reference, unique across all variables.
+    pub vr: u32,
+    /// One sentence for the user.
+    pub description: &'static str,
+    /// Start value.
+    pub start: u64,
+    /// Smallest value accepted.
+    pub min: u64,
+    /// Largest value accepted (the arrays are allocated at this length).
+    pub max: u64,
+}
+
+/// A fixed Real parameter that is an array (FMI 3.0's `Float64` with a
+/// `<Dimension>`), its length the value of a [`Dimension`]. FMI 2.0 has no
+/// arrays: its description leaves these out.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArrayVariable {
+    /// Name.
+    pub name: &'static str,
+    /// Value reference, unique across all variables.
+    pub vr: u32,
+    /// One sentence for the user.
+    pub description: &'static str,
+    /// The value reference of the [`Dimension`] giving its length.
+    pub dimension: u32,
+    /// Unit name from [`ModelInfo::units`], if it has one.
+    pub unit: Option<&'static str>,
+    /// Start values: as many as the dimension's start.
+    pub start: &'static [f64],
+}
+
 /// A unit: its name, its SI base-unit exponents and an optional display unit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Unit {
@@ -199,6 +237,10 @@ pub struct ModelInfo {
     pub enumerations: &'static [Enumeration],
     /// Variables, in the order of `<ModelVariables>`.
     pub variables: &'static [Variable],
+    /// Array lengths, for [`ModelInfo::arrays`] (FMI 3.0 only).
+    pub dimensions: &'static [Dimension],
+    /// Array parameters (FMI 3.0 only), after the variables in `<ModelVariables>`.
+    pub arrays: &'static [ArrayVariable],
     /// HTML paragraphs for `documentation/index.html`: the method, the
     /// conventions, what the inputs do.
     pub about_html: &'static str,
@@ -249,7 +291,7 @@ impl ModelInfo {
     /// shortest exact form): the text the GUID hashes.
     fn canonical_text(&self) -> String {
         format!(
-            "fmi-unit description 1\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}",
+            "fmi-unit description 1\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}",
             self.model_identifier,
             self.description,
             self.version,
@@ -258,6 +300,8 @@ impl ModelInfo {
             self.units,
             self.enumerations,
             self.variables,
+            self.dimensions,
+            self.arrays,
             self.about_html,
             self.max_output_derivative_order,
             self.can_interpolate_inputs,
@@ -297,25 +341,56 @@ impl ModelInfo {
     /// of an enumeration one of its items. Each unit's tests call it.
     pub fn check(&self) -> Result<(), String> {
         let id = self.model_identifier;
+        let mut names: Vec<(&str, u32)> = self.variables.iter().map(|v| (v.name, v.vr)).collect();
+        names.extend(self.dimensions.iter().map(|d| (d.name, d.vr)));
+        names.extend(self.arrays.iter().map(|a| (a.name, a.vr)));
+        // FMI 2.0 asks for one value reference per variable of a type, FMI
+        // 3.0 for one across all types (arrays and their lengths included):
+        // kept to the latter.
+        for (i, a) in names.iter().enumerate() {
+            for b in &names[i + 1..] {
+                if a.0 == b.0 {
+                    return Err(format!("{id}: two variables are called {}", a.0));
+                }
+                if a.1 == b.1 {
+                    return Err(format!(
+                        "{id}: {} and {} share the value reference {}",
+                        a.0, b.0, a.1
+                    ));
+                }
+            }
+        }
+        for a in self.arrays {
+            let Some(d) = self.dimensions.iter().find(|d| d.vr == a.dimension) else {
+                return Err(format!("{id}: {} has no dimension {}", a.name, a.dimension));
+            };
+            if !(d.min..=d.max).contains(&d.start) {
+                return Err(format!(
+                    "{id}: {} starts outside [{}, {}]",
+                    d.name, d.min, d.max
+                ));
+            }
+            if a.start.len() as u64 != d.start {
+                return Err(format!(
+                    "{id}: {} starts with {} values, {} = {}",
+                    a.name,
+                    a.start.len(),
+                    d.name,
+                    d.start
+                ));
+            }
+            if let Some(u) = a.unit
+                && !self.units.iter().any(|x| x.name == u)
+            {
+                return Err(format!("{id}: {} has the undeclared unit {u}", a.name));
+            }
+        }
         for c in [LOG_ERROR, LOG_WARNING, LOG_DISCARD] {
             if !self.log_categories.iter().any(|(n, _)| *n == c) {
                 return Err(format!("{id}: the log category {c} is not declared"));
             }
         }
-        for (i, a) in self.variables.iter().enumerate() {
-            for b in &self.variables[i + 1..] {
-                if a.name == b.name {
-                    return Err(format!("{id}: two variables are called {}", a.name));
-                }
-                // FMI 2.0 asks for one value reference per variable of a
-                // type, FMI 3.0 for one across all types: kept to the latter.
-                if a.vr == b.vr {
-                    return Err(format!(
-                        "{id}: {} and {} share the value reference {}",
-                        a.name, b.name, a.vr
-                    ));
-                }
-            }
+        for a in self.variables {
             if a.vr == 0 {
                 return Err(format!(
                     "{id}: {} has the value reference 0, kept for FMI 3.0's independent variable (time)",

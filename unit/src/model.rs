@@ -103,6 +103,22 @@ pub trait Model: Clone + Send + 'static {
     /// Sets the `order`-th derivative of the Real input `vr` for the next
     /// step (called only for pairs [`Model::interpolates`] accepts).
     fn set_input_derivative(&mut self, _vr: u32, _order: i32, _value: f64) {}
+    /// The length of the array dimension `vr` (a [`ModelInfo::dimensions`]
+    /// value reference; FMI 3.0 only).
+    fn dimension(&self, _vr: u32) -> u64 {
+        0
+    }
+    /// Sets the array dimension `vr` (in configuration mode); the arrays of
+    /// that dimension then hold `n` values that must all be set.
+    fn set_dimension(&mut self, _vr: u32, _n: u64) {}
+    /// The values of the array parameter `vr` (a [`ModelInfo::arrays`]
+    /// value reference), as many as its dimension says.
+    fn real_array(&self, _vr: u32) -> &[f64] {
+        &[]
+    }
+    /// Sets the array parameter `vr` (the layer has checked that `values`
+    /// has its dimension's length).
+    fn set_real_array(&mut self, _vr: u32, _values: &[f64]) {}
     /// The model's part of a serialized snapshot.
     fn to_bytes(&self) -> Vec<u8>;
     /// The inverse of [`Model::to_bytes`]; refuses what it did not write.

@@ -22,8 +22,9 @@ pub struct Envelope {
 
 /// Version of the serialized snapshot format (2: the guidance solver's state
 /// carries sin α and cos α; 3: the models' part in postcard's encoding, the
-/// atmosphere as its enumeration, no resources folder).
-pub const SNAPSHOT_VERSION: u32 = 5;
+/// atmosphere as its enumeration, no resources folder; 6: the aerodynamic
+/// table's FMI 3.0 arrays in the models' part).
+pub const SNAPSHOT_VERSION: u32 = 6;
 
 /// Serializes a snapshot: a self-describing envelope (`magic`, format
 /// version, model identifier, GUID, machine state, times), the model's bytes,

@@ -452,6 +452,22 @@ impl Model for RocketGuidance {
         self.rocket.set_string(r, v);
     }
 
+    fn dimension(&self, r: u32) -> u64 {
+        self.rocket.dimension(r).unwrap_or(0)
+    }
+
+    fn set_dimension(&mut self, r: u32, n: u64) {
+        self.rocket.set_dimension(r, n);
+    }
+
+    fn real_array(&self, r: u32) -> &[f64] {
+        self.rocket.real_array(r).unwrap_or(&[])
+    }
+
+    fn set_real_array(&mut self, r: u32, values: &[f64]) {
+        self.rocket.set_real_array(r, values);
+    }
+
     fn exit_initialization(
         &mut self,
         start_time: f64,

@@ -296,3 +296,30 @@ fn the_model_structure_declares_the_real_dependencies() {
         }
     }
 }
+
+/// The check covers the FMI 3.0 arrays: an array on a missing dimension,
+/// with the wrong number of start values, or on another variable's value
+/// reference, and a dimension starting outside its bounds.
+#[test]
+fn the_check_covers_the_arrays() {
+    use fmi2_slave::description::{ArrayVariable, Dimension};
+    let arrays = |f: &dyn Fn(&mut ArrayVariable)| -> &'static [ArrayVariable] {
+        let a: &'static mut [ArrayVariable] = Box::leak(INFO.arrays.to_vec().into_boxed_slice());
+        f(&mut a[2]);
+        a
+    };
+    let mut info = INFO.clone();
+    info.arrays = arrays(&|a| a.dimension = 999);
+    assert!(info.check().unwrap_err().contains("aero.kD has no dimension 999"));
+    info.arrays = arrays(&|a| a.start = &[1.0, 2.0]);
+    let e = info.check().unwrap_err();
+    assert!(e.contains("aero.kD starts with 2 values, aero.n = "), "{e}");
+    info.arrays = arrays(&|a| a.vr = 1);
+    let e = info.check().unwrap_err();
+    assert!(e.contains("theta and aero.kD share the value reference 1"), "{e}");
+    let mut info = INFO.clone();
+    let d: &'static mut [Dimension] = Box::leak(INFO.dimensions.to_vec().into_boxed_slice());
+    d[0].min = d[0].start + 1;
+    info.dimensions = d;
+    assert!(info.check().unwrap_err().contains("aero.n starts outside"));
+}

@@ -161,6 +161,8 @@ the arc length of its foot.
 Approximations: flat Earth, constant g, no jet damping, aerodynamics linear in alpha and beta.</p>"#,
     max_output_derivative_order: 0,
     can_interpolate_inputs: true,
+    dimensions: &rocket_fmu_common::AERO_DIMENSIONS,
+    arrays: &rocket_fmu_common::AERO_ARRAYS,
     guid_cache: GuidCache::new(),
 };
 
@@ -280,6 +282,22 @@ impl Model for RocketPlant {
 
     fn set_string(&mut self, r: u32, v: &str) {
         self.rocket.set_string(r, v);
+    }
+
+    fn dimension(&self, r: u32) -> u64 {
+        self.rocket.dimension(r).unwrap_or(0)
+    }
+
+    fn set_dimension(&mut self, r: u32, n: u64) {
+        self.rocket.set_dimension(r, n);
+    }
+
+    fn real_array(&self, r: u32) -> &[f64] {
+        self.rocket.real_array(r).unwrap_or(&[])
+    }
+
+    fn set_real_array(&mut self, r: u32, values: &[f64]) {
+        self.rocket.set_real_array(r, values);
     }
 
     fn exit_initialization(
