@@ -310,13 +310,20 @@ fn the_check_covers_the_arrays() {
     };
     let mut info = INFO.clone();
     info.arrays = arrays(&|a| a.dimension = 999);
-    assert!(info.check().unwrap_err().contains("aero.kD has no dimension 999"));
+    assert!(
+        info.check()
+            .unwrap_err()
+            .contains("aero.kD has no dimension 999")
+    );
     info.arrays = arrays(&|a| a.start = &[1.0, 2.0]);
     let e = info.check().unwrap_err();
     assert!(e.contains("aero.kD starts with 2 values, aero.n = "), "{e}");
     info.arrays = arrays(&|a| a.vr = 1);
     let e = info.check().unwrap_err();
-    assert!(e.contains("theta and aero.kD share the value reference 1"), "{e}");
+    assert!(
+        e.contains("theta and aero.kD share the value reference 1"),
+        "{e}"
+    );
     let mut info = INFO.clone();
     let d: &'static mut [Dimension] = Box::leak(INFO.dimensions.to_vec().into_boxed_slice());
     d[0].min = d[0].start + 1;
