@@ -11,6 +11,9 @@
 #   win64: Debian's rustc-web, cargo-web and rust-web-src (a rustc whose
 #     standard library builds from source for x86_64-pc-windows-gnu), the
 #     mingw-w64 C toolchain, and wine64 to run the DLL (apt, as root).
+#   aarch64-linux (FMI 3.0): rustup's standard library for
+#     aarch64-unknown-linux-gnu, linked by the same zig for glibc 2.17; to run
+#     it, qemu-user and Debian's ARM glibc (libc6-arm64-cross, apt, as root).
 #
 # Not root and a Debian package missing: says which and goes on; `cargo xtask
 # fmu` then packages without that platform and says so.
@@ -25,6 +28,8 @@ apt_packages=()
 [ -x /usr/bin/rustc ] && [ -x /usr/bin/cargo ] || apt_packages+=(rustc-web cargo-web)
 [ -d /usr/lib/rustlib/src/rust/library ] || apt_packages+=(rust-web-src)
 command -v wine >/dev/null || apt_packages+=(wine64)
+command -v qemu-aarch64 >/dev/null || apt_packages+=(qemu-user)
+[ -e /usr/aarch64-linux-gnu/lib/ld-linux-aarch64.so.1 ] || apt_packages+=(libc6-arm64-cross)
 if [ "${1:-}" = --missing-debian-packages ]; then
     echo "${apt_packages[*]}"
     exit 0
@@ -44,6 +49,10 @@ if ! "$tools/venv/bin/python" -m ziglang version >/dev/null 2>&1 || [ ! -x "$too
     echo "== cross tools: zig (ziglang 0.17.1) and maturin 1.16.0 (PyPI)"
     python3 -m venv "$tools/venv"
     "$tools/venv/bin/pip" install -q ziglang==0.17.1 maturin==1.16.0
+fi
+if ! rustup target list --installed 2>/dev/null | grep -qx aarch64-unknown-linux-gnu; then
+    echo "== cross tools: the standard library of aarch64-unknown-linux-gnu (rustup)"
+    rustup target add aarch64-unknown-linux-gnu >/dev/null
 fi
 if [ ! -x "$tools/bin/cargo-zigbuild" ]; then
     echo "== cross tools: cargo-zigbuild 0.25.0 (crates.io)"

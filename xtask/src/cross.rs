@@ -28,6 +28,8 @@ use std::process::Command;
 pub enum Platform {
     Linux64,
     Win64,
+    /// 64-bit ARM Linux: FMI 3.0 names a folder for it, FMI 2.0 none.
+    Aarch64Linux,
 }
 
 impl Platform {
@@ -40,13 +42,15 @@ impl Platform {
             (Platform::Win64, Version::Fmi2) => "win64",
             (Platform::Linux64, Version::Fmi3) => "x86_64-linux",
             (Platform::Win64, Version::Fmi3) => "x86_64-windows",
+            (Platform::Aarch64Linux, Version::Fmi3) => "aarch64-linux",
+            (Platform::Aarch64Linux, Version::Fmi2) => return None,
         })
     }
 
     /// The file a cargo cdylib named `lib` is built as.
     pub fn built_file(self, lib: &str) -> String {
         match self {
-            Platform::Linux64 => format!("lib{lib}.so"),
+            Platform::Linux64 | Platform::Aarch64Linux => format!("lib{lib}.so"),
             Platform::Win64 => format!("{lib}.dll"),
         }
     }
@@ -54,7 +58,7 @@ impl Platform {
     /// The binary's name in the FMU: the model identifier.
     pub fn packaged_file(self, id: &str) -> String {
         match self {
-            Platform::Linux64 => format!("{id}.so"),
+            Platform::Linux64 | Platform::Aarch64Linux => format!("{id}.so"),
             Platform::Win64 => format!("{id}.dll"),
         }
     }
@@ -118,27 +122,47 @@ fn zig_missing() -> Option<String> {
     }
 }
 
-/// linux64 for glibc 2.17 with cargo-zigbuild.
-fn linux64_glibc217(packages: &[&str]) -> Result<Binaries, String> {
-    const TARGET: &str = "x86_64-unknown-linux-gnu";
-    let dir = target_dir("cross-linux64");
+/// A Linux build for glibc 2.17 with cargo-zigbuild: `target` (a rustup
+/// target) into `target/<dir>`.
+fn linux_glibc217(
+    platform: Platform,
+    target: &str,
+    dir: &str,
+    packages: &[&str],
+) -> Result<Binaries, String> {
+    let dir = target_dir(dir);
     let mut path = OsString::from(tools().join("venv/bin"));
     path.push(":");
     path.push(std::env::var_os("PATH").unwrap_or_default());
     let mut cmd = Command::new(tools().join("bin/cargo-zigbuild"));
     cmd.args(["zigbuild", "--release", "--lib"])
         .arg("--target")
-        .arg(format!("{TARGET}.2.17"))
+        .arg(format!("{target}.2.17"))
         .arg("--target-dir")
         .arg(&dir)
         .env("PATH", path);
     package_args(&mut cmd, packages);
-    run(cmd, "cargo zigbuild (linux64, glibc 2.17)")?;
+    run(cmd, &format!("cargo zigbuild ({target}, glibc 2.17)"))?;
     Ok(Binaries {
-        platform: Platform::Linux64,
-        dir: dir.join(TARGET).join("release"),
-        how: "glibc 2.17 (cargo-zigbuild)".into(),
+        platform,
+        dir: dir.join(target).join("release"),
+        how: format!("{target}, glibc 2.17 (cargo-zigbuild)"),
     })
+}
+
+/// The ARM target of the machine's toolchain, if rustup installed its
+/// standard library (`rustup target add aarch64-unknown-linux-gnu`).
+fn aarch64_missing() -> Option<String> {
+    let sysroot = Command::new(std::env::var_os("RUSTC").unwrap_or_else(|| "rustc".into()))
+        .args(["--print", "sysroot"])
+        .output()
+        .ok()
+        .map(|o| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()));
+    let lib = sysroot.map(|s| s.join("lib/rustlib/aarch64-unknown-linux-gnu/lib"));
+    match lib {
+        Some(l) if l.is_dir() => None,
+        _ => Some("the standard library of aarch64-unknown-linux-gnu is not installed (rustup target add aarch64-unknown-linux-gnu)".into()),
+    }
 }
 
 /// Debian's toolchain for the Windows build.
@@ -234,17 +258,32 @@ pub fn build(packages: &[&str], native: &Path) -> Result<Vec<Binaries>, String> 
     };
     if policy == Policy::Off {
         eprintln!(
-            "xtask: ROCKET_CROSS=off: the glibc 2.17 build and win64 skipped; linux64 is the native build"
+            "xtask: ROCKET_CROSS=off: the glibc 2.17 build, aarch64-linux and win64 skipped; linux64 is the native build"
         );
         return Ok(vec![native_linux()]);
     }
     let mut out = Vec::new();
-    match zig_missing() {
-        None => out.push(linux64_glibc217(packages)?),
+    let zig = zig_missing();
+    match &zig {
+        None => out.push(linux_glibc217(
+            Platform::Linux64,
+            "x86_64-unknown-linux-gnu",
+            "cross-linux64",
+            packages,
+        )?),
         Some(why) => {
-            skip("the glibc 2.17 build of linux64", why)?;
+            skip("the glibc 2.17 build of linux64", why.clone())?;
             out.push(native_linux());
         }
+    }
+    match zig.or_else(aarch64_missing) {
+        None => out.push(linux_glibc217(
+            Platform::Aarch64Linux,
+            "aarch64-unknown-linux-gnu",
+            "cross-aarch64",
+            packages,
+        )?),
+        Some(why) => skip("aarch64-linux (FMI 3.0 only)", why)?,
     }
     match win64_missing() {
         Ok(debian) => out.push(win64(debian, packages)?),
