@@ -344,11 +344,16 @@ def test_without_the_cross_tools_the_fmus_carry_a_working_native_linux64(tmp_pat
     print("\n" + "\n".join(said))
     assert any("glibc 2.17 build of linux64 skipped" in s and "cargo-zigbuild is missing" in s for s in said)
     assert any("win64 skipped" in s and "rustc-web" in s and "gcc-mingw-w64-x86-64" in s for s in said)
+    assert any("aarch64-linux (FMI 3.0 only) skipped" in s for s in said)
     assert any("scripts/cross-tools.sh" in s for s in said)
     fmu = tmp_path / "RocketGuidance.fmu"
     with zipfile.ZipFile(fmu) as z:
         assert [n for n in z.namelist() if n.startswith("binaries/")] == ["binaries/linux64/RocketGuidance.so"]
     assert validate_fmu(str(fmu)) == []
+    fmu3 = tmp_path / "fmi3" / "RocketGuidance.fmu"
+    with zipfile.ZipFile(fmu3) as z:
+        assert [n for n in z.namelist() if n.startswith("binaries/")] == ["binaries/x86_64-linux/RocketGuidance.so"]
+    assert validate_fmu(str(fmu3)) == []
     # Asked for both platforms, the same build fails and says why.
     env["ROCKET_CROSS"] = "required"
     r = subprocess.run(["cargo", "xtask", "fmu", "--out", str(tmp_path / "required")], cwd=ROOT, env=env,
