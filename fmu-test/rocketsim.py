@@ -30,7 +30,9 @@ class Unit:
     """One instance of an FMU through fmpy's FMU2Slave or FMU3Slave (by the
     FMU's fmiVersion); the same calls for both."""
 
-    def __init__(self, path, name, start_values=None):
+    def __init__(self, path, name, start_values=None, intermediate_update=None):
+        """intermediate_update: for FMI 3.0, a Python function called as the
+        standard's intermediate-update callback (with the same arguments)."""
         self.md = read_model_description(str(path))
         self.version = int(self.md.fmiVersion[0])
         self.dir = extract(str(path))
@@ -39,7 +41,10 @@ class Unit:
         slave = FMU2Slave if self.version == 2 else FMU3Slave
         self.fmu = slave(guid=self.md.guid, unzipDirectory=self.dir,
                          modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate()
+        if intermediate_update is None:
+            self.fmu.instantiate()
+        else:
+            self.fmu.instantiate(intermediateUpdate=intermediate_update)
         for k, v in (start_values or {}).items():
             self.set(k, v)
 

@@ -5,6 +5,7 @@ the 2.0 units: misuse, states, threads."""
 import ctypes
 import os
 import random
+import re
 import subprocess
 import sys
 import threading
@@ -111,7 +112,12 @@ def test_the_two_descriptions_say_the_same(unit):
     assert c3.maxOutputDerivativeOrder == c2.maxOutputDerivativeOrder
     assert c3.canGetAndSetFMUstate and c3.canSerializeFMUstate
     assert c3.canHandleVariableCommunicationStepSize
-    assert not c3.providesIntermediateUpdate and not c3.mightReturnEarlyFromDoStep
+    assert c3.providesIntermediateUpdate == (unit == "RocketPlant") and not c3.mightReturnEarlyFromDoStep
+    # fmpy does not read intermediateUpdate: from the XML itself.
+    with zipfile.ZipFile(FMI3[unit]) as z:
+        xml = z.read("modelDescription.xml").decode()
+    flagged = re.findall(r'<Float64 name="([^"]+)"[^>]*intermediateUpdate="true"', xml)
+    assert flagged == (["beta"] if unit == "RocketPlant" else [])
 
 
 OUTPUTS = ["alpha", "beta", "V", "x", "h", "mach", "q", "thrust", "mass", "gamma", "beta_hold", "downrange",
@@ -601,3 +607,123 @@ def test_the_arrays_read_back_and_start_as_the_bundled_table():
     starts = {v.name: v.start for v in md.modelVariables}
     assert [float(x) for x in starts["aero.CLb"].split()] == list(rows[:, AERO_COLUMNS.index("CLb")])
     r.free()
+
+
+# ------------------------------------------------------------------ intermediate update (RocketPlant)
+
+
+def plant_run(intermediate_update=None, H=1e-2, T=2.0, beta=0.02, holder=None):
+    p = rocketsim.Unit(FMI3["RocketPlant"], "p", {"T0": 50000.0}, intermediate_update=intermediate_update)
+    if holder is not None:
+        holder.append(p)
+    p.initialize(T)
+    p.set("beta", beta)
+    out = []
+    for k in range(int(round(T / H))):
+        p.step(k * H, H)
+        out.append(p.get("x", "V", "alpha", "deviation"))
+    return p, np.array(out)
+
+
+def test_intermediate_updates_that_change_nothing_are_the_held_step():
+    """fmpy's FMU3Slave with an intermediate-update callback: RocketPlant
+    calls it at each inner substep end (9 per 10-ms step at dt = 1 ms) with
+    the time of that point, readable as `time`; a callback that sets nothing
+    leaves the bits of the run without one."""
+    seen, holder = [], []
+
+    def cb(env, tau, set_requested, get_allowed, step_finished, can_return_early, early_req, early_time):
+        seen.append((tau, set_requested, get_allowed, step_finished, can_return_early, holder[0].get("time")[0]))
+
+    p, with_cb = plant_run(cb, holder=holder)
+    _, without = plant_run()
+    assert np.array_equal(with_cb, without)
+    assert len(seen) == 200 * 9
+    assert all(s[1] and s[2] and s[3] and not s[4] for s in seen)
+    assert all(s[0] == s[5] for s in seen)
+    taus = np.array([s[0] for s in seen])
+    assert np.all(np.diff(taus) > 0) and np.allclose(taus[:9], np.arange(1, 10) * 1e-3, rtol=0, atol=1e-15)
+    p.close()
+
+
+def test_inside_the_callback_only_the_plants_beta_can_be_set():
+    """In intermediateUpdateMode: beta is set (and used for the next
+    substeps), a parameter is not, and no step, reset or free is allowed;
+    the step then finishes normally. (Raw calls: fmpy raises on an error
+    status, which a callback cannot pass on.)"""
+    results, holder = {}, []
+
+    def cb(env, tau, *rest):
+        if results:
+            return
+        p = holder[0]
+        dll, c = p.fmu.dll, ctypes.c_void_p(p.fmu.component)
+        one = ctypes.c_size_t(1)
+        set64 = lambda name, x: dll.fmi3SetFloat64(c, (ctypes.c_uint32 * 1)(p.vr[name]), one,
+                                                    (ctypes.c_double * 1)(x), one)
+        results["beta"] = set64("beta", 0.05)
+        results["T0"] = set64("T0", 1.0)
+        b = [ctypes.c_bool() for _ in range(3)]
+        last = ctypes.c_double()
+        results["doStep"] = dll.fmi3DoStep(c, ctypes.c_double(tau), ctypes.c_double(1e-3), True,
+                                           *map(ctypes.byref, b), ctypes.byref(last))
+        results["reset"] = dll.fmi3Reset(c)
+        dll.fmi3FreeInstance(c)
+        results["alive"] = p.get("time")[0] == tau
+
+    p = rocketsim.Unit(FMI3["RocketPlant"], "p", {"T0": 50000.0}, intermediate_update=cb)
+    holder.append(p)
+    p.initialize(1.0)
+    p.set("beta", 0.02)
+    p.step(0.0, 1e-2)
+    assert results == {"beta": 0, "T0": 3, "doStep": 3, "reset": 3, "alive": True}, results
+    assert p.get("beta")[0] == 0.05
+    p.close()
+
+
+def test_the_closed_loop_takes_beta_at_the_plants_substeps():
+    """The FMI 3.0 form of the closed-loop remedies, measured at H = 10 ms,
+    23 kN, 25 s: the master reads beta and its first two derivatives from
+    RocketGuidance (fmi3GetOutputDerivatives) at each communication point
+    and, in RocketPlant's intermediate-update callback, sets beta to their
+    polynomial at the middle of each coming 1-ms substep. The rocket stays
+    within 1.7 mm of its line (measured 1.71e-3 m), as with FMI 2.0's input
+    derivatives (1.7e-3 m), against 0.33 m with beta held over the step;
+    beta_hold, which needs neither, stays the best (2.0e-5 m)."""
+    H, T, dt = 1e-2, 25.0, 1e-3
+
+    def loop(update):
+        g = rocketsim.Unit(FMI3["RocketGuidance"], "g", {"T0": 23000.0})
+        poly = {}
+
+        def cb(env, tau, *rest):
+            s = tau - poly["t"] + 0.5 * dt
+            p.set("beta", poly["b"] + s * (poly["b1"] + 0.5 * s * poly["b2"]))
+
+        p = rocketsim.Unit(FMI3["RocketPlant"], "p", {"T0": 23000.0}, intermediate_update=cb if update else None)
+        g.initialize(T)
+        p.initialize(T)
+        vr = g.vr["beta"]
+        worst = 0.0
+        for k in range(int(round(T / H))):
+            t = k * H
+            b = g.get("beta")[0]
+            b1, b2 = g.fmu.getOutputDerivatives([vr, vr], [1, 2])
+            poly.update(t=t, b=b, b1=b1, b2=b2)
+            s = 0.5 * dt if update else 0.0
+            p.set("beta", b + s * (b1 + 0.5 * s * b2))
+            g.step(t, H)
+            p.step(t, H)
+            worst = max(worst, abs(p.get("deviation")[0]))
+        g.close()
+        p.close()
+        return worst
+
+    updated, held = loop(True), loop(False)
+    derivatives2 = np.max(np.abs(rocketsim.closed_loop_fmpy(step=H, derivatives=True)["deviation"]))
+    hold = np.max(np.abs(rocketsim.closed_loop_fmpy(step=H, hold=True, version=3)["deviation"]))
+    print(f"\nH = 10 ms: intermediate update {updated:.3e} m, FMI 2.0 input derivatives {derivatives2:.3e} m, "
+          f"held {held:.3e} m, beta_hold {hold:.3e} m")
+    assert updated < 2e-3 and updated < 1.1 * derivatives2
+    assert held > 100 * updated
+    assert hold < updated

@@ -188,6 +188,22 @@ impl Plant {
         }
     }
 
+    /// The times its Runge-Kutta substeps would end at on the way to
+    /// `target`, in order, the last `target` itself (none if it is not
+    /// ahead). Flying to each in turn with [`Plant::step_to`] gives the bits
+    /// of one flight to `target` (each is one substep of the same length and
+    /// stage): the points at which a co-simulation can hand the plant a new
+    /// deflection between communication points.
+    pub fn substep_times(&self, target: f64) -> Vec<f64> {
+        let mut out = Vec::new();
+        let mut t = self.t;
+        while let Some(st) = grid::next_stretch(&self.model.vehicle, t, target, self.dt, 0) {
+            out.extend((1..=st.steps).map(|k| st.time(k)));
+            t = st.end;
+        }
+        out
+    }
+
     /// Flies to `target` with the deflection `beta` held. On error the plant
     /// stays at its last good substep.
     pub fn step_to(&mut self, target: f64, beta: f64) -> Result<(), GuidanceError> {

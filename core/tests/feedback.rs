@@ -220,3 +220,31 @@ fn the_command_is_the_pid_of_the_measurement() {
     let v = g.state().v;
     assert_eq!(kappa, g.state().steer.filter[2] / (v * v));
 }
+
+/// Flying to each of the plant's substep times in turn is the one flight to
+/// the target, to the bit, across the thrust breakpoints; and the times are
+/// the substep grid (increasing, at most dt apart, ending on the target).
+#[test]
+fn substep_by_substep_is_the_same_flight() {
+    let model = Arc::new(Model::paper_example(50_000.0).unwrap());
+    let dt = SolverOptions::default().dt;
+    let mut whole = Plant::new(model.clone(), 1.0, dt, 0.01).unwrap();
+    let mut pieces = Plant::new(model, 1.0, dt, 0.01).unwrap();
+    // Steps of 7.3 ms, so that the breakpoints (2.6 s, 3 s) fall inside some.
+    let h = 7.3e-3;
+    for k in 0..600 {
+        let target = (k + 1) as f64 * h;
+        let times = pieces.substep_times(target);
+        assert_eq!(*times.last().unwrap(), target);
+        let mut prev = pieces.time();
+        for &t in &times {
+            assert!(t > prev && t - prev <= dt * (1.0 + 1e-9), "{prev} -> {t}");
+            prev = t;
+            pieces.step_to(t, 0.02).unwrap();
+        }
+        whole.step_to(target, 0.02).unwrap();
+        assert_eq!(whole.state(), pieces.state(), "at {target}");
+    }
+    assert!(whole.time() > 3.0);
+    assert!(pieces.substep_times(pieces.time()).is_empty());
+}

@@ -126,64 +126,122 @@ impl<M: Model> Instance<M> {
     /// `fmi3Error`'s refusals, where `lastSuccessfulTime` is the current
     /// time and nothing moved.
     pub fn do_step(&mut self, t: f64, h: f64) -> (fmi3Status, StepReport) {
-        const F: &str = "fmi3DoStep";
-        let now = self.data.time;
-        let report = |last| StepReport {
+        match self.begin_step(t, h) {
+            Err(refused) => refused,
+            Ok(end) => {
+                let outcome = self.advance(end);
+                self.finish_step(t, end, outcome)
+            }
+        }
+    }
+
+    /// The report of a step that ended at `last`.
+    pub fn report(last: f64) -> StepReport {
+        StepReport {
             event_handling_needed: false,
             terminate_simulation: false,
             early_return: false,
             last_successful_time: last,
-        };
+        }
+    }
+
+    /// fmi3DoStep's checks; gives the end of the step, or the refusal with
+    /// its report.
+    pub fn begin_step(&self, t: f64, h: f64) -> Result<f64, (fmi3Status, StepReport)> {
+        const F: &str = "fmi3DoStep";
+        let now = self.data.time;
+        let refuse = |message: String| Err((self.error(F, &message), Self::report(now)));
         let slack = TIME_SLACK * now.abs().max(1.0);
         if !(h.is_finite() && h > 0.0) {
-            let s = self.error(
-                F,
-                &format!("communicationStepSize = {h} must be finite and > 0"),
-            );
-            return (s, report(now));
+            return refuse(format!(
+                "communicationStepSize = {h} must be finite and > 0"
+            ));
         }
         if !t.is_finite() || (t - now).abs() > slack {
-            let s = self.error(
-                F,
-                &format!("expected currentCommunicationPoint = {now} but was {t}"),
-            );
-            return (s, report(now));
+            return refuse(format!(
+                "expected currentCommunicationPoint = {now} but was {t}"
+            ));
         }
         let end = t + h;
         if let Some(stop) = self.data.stop_time
             && end > stop + TIME_SLACK * stop.abs().max(1.0)
         {
-            let s = self.error(
-                F,
-                &format!(
-                    "the step to {end} passes the stop time {stop} set by fmi3EnterInitializationMode"
-                ),
-            );
-            return (s, report(now));
+            return refuse(format!(
+                "the step to {end} passes the stop time {stop} set by fmi3EnterInitializationMode"
+            ));
         }
-        match self.step(now, end - now) {
-            StepOutcome::Done => {
-                self.data.time = end;
-                self.data.last_successful_time = end;
-                (fmi3Status::fmi3OK, report(end))
-            }
+        Ok(end)
+    }
+
+    /// The model from the current time to `to`; on success the instance is
+    /// at `to`.
+    pub fn advance(&mut self, to: f64) -> StepOutcome {
+        let now = self.data.time;
+        let outcome = self.step(now, to - now);
+        if outcome == StepOutcome::Done {
+            self.data.time = to;
+            self.data.last_successful_time = to;
+        }
+        outcome
+    }
+
+    /// The status and report of a step from `t` to `end` that ended with
+    /// `outcome`. A discarded step leaves the instance in stepMode at the
+    /// point the model reached (the importer may go on from there or restore
+    /// a state); an error moves it to the error state.
+    pub fn finish_step(
+        &mut self,
+        t: f64,
+        end: f64,
+        outcome: StepOutcome,
+    ) -> (fmi3Status, StepReport) {
+        const F: &str = "fmi3DoStep";
+        match outcome {
+            StepOutcome::Done => (fmi3Status::fmi3OK, Self::report(end)),
             StepOutcome::Discard { reached, reason } => {
-                // The instance stays in stepMode at `reached`: the importer
-                // may retry from there or restore a state.
                 self.data.time = reached;
                 self.data.last_successful_time = reached;
+                self.data.state = MachineState::StepMode;
                 self.log().log(
                     fmi_unit::Status::Discard,
                     LOG_DISCARD,
                     &format!("{F}: step from {t} to {end} discarded at t = {reached}: {reason}"),
                 );
-                (fmi3Status::fmi3Discard, report(reached))
+                (fmi3Status::fmi3Discard, Self::report(reached))
             }
             StepOutcome::Error(e) => {
                 self.data.state = MachineState::Error;
-                (self.error(F, &e), report(now))
+                let now = self.data.time;
+                (self.error(F, &e), Self::report(now))
             }
         }
+    }
+
+    /// The inner points of the step to `end` at which the importer's
+    /// intermediate-update callback is called, if the importer gave one and
+    /// the unit has inputs to set there (FMI 3.0 section 4.3.3): the model's
+    /// points strictly between now and `end`, increasing (any other is
+    /// dropped). `None`: the step runs in one piece.
+    pub fn intermediate_plan(&self, end: f64) -> Option<Vec<f64>> {
+        if !self.intermediate_update_wanted() || M::info().intermediate_update.is_empty() {
+            return None;
+        }
+        let now = self.data.time;
+        let mut last = now;
+        let inner: Vec<f64> = self
+            .data
+            .model
+            .intermediate_points(now, end - now)
+            .into_iter()
+            .filter(|p| {
+                let keep = *p > last && *p < end;
+                if keep {
+                    last = *p;
+                }
+                keep
+            })
+            .collect();
+        (!inner.is_empty()).then_some(inner)
     }
 
     /// fmi3GetFMUState: a copy of everything but the importer's callbacks

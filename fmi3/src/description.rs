@@ -54,7 +54,10 @@ pub fn capabilities(info: &ModelInfo) -> Vec<(&'static str, String)> {
             "maxOutputDerivativeOrder",
             info.max_output_derivative_order.to_string(),
         ),
-        ("providesIntermediateUpdate", f(false)),
+        (
+            "providesIntermediateUpdate",
+            f(!info.intermediate_update.is_empty()),
+        ),
         ("mightReturnEarlyFromDoStep", f(false)),
         ("canReturnEarlyAfterIntermediateUpdate", f(false)),
         ("hasEventMode", f(false)),
@@ -167,6 +170,9 @@ pub fn model_description(info: &ModelInfo) -> String {
             e.push_attribute(("variability", variability(v.variability)));
             if let Some(init) = v.initial() {
                 e.push_attribute(("initial", init));
+            }
+            if info.intermediate_update.contains(&v.vr) {
+                e.push_attribute(("intermediateUpdate", "true"));
             }
             let mut string_start = None;
             match v.kind {

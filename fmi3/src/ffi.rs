@@ -26,7 +26,9 @@
 
 use crate::cosim::StepReport;
 use crate::description::LOG_ERROR;
-use crate::instance::{Data, Instance, Log, Logger, Model, Type3, deserialize, serialize};
+use crate::instance::{
+    Data, Instance, Log, Logger, Model, StepOutcome, Type3, deserialize, serialize,
+};
 use crate::state::{self, MachineState};
 use crate::types::*;
 use std::ffi::{CStr, CString, c_char};
@@ -39,6 +41,9 @@ const SNAP_COOKIE: u64 = 0x464d_4933_534e_4150; // "FMI3SNAP"
 pub struct Boxed<M: Model> {
     cookie: u64,
     inst: Instance<M>,
+    /// The importer's intermediate-update callback and its environment.
+    update: fmi3IntermediateUpdateCallback,
+    environment: fmi3InstanceEnvironment,
 }
 
 /// The box behind `fmi3FMUState`.
@@ -319,7 +324,7 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
     _n_required_intermediate: usize,
     environment: fmi3InstanceEnvironment,
     log: fmi3LogMessageCallback,
-    _intermediate_update: fmi3IntermediateUpdateCallback,
+    intermediate_update: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
     const F: &str = "fmi3InstantiateCoSimulation";
     let r = catch_unwind(|| {
@@ -340,13 +345,18 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
                     logging_on != 0,
                     M::info().log_categories.len(),
                 );
-                let inst = Instance::<M>::new(logger, resources);
+                let mut inst = Instance::<M>::new(logger, resources);
                 for w in warnings {
                     inst.warning(F, &w);
+                }
+                if intermediate_update.is_some() {
+                    inst.want_intermediate_update();
                 }
                 Box::into_raw(Box::new(Boxed {
                     cookie: COOKIE,
                     inst,
+                    update: intermediate_update,
+                    environment,
                 })) as fmi3Instance
             }
             Err(message) => refuse::<M>(environment, log, F, &message),
@@ -357,7 +367,16 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
 
 pub unsafe fn fmi3FreeInstance<M: Model>(c: fmi3Instance) {
     // SAFETY: see `get`.
-    if unsafe { get::<M>(c) }.is_none() {
+    let Some(inst) = (unsafe { get::<M>(c) }) else {
+        return;
+    };
+    if inst.data.state == MachineState::IntermediateUpdateMode {
+        // Inside its own fmi3DoStep: freeing it would pull the step's
+        // instance from under it.
+        inst.error(
+            "fmi3FreeInstance",
+            "not allowed during an intermediate update (from the callback of fmi3DoStep); the call was ignored",
+        );
         return;
     }
     let _ = catch_unwind(|| {
@@ -922,7 +941,12 @@ pub unsafe fn fmi3DoStep<M: Model>(
     last_successful_time: *mut f64,
 ) -> fmi3Status {
     const F: &str = "fmi3DoStep";
-    guarded!(c, "fmi3DoStep", |inst| {
+    const STEP: u16 = MachineState::StepMode as u16;
+    // The checks, and the step in one piece unless the importer takes
+    // intermediate updates.
+    let mut report = None;
+    let mut plan = None;
+    let status = guarded!(c, "fmi3DoStep", |inst| {
         let outs = [
             ("eventHandlingNeeded", event_handling_needed.is_null()),
             ("terminateSimulation", terminate_simulation.is_null()),
@@ -932,17 +956,124 @@ pub unsafe fn fmi3DoStep<M: Model>(
         if let Some((what, _)) = outs.iter().find(|(_, null)| *null) {
             return inst.error(F, &format!("{what} is NULL"));
         }
-        let (status, r): (fmi3Status, StepReport) = inst.do_step(t, h);
+        let end = match inst.begin_step(t, h) {
+            Ok(end) => end,
+            Err((s, r)) => {
+                report = Some(r);
+                return s;
+            }
+        };
+        match inst.intermediate_plan(end) {
+            Some(points) => {
+                plan = Some((points, end));
+                fmi3Status::fmi3OK
+            }
+            None => {
+                let outcome = inst.advance(end);
+                let (s, r) = inst.finish_step(t, end, outcome);
+                report = Some(r);
+                s
+            }
+        }
+    });
+    if let Some((points, end)) = plan {
+        // Piece by piece, the importer's callback at each inner point. No
+        // reference to the instance is held across the callback: the
+        // importer gets and sets through this unit's functions from inside
+        // it (in intermediateUpdateMode, where only the inputs of
+        // intermediate_update can be set and no step, reset, state
+        // restore or free is allowed).
+        for tau in points.iter().copied().chain([end]) {
+            let mut piece = None;
+            let s = guard::<M>(c, F, STEP, |inst| {
+                let outcome = inst.advance(tau);
+                if outcome == StepOutcome::Done && tau < end {
+                    inst.data.state = MachineState::IntermediateUpdateMode;
+                    return fmi3Status::fmi3OK;
+                }
+                let (s, r) = inst.finish_step(t, end, outcome);
+                piece = Some(r);
+                s
+            });
+            if piece.is_some() || s != fmi3Status::fmi3OK {
+                report = piece;
+                return finish_do_step(
+                    s,
+                    report,
+                    event_handling_needed,
+                    terminate_simulation,
+                    early_return,
+                    last_successful_time,
+                );
+            }
+            // SAFETY: a valid instance (the guard above found it); the box's
+            // callback fields are read by value, and no reference into the
+            // box lives on.
+            let (update, environment) = unsafe {
+                let b = &*(c as *const Boxed<M>);
+                (b.update, b.environment)
+            };
+            if let Some(f) = update {
+                let (mut early, mut early_time) = (0u8, tau);
+                // SAFETY: the importer's callback with its environment and
+                // two writable out-arguments; it may call back into this
+                // unit, which finds the instance through its pointer.
+                unsafe {
+                    f(
+                        environment,
+                        tau,
+                        true,
+                        true,
+                        true,
+                        false,
+                        &mut early,
+                        &mut early_time,
+                    )
+                };
+            }
+            const UPDATE: u16 = MachineState::IntermediateUpdateMode as u16;
+            guard::<M>(c, F, UPDATE, |inst| {
+                inst.data.state = MachineState::StepMode;
+                fmi3Status::fmi3OK
+            });
+        }
+    }
+    finish_do_step(
+        status,
+        report,
+        event_handling_needed,
+        terminate_simulation,
+        early_return,
+        last_successful_time,
+    )
+}
+
+/// Writes fmi3DoStep's out-arguments (if the step got as far as a report)
+/// and gives its status.
+fn finish_do_step(
+    status: fmi3Status,
+    report: Option<StepReport>,
+    event_handling_needed: *mut bool,
+    terminate_simulation: *mut bool,
+    early_return: *mut bool,
+    last_successful_time: *mut f64,
+) -> fmi3Status {
+    if let Some(r) = report
+        && !(event_handling_needed.is_null()
+            || terminate_simulation.is_null()
+            || early_return.is_null()
+            || last_successful_time.is_null())
+    {
         // SAFETY: the four out-arguments are the importer's variables,
-        // checked non-NULL above.
+        // checked non-NULL.
         unsafe {
             *event_handling_needed = r.event_handling_needed;
             *terminate_simulation = r.terminate_simulation;
             *early_return = r.early_return;
             *last_successful_time = r.last_successful_time;
         }
-        status
-    })
+    }
+    status
 }
 
 /// The one list of the 75 FMI 3.0 functions, with their C prototypes:

@@ -181,6 +181,9 @@ pub struct Instance<M: Model> {
     /// Value reference → the variable (value references are unique across
     /// types in FMI 3.0), built once so that a get or set looks up in O(1).
     index: Vec<Option<Entry>>,
+    /// Whether the importer gave an intermediate-update callback (the
+    /// callback itself is kept by `ffi`).
+    intermediate: bool,
 }
 
 /// What a value reference names.
@@ -246,9 +249,20 @@ impl<M: Model> Instance<M> {
             resources,
             strings: Vec::new(),
             index: build_index(M::info()),
+            intermediate: false,
         };
         inst.apply_start_values();
         inst
+    }
+
+    /// Notes that the importer gave an intermediate-update callback.
+    pub fn want_intermediate_update(&mut self) {
+        self.intermediate = true;
+    }
+
+    /// Whether the importer gave an intermediate-update callback.
+    pub fn intermediate_update_wanted(&self) -> bool {
+        self.intermediate
     }
 
     fn apply_start_values(&mut self) {
@@ -614,6 +628,20 @@ impl<M: Model> Instance<M> {
             },
             Entry::Scalar(v) => v,
         };
+        if s == MachineState::IntermediateUpdateMode
+            && !M::info().intermediate_update.contains(&v.vr)
+        {
+            return Err(format!(
+                "'{}' cannot be set during an intermediate update (only {:?} can)",
+                v.name,
+                M::info()
+                    .intermediate_update
+                    .iter()
+                    .filter_map(|vr| M::info().variables.iter().find(|x| x.vr == *vr))
+                    .map(|x| x.name)
+                    .collect::<Vec<_>>()
+            ));
+        }
         if matches!(
             s,
             MachineState::ConfigurationMode | MachineState::ReconfigurationMode

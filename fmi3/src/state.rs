@@ -140,7 +140,7 @@ pub const ALLOWED: &[(&str, u16)] = &[
     ("fmi3ExitInitializationMode", S::InitializationMode as u16),
     ("fmi3EnterEventMode", NEVER),
     ("fmi3Terminate", mask(&[S::EventMode, S::StepMode])),
-    ("fmi3Reset", ANY),
+    ("fmi3Reset", ANY & !(S::IntermediateUpdateMode as u16)),
     ("fmi3GetFloat32", GET),
     ("fmi3GetFloat64", GET),
     ("fmi3GetInt8", GET),

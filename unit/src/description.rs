@@ -248,6 +248,10 @@ pub struct ModelInfo {
     pub max_output_derivative_order: u32,
     /// `canInterpolateInputs` (FMI 2.0 only; false: fmi2SetRealInputDerivatives refused).
     pub can_interpolate_inputs: bool,
+    /// The inputs the importer may set during an FMI 3.0 intermediate update
+    /// (at the points of [`crate::Model::intermediate_points`]); not empty:
+    /// `providesIntermediateUpdate="true"`.
+    pub intermediate_update: &'static [u32],
     /// The GUID, once computed: write `GuidCache::new()`.
     pub guid_cache: GuidCache,
 }
@@ -291,7 +295,7 @@ impl ModelInfo {
     /// shortest exact form): the text the GUID hashes.
     fn canonical_text(&self) -> String {
         format!(
-            "fmi-unit description 1\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}",
+            "fmi-unit description 1\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}\n{:?}",
             self.model_identifier,
             self.description,
             self.version,
@@ -305,6 +309,7 @@ impl ModelInfo {
             self.about_html,
             self.max_output_derivative_order,
             self.can_interpolate_inputs,
+            self.intermediate_update,
         )
     }
 
@@ -358,6 +363,17 @@ impl ModelInfo {
                         a.0, b.0, a.1
                     ));
                 }
+            }
+        }
+        for vr in self.intermediate_update {
+            if !self
+                .variables
+                .iter()
+                .any(|v| v.vr == *vr && v.causality == Causality::Input)
+            {
+                return Err(format!(
+                    "{id}: value reference {vr} is set in intermediate updates but is no input"
+                ));
             }
         }
         for a in self.arrays {

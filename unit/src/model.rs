@@ -103,6 +103,15 @@ pub trait Model: Clone + Send + 'static {
     /// Sets the `order`-th derivative of the Real input `vr` for the next
     /// step (called only for pairs [`Model::interpolates`] accepts).
     fn set_input_derivative(&mut self, _vr: u32, _order: i32, _value: f64) {}
+    /// The points of a step from `t` over `h` (absolute times, increasing,
+    /// the last `t + h`) between which the model can take new inputs: FMI
+    /// 3.0's intermediate update, for the inputs of
+    /// [`ModelInfo::intermediate_update`]. Stepping from point to point with
+    /// [`Model::do_step`], inputs unchanged, must give the bits of the one
+    /// step. The default: the end only.
+    fn intermediate_points(&self, t: f64, h: f64) -> Vec<f64> {
+        vec![t + h]
+    }
     /// The length of the array dimension `vr` (a [`ModelInfo::dimensions`]
     /// value reference; FMI 3.0 only).
     fn dimension(&self, _vr: u32) -> u64 {

@@ -314,6 +314,7 @@ the canard deflection beta(t), incidence alpha(t) and speed V(t) through the pow
     about_html: ABOUT,
     max_output_derivative_order: 2,
     can_interpolate_inputs: false,
+    intermediate_update: &[],
     dimensions: &rocket_fmu_common::AERO_DIMENSIONS,
     arrays: &rocket_fmu_common::AERO_ARRAYS,
     guid_cache: GuidCache::new(),

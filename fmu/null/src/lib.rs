@@ -55,6 +55,7 @@ pub static INFO: ModelInfo = ModelInfo {
     about_html: "<p>A unit that does no work, as the floor of benchmarks.</p>",
     max_output_derivative_order: 0,
     can_interpolate_inputs: false,
+    intermediate_update: &[],
     dimensions: &[],
     arrays: &[],
     guid_cache: GuidCache::new(),

@@ -77,7 +77,7 @@ const OWN: [Variable; 11] = [
         "beta",
         vr::BETA,
         of_unit(Some(0.0), Unit::Rad),
-        "Canard deflection: held constant over each communication step, or, with its derivatives set (fmi2SetRealInputDerivatives, orders 1 and 2), the polynomial they give over that step",
+        "Canard deflection: held constant over each communication step, or, with its derivatives set (fmi2SetRealInputDerivatives, orders 1 and 2), the polynomial they give over that step; FMI 3.0: also set at each internal substep through intermediate update",
     ),
     output(
         "x",
@@ -151,8 +151,11 @@ pub static INFO: ModelInfo = ModelInfo {
 gamma, pitch attitude theta_b, pitch rate q; alpha = theta_b - gamma) written from the force and moment balance, with thrust
 along the body axis and the same aerodynamic, mass, thrust and atmosphere models as RocketGuidance. The canard deflection
 <code>beta</code> is held constant over each <code>fmi2DoStep</code> (zero-order hold), or, when the master sets its first and
-second derivatives (<code>fmi2SetRealInputDerivatives</code>; they hold for that one step), follows the polynomial they give;
-the step is integrated by classical RK4 in
+second derivatives (<code>fmi2SetRealInputDerivatives</code>; they hold for that one step), follows the polynomial they give.
+FMI 3.0 has no input derivatives: there, an importer that passes an intermediate-update callback to
+<code>fmi3InstantiateCoSimulation</code> is called at the end of each internal substep inside <code>fmi3DoStep</code> and may
+set <code>beta</code> for the substeps that follow (<code>providesIntermediateUpdate</code>); without one, beta is held.
+The step is integrated by classical RK4 in
 substeps no larger than <code>dt</code>, landing on the thrust breakpoints. <code>thrustFactor</code> scales the thrust.
 The rocket starts on the commanded path (<code>pathTable</code>, or the line at theta) at x0 with speed V0, flight path
 gamma = theta(x0), pitch rate q0 and the trimmed incidence of the nominal rocket. <code>deviation</code> is the signed normal
@@ -161,6 +164,7 @@ the arc length of its foot.
 Approximations: flat Earth, constant g, no jet damping, aerodynamics linear in alpha and beta.</p>"#,
     max_output_derivative_order: 0,
     can_interpolate_inputs: true,
+    intermediate_update: &[vr::BETA],
     dimensions: &rocket_fmu_common::AERO_DIMENSIONS,
     arrays: &rocket_fmu_common::AERO_ARRAYS,
     guid_cache: GuidCache::new(),
@@ -317,6 +321,21 @@ impl Model for RocketPlant {
 
     fn set_input_derivative(&mut self, _r: u32, order: i32, value: f64) {
         self.beta_rates[order as usize - 1] = value;
+    }
+
+    /// The plant's Runge-Kutta substep ends (at most `dt` apart, on the
+    /// thrust breakpoints): an FMI 3.0 importer with an intermediate-update
+    /// callback may set `beta` at each, for the substeps that follow.
+    fn intermediate_points(&self, t: f64, h: f64) -> Vec<f64> {
+        match &self.run {
+            Some(run) => run
+                .plant
+                .substep_times(t + h - run.start_time)
+                .into_iter()
+                .map(|s| s + run.start_time)
+                .collect(),
+            None => vec![t + h],
+        }
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome {
