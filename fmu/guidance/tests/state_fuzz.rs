@@ -1,6 +1,7 @@
-//! The serialized-state decoder against arbitrary and mutated bytes
-//! (proptest): it never panics, refuses what it did not write, and decodes a
-//! valid state whose payload was mutated either to an error or to a model.
+//! The serialized-state decoders of both layers (FMI 2.0 and 3.0) against
+//! arbitrary and mutated bytes (proptest): they never panic, refuse what they
+//! did not write (each the other's states too), and decode a valid state
+//! whose payload was mutated either to an error or to a model.
 
 use fmi2_slave::Model;
 use fmi2_slave::instance::deserialize;
@@ -40,12 +41,31 @@ fn valid() -> &'static (Vec<u8>, Vec<u8>) {
     })
 }
 
+/// The same instance's state through the FMI 3.0 layer.
+fn valid3() -> &'static Vec<u8> {
+    static V: OnceLock<Vec<u8>> = OnceLock::new();
+    V.get_or_init(|| {
+        let (whole, _) = valid();
+        let d2 = deserialize::<RocketGuidance>(whole).unwrap();
+        let data = fmi3_slave::instance::Data {
+            state: fmi3_slave::state::MachineState::StepMode,
+            model: d2.model,
+            time: d2.time,
+            start_time: d2.start_time,
+            stop_time: d2.stop_time,
+            last_successful_time: d2.last_successful_time,
+        };
+        fmi3_slave::instance::serialize(&data)
+    })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 20_000, failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn arbitrary_bytes_are_refused(b in proptest::collection::vec(any::<u8>(), 0..2000)) {
         prop_assert!(deserialize::<RocketGuidance>(&b).is_err());
+        prop_assert!(fmi3_slave::instance::deserialize::<RocketGuidance>(&b).is_err());
         let _ = RocketGuidance::from_bytes(&b);
     }
 
@@ -67,6 +87,29 @@ proptest! {
         }
         let _ = RocketGuidance::from_bytes(&m);
     }
+
+    #[test]
+    fn mutated_fmi3_states_are_refused(edits in proptest::collection::vec((any::<usize>(), any::<u8>()), 1..6)) {
+        let mut w = valid3().clone();
+        for &(p, b) in &edits {
+            let i = p % w.len();
+            w[i] ^= b.max(1);
+        }
+        prop_assert!(fmi3_slave::instance::deserialize::<RocketGuidance>(&w).is_err());
+    }
+}
+
+#[test]
+fn each_layer_reads_its_own_states_only() {
+    let (whole, _) = valid();
+    let three = valid3();
+    let d = fmi3_slave::instance::deserialize::<RocketGuidance>(three).unwrap();
+    assert_eq!(d.state, fmi3_slave::state::MachineState::StepMode);
+    assert_eq!(d.time, 0.5);
+    let e = fmi3_slave::instance::deserialize::<RocketGuidance>(whole).unwrap_err();
+    assert!(e.contains("bad magic bytes") && e.contains("FMI2 layer"), "{e}");
+    let e = deserialize::<RocketGuidance>(three).unwrap_err();
+    assert!(e.contains("FMI3 layer"), "{e}");
 }
 
 #[test]
