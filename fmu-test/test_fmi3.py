@@ -43,6 +43,17 @@ def test_validation_finds_no_problems(unit):
 
 
 @pytest.mark.parametrize("unit", UNITS)
+def test_fmutool_check_is_clean(unit):
+    """fmu_manipulation_toolbox's checks, a second validator (its own XML
+    schema and semantic rules)."""
+    fmutool = os.path.join(os.path.dirname(sys.executable), "fmutool")
+    r = subprocess.run([fmutool, "-input", str(FMI3[unit]), "-check"], capture_output=True, text=True)
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out
+    assert "compliant with FMI-3.0" in out and "No semantic error against the FMI-3 standard." in out, out
+
+
+@pytest.mark.parametrize("unit", UNITS)
 def test_every_function_of_the_header_is_exported_and_the_layout_is_3_0(unit, tmp_path):
     functions = header_functions()
     assert len(functions) == 75
