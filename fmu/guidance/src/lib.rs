@@ -1,8 +1,9 @@
-//! # RocketGuidance: the command law as an FMI 2.0 Co-Simulation unit
+//! # RocketGuidance: the command law as an FMI 2.0 and 3.0 Co-Simulation unit
 //!
 //! Wraps [`rocket_guidance::guidance::Guidance`] behind the safe
-//! [`fmi2_slave::Model`] contract; the FMI layer (`fmi2-slave`) does the C ABI,
-//! the state machine, logging and snapshots. This crate knows the variables and
+//! [`fmi_unit::Model`] contract; the FMI layers (`fmi2-slave`, `fmi3-slave`,
+//! both exported by this one cdylib) do the C ABI, the state machine, logging
+//! and snapshots. This crate knows the variables and
 //! maps them onto the library's public API; it computes no physics itself.
 //!
 //! Time: the unit's time τ counts from ignition, which happens at the

@@ -1,4 +1,4 @@
-//! # RocketPlant: the rocket itself, an FMI 2.0 Co-Simulation unit
+//! # RocketPlant: the rocket itself, an FMI 2.0 and 3.0 Co-Simulation unit
 //!
 //! Flies [`rocket_guidance::plant::Plant`] (a planar rigid body from the force
 //! and moment balance, the same aerodynamic, mass, thrust and atmosphere models
@@ -12,6 +12,9 @@
 //!   follows `β + β' τ + β'' τ²/2` (τ from the communication point) over
 //!   that step. The derivatives hold for one step: after each `fmi2DoStep`
 //!   they are 0 again, so a master that stops sending them gets the hold.
+//!   FMI 3.0 has no input derivatives: there an importer that gave an
+//!   intermediate-update callback may set `beta` at each inner substep end
+//!   ([`fmi_unit::Model::intermediate_points`]).
 //!   The step is integrated by classical RK4 in substeps no larger than `dt`,
 //!   landing on t_a − t_tr and t_a.
 //! * `thrustFactor` scales the thrust (the mass flow is unchanged): a mismatch
