@@ -107,7 +107,10 @@ fn each_layer_reads_its_own_states_only() {
     assert_eq!(d.state, fmi3_slave::state::MachineState::StepMode);
     assert_eq!(d.time, 0.5);
     let e = fmi3_slave::instance::deserialize::<RocketGuidance>(whole).unwrap_err();
-    assert!(e.contains("bad magic bytes") && e.contains("FMI2 layer"), "{e}");
+    assert!(
+        e.contains("bad magic bytes") && e.contains("FMI2 layer"),
+        "{e}"
+    );
     let e = deserialize::<RocketGuidance>(three).unwrap_err();
     assert!(e.contains("FMI3 layer"), "{e}");
 }
