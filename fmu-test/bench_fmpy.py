@@ -1,6 +1,8 @@
 """fmpy figures for the benchmark (benches/figures.rs runs this): µs per step of
 a raw FMU2Slave loop (doStep + getReal of three outputs) for RocketGuidance and
-NullUnit (the floor), and simulate_fmu for the whole example. Prints JSON."""
+NullUnit (the floor), and simulate_fmu for the whole example. Prints JSON.
+`bench_fmpy.py fmi3`: the same raw loop through FMU2Slave and FMU3Slave (the
+FMI 2.0 and 3.0 FMUs of the same binaries), interleaved."""
 import json
 import shutil
 import statistics
@@ -10,6 +12,7 @@ from pathlib import Path
 
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 
 FMU_DIR = Path(__file__).resolve().parent.parent / "target" / "fmu"
 
@@ -19,10 +22,16 @@ def raw_loop(path, outputs, steps=25000, h=1e-3, split=False):
     d = extract(str(path))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     refs = [vr[n] for n in outputs]
-    f = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bench")
+    three = md.fmiVersion.startswith("3")
+    slave = FMU3Slave if three else FMU2Slave
+    f = slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bench")
     f.instantiate()
-    f.setupExperiment(startTime=0.0)
-    f.enterInitializationMode()
+    if three:
+        f.enterInitializationMode(startTime=0.0)
+        f.getReal = f.getFloat64
+    else:
+        f.setupExperiment(startTime=0.0)
+        f.enterInitializationMode()
     f.exitInitializationMode()
     t0 = time.perf_counter()
     if split:
@@ -74,6 +83,18 @@ def loop_step(feedback, steps=5000, h=1e-2):
 
 
 def main():
+    if len(sys.argv) > 1 and sys.argv[1] == "fmi3":
+        runs = {k: [] for k in ["guidance2", "guidance3", "null2", "null3"]}
+        for _ in range(7):
+            runs["guidance2"].append(raw_loop(FMU_DIR / "RocketGuidance.fmu", ["alpha", "beta", "V"]))
+            runs["guidance3"].append(raw_loop(FMU_DIR / "fmi3" / "RocketGuidance.fmu", ["alpha", "beta", "V"]))
+            runs["null2"].append(raw_loop(FMU_DIR / "NullUnit.fmu", ["y", "y", "y"]))
+            runs["null3"].append(raw_loop(FMU_DIR / "fmi3" / "NullUnit.fmu", ["y", "y", "y"]))
+        med = {k: statistics.median(v) for k, v in runs.items()}
+        med["guidance_ratio_3_to_2"] = med["guidance3"] / med["guidance2"]
+        med["null_ratio_3_to_2"] = med["null3"] / med["null2"]
+        print(json.dumps(med))
+        return
     if len(sys.argv) > 1 and sys.argv[1] == "loop":
         off, on = [], []
         for _ in range(7):
