@@ -444,7 +444,7 @@ pub unsafe fn fmi3GetFloat64<M: Model>(
 }
 
 /// fmi3GetInt32 and fmi3GetInt64: integers and enumerations.
-unsafe fn get_integers<M: Model, T: TryFrom<i64> + Copy>(
+unsafe fn get_integers<M: Model, T: From<i32> + Copy>(
     c: fmi3Instance,
     (func, mask): (&'static str, u16),
     ty: Type3,
@@ -458,17 +458,7 @@ unsafe fn get_integers<M: Model, T: TryFrom<i64> + Copy>(
         let vrs = tri!(unsafe { slice(inst, func, "valueReferences[]", vr, n) });
         // SAFETY: as above, writable.
         let out = tri!(unsafe { slice_mut(inst, func, "values[]", values, n_values) });
-        let mut wide = vec![0i64; out.len()];
-        let s = inst.get_integers(func, ty, vrs, &mut wide);
-        if s == fmi3Status::fmi3OK {
-            for (o, w) in out.iter_mut().zip(wide) {
-                // The unit's integers are i32: they fit both types.
-                if let Ok(x) = T::try_from(w) {
-                    *o = x;
-                }
-            }
-        }
-        s
+        inst.get_integers(func, ty, vrs, out)
     })
 }
 

@@ -416,35 +416,37 @@ impl<M: Model> Instance<M> {
     /// The Float64 entries of `vrs` and the number of values they take
     /// together; a refusal names the first wrong one, and an array whose
     /// length `n_values` does not match.
-    fn float64_entries(
-        &self,
+    fn float64_entries<'v>(
+        &'v self,
         func: &str,
-        vrs: &[u32],
+        vrs: &'v [u32],
         n_values: usize,
-    ) -> Result<Vec<Entry>, fmi3Status> {
-        let mut entries = Vec::with_capacity(vrs.len());
+    ) -> Result<impl Iterator<Item = Entry> + 'v, fmi3Status> {
+        // Two passes over the value references (check and count, then the
+        // caller's), so that a get or set allocates nothing.
         let mut total = 0;
         for vr in vrs {
             let e = self
                 .lookup(Type3::Float64, *vr)
                 .map_err(|e| self.error(func, &e))?;
             total += self.length(e);
-            entries.push(e);
         }
+        let entries = vrs
+            .iter()
+            .filter_map(|vr| self.lookup(Type3::Float64, *vr).ok());
         if total != n_values {
             let arrays: Vec<String> = entries
-                .iter()
                 .filter_map(|e| match e {
                     Entry::Array(a) => Some(format!(
                         "{} has {} values ({} = {})",
                         a.name,
-                        self.length(*e),
+                        self.length(e),
                         M::info()
                             .dimensions
                             .iter()
                             .find(|d| d.vr == a.dimension)
                             .map_or("its dimension", |d| d.name),
-                        self.length(*e)
+                        self.length(e)
                     )),
                     _ => None,
                 })
@@ -543,7 +545,14 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi3GetInt32 (integers) and fmi3GetInt64 (enumerations).
-    pub fn get_integers(&self, func: &str, ty: Type3, vrs: &[u32], out: &mut [i64]) -> fmi3Status {
+    /// The values are the model's `i32`s, which fit both types.
+    pub fn get_integers<T: From<i32>>(
+        &self,
+        func: &str,
+        ty: Type3,
+        vrs: &[u32],
+        out: &mut [T],
+    ) -> fmi3Status {
         if let Err(s) = self.count(func, vrs, out.len()) {
             return s;
         }
@@ -553,7 +562,7 @@ impl<M: Model> Instance<M> {
             }
         }
         for (vr, o) in vrs.iter().zip(out) {
-            *o = self.data.model.get_integer(*vr) as i64;
+            *o = T::from(self.data.model.get_integer(*vr));
         }
         fmi3Status::fmi3OK
     }
@@ -682,15 +691,18 @@ impl<M: Model> Instance<M> {
     /// length); all values checked first, then all set, so a refused call
     /// changes nothing.
     pub fn set_float64(&mut self, func: &str, vrs: &[u32], values: &[f64]) -> fmi3Status {
-        let entries = match self
+        if let Err(s) = self
             .float64_entries(func, vrs, values.len())
-            .and_then(|e| self.check_set(func, Type3::Float64, vrs).map(|()| e))
+            .map(|_| ())
+            .and_then(|()| self.check_set(func, Type3::Float64, vrs))
         {
-            Ok(e) => e,
-            Err(s) => return s,
-        };
+            return s;
+        }
         let mut at = 0;
-        for e in entries {
+        for vr in vrs {
+            let Ok(e) = self.lookup(Type3::Float64, *vr) else {
+                continue;
+            };
             let n = self.length(e);
             let m = &mut self.data.model;
             match e {

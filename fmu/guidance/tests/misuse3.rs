@@ -23,8 +23,15 @@ use std::sync::Mutex;
 /// The log of the instance under test (one test thread touches it).
 static LOG: Mutex<Vec<(i32, String)>> = Mutex::new(Vec::new());
 
-unsafe extern "C" fn logger(_: *mut c_void, status: fmi3Status, _: fmi3String, message: fmi3String) {
-    let m = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
+unsafe extern "C" fn logger(
+    _: *mut c_void,
+    status: fmi3Status,
+    _: fmi3String,
+    message: fmi3String,
+) {
+    let m = unsafe { CStr::from_ptr(message) }
+        .to_string_lossy()
+        .into_owned();
     LOG.lock().unwrap().push((status as i32, m));
 }
 
@@ -181,7 +188,9 @@ fn instantiate() -> fmi3Instance {
 }
 
 fn enter_init(c: fmi3Instance) -> fmi3Status {
-    unsafe { fmi3_slave::ffi::fmi3EnterInitializationMode::<RocketGuidance>(c, 0, 0.0, 0.0, 1, 10.0) }
+    unsafe {
+        fmi3_slave::ffi::fmi3EnterInitializationMode::<RocketGuidance>(c, 0, 0.0, 0.0, 1, 10.0)
+    }
 }
 
 fn exit_init(c: fmi3Instance) -> fmi3Status {
@@ -304,18 +313,20 @@ fn every_function_in_every_state_with_every_fault() {
                 if fault == Fault::NullWithCount && allowed(name, state) {
                     // A count of 1 with NULL arrays is never a valid call
                     // of a function that takes arrays.
-                    let takes_arrays = [
-                        "Get", "Set", "Serialize", "Deserialize", "Output",
-                    ]
-                    .iter()
-                    .any(|p| name.starts_with(&format!("fmi3{p}")))
+                    let takes_arrays = ["Get", "Set", "Serialize", "Deserialize", "Output"]
+                        .iter()
+                        .any(|p| name.starts_with(&format!("fmi3{p}")))
                         && !name.ends_with("FMUState")
                         && !name.contains("SerializedFMUStateSize");
                     if takes_arrays {
                         assert_eq!(status, fmi3Status::fmi3Error, "{what}");
                     }
                 }
-                assert_eq!(fly(c), clean, "{what}: the instance left the clean trajectory");
+                assert_eq!(
+                    fly(c),
+                    clean,
+                    "{what}: the instance left the clean trajectory"
+                );
                 unsafe { fmi3_slave::ffi::fmi3FreeInstance::<RocketGuidance>(c) };
             }
         }

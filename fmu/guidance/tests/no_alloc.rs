@@ -12,7 +12,7 @@ use fmi2_slave::types::fmi2Status::fmi2OK;
 use rocket_guidance_fmu::vr;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::Ordering;
 
 struct Counting;
 
@@ -21,8 +21,27 @@ thread_local! {
     /// allocate meanwhile (its main thread waiting on a channel does, now and
     /// then, on a loaded machine), which is not the unit's doing.
     static COUNTING: Cell<bool> = const { Cell::new(false) };
+    /// The allocations counted on this thread (each test counts its own:
+    /// the tests run in parallel).
+    static COUNT: Cell<u64> = const { Cell::new(0) };
 }
-static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
+
+/// This thread's count, as the atomic counter's interface.
+struct ThreadCount;
+
+impl ThreadCount {
+    fn fetch_add(&self, n: u64, _: Ordering) {
+        let _ = COUNT.try_with(|c| c.set(c.get() + n));
+    }
+    fn store(&self, n: u64, _: Ordering) {
+        COUNT.with(|c| c.set(n));
+    }
+    fn load(&self, _: Ordering) -> u64 {
+        COUNT.with(Cell::get)
+    }
+}
+
+static ALLOCATIONS: ThreadCount = ThreadCount;
 
 fn counting() -> bool {
     // `try_with`: during thread teardown the slot may be gone.
@@ -93,4 +112,89 @@ fn do_step_and_get_real_allocate_nothing() {
     assert_eq!(i.do_step(25.0, 1e-3), fmi2OK);
     COUNTING.with(|c| c.set(false));
     assert!(ALLOCATIONS.load(Ordering::SeqCst) > 0);
+}
+
+/// The same through the FMI 3.0 functions (called in-process): fmi3DoStep,
+/// fmi3GetFloat64 of three outputs and fmi3GetInt32/Int64 of the two
+/// integer outputs allocate nothing.
+#[test]
+fn fmi3_do_step_and_gets_allocate_nothing() {
+    use fmi3_slave::ffi as f3;
+    use fmi3_slave::types::fmi3Status::fmi3OK;
+    use rocket_guidance_fmu::RocketGuidance as G;
+    let token = std::ffi::CString::new(rocket_guidance_fmu::INFO.guid()).unwrap();
+    let res = std::ffi::CString::new(format!("{}/", common::resources().display())).unwrap();
+    let c = unsafe {
+        f3::fmi3InstantiateCoSimulation::<G>(
+            c"alloc3".as_ptr(),
+            token.as_ptr(),
+            res.as_ptr(),
+            0,
+            0,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            None,
+        )
+    };
+    assert!(!c.is_null());
+    unsafe {
+        assert_eq!(
+            f3::fmi3EnterInitializationMode::<G>(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi3OK
+        );
+        assert_eq!(f3::fmi3ExitInitializationMode::<G>(c), fmi3OK);
+    }
+    let vrs = [vr::ALPHA, vr::BETA, vr::V];
+    let (iterations, stage) = (vr::ITERATIONS, vr::STAGE);
+    let mut out = [0.0; 3];
+    let (mut n, mut st) = (0i32, 0i64);
+    let (mut e, mut t, mut r, mut last) = (false, false, false, 0.0);
+    ALLOCATIONS.store(0, Ordering::SeqCst);
+    COUNTING.with(|c| c.set(true));
+    for k in 0..25_000 {
+        // SAFETY: a live instance, arrays and out-arguments of the right size.
+        let s = unsafe {
+            [
+                f3::fmi3DoStep::<G>(
+                    c,
+                    k as f64 * 1e-3,
+                    1e-3,
+                    1,
+                    &mut e,
+                    &mut t,
+                    &mut r,
+                    &mut last,
+                ),
+                f3::fmi3GetFloat64::<G>(c, vrs.as_ptr(), 3, out.as_mut_ptr(), 3),
+                f3::fmi3GetInt32::<G>(c, &iterations, 1, &mut n, 1),
+                f3::fmi3GetInt64::<G>(c, &stage, 1, &mut st, 1),
+            ]
+        };
+        assert!(s.iter().all(|s| *s == fmi3OK), "{s:?}");
+    }
+    COUNTING.with(|c| c.set(false));
+    assert_eq!(
+        ALLOCATIONS.load(Ordering::SeqCst),
+        0,
+        "allocations during 25 000 fmi3DoStep + gets"
+    );
+    assert!(out[1].is_finite() && st == 3 && n >= 1);
+    // The counter has teeth here too: with the solver trace on, a step
+    // allocates its message.
+    unsafe {
+        assert_eq!(
+            f3::fmi3SetDebugLogging::<G>(c, 1, 0, std::ptr::null()),
+            fmi3OK
+        )
+    };
+    COUNTING.with(|c| c.set(true));
+    let s = unsafe { f3::fmi3DoStep::<G>(c, 25.0, 1e-3, 1, &mut e, &mut t, &mut r, &mut last) };
+    COUNTING.with(|c| c.set(false));
+    assert_eq!(s, fmi3OK);
+    assert!(ALLOCATIONS.load(Ordering::SeqCst) > 0);
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
 }

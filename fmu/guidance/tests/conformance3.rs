@@ -1,0 +1,549 @@
+//! The FMI 3.0 layer in-process, function by function as an importer uses
+//! it: instantiation checks, the experiment, fmi3DoStep's out-arguments and
+//! its refusals, a discarded step, the aerodynamic table as arrays through
+//! configuration mode, output derivatives, states, the modelDescription, and
+//! RocketPlant's intermediate update with a C callback. fmu-test/test_fmi3.py
+//! drives the packaged FMUs the same way through fmpy; these run where
+//! cargo-mutants sees them.
+#![allow(clippy::undocumented_unsafe_blocks)]
+
+use fmi3_slave::ffi as f3;
+use fmi3_slave::types::fmi3Status::{self, *};
+use rocket_guidance_fmu::{RocketGuidance as G, vr};
+use rocket_plant_fmu::RocketPlant as P;
+use std::ffi::{CStr, CString, c_void};
+use std::sync::Mutex;
+
+static LOG: Mutex<Vec<(i32, String)>> = Mutex::new(Vec::new());
+
+unsafe extern "C" fn logger(_: *mut c_void, s: fmi3Status, _: *const i8, m: *const i8) {
+    let m = unsafe { CStr::from_ptr(m) }.to_string_lossy().into_owned();
+    LOG.lock().unwrap().push((s as i32, m));
+}
+
+fn last_error() -> String {
+    LOG.lock()
+        .unwrap()
+        .iter()
+        .rev()
+        .find(|(s, _)| *s == 3)
+        .map(|(_, m)| m.clone())
+        .unwrap_or_default()
+}
+
+/// The bundled tables in a folder, written once (the tests run in parallel).
+fn resources() -> CString {
+    static DIR: std::sync::OnceLock<CString> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let d = std::env::temp_dir().join(format!("rg-conf3-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        for (n, t) in rocket_guidance_fmu::bundled_tables() {
+            std::fs::write(d.join(n), t).unwrap();
+        }
+        CString::new(format!("{}/", d.display())).unwrap()
+    })
+    .clone()
+}
+
+type Update = fmi3_slave::types::fmi3IntermediateUpdateCallback;
+
+macro_rules! new {
+    ($m:ty, $token:expr, $update:expr) => {{
+        let t = CString::new($token).unwrap();
+        let r = resources();
+        unsafe {
+            f3::fmi3InstantiateCoSimulation::<$m>(
+                c"conf3".as_ptr(),
+                t.as_ptr(),
+                r.as_ptr(),
+                0,
+                1,
+                0,
+                0,
+                std::ptr::null(),
+                0,
+                std::ptr::null_mut(),
+                Some(logger),
+                $update,
+            )
+        }
+    }};
+}
+
+fn guidance() -> *mut c_void {
+    let c = new!(G, rocket_guidance_fmu::INFO.guid(), None);
+    assert!(!c.is_null());
+    c
+}
+
+fn init<M: fmi3_slave::Model>(c: *mut c_void, stop: Option<f64>) {
+    unsafe {
+        let s = f3::fmi3EnterInitializationMode::<M>(
+            c,
+            0,
+            0.0,
+            0.0,
+            stop.is_some() as u8,
+            stop.unwrap_or(0.0),
+        );
+        assert_eq!(s, fmi3OK);
+        assert_eq!(
+            f3::fmi3ExitInitializationMode::<M>(c),
+            fmi3OK,
+            "{}",
+            last_error()
+        );
+    }
+}
+
+/// One fmi3DoStep: status and the four out-arguments.
+fn step<M: fmi3_slave::Model>(c: *mut c_void, t: f64, h: f64) -> (fmi3Status, [bool; 3], f64) {
+    let (mut e, mut term, mut r, mut last) = (true, true, true, -1.0);
+    let s = unsafe { f3::fmi3DoStep::<M>(c, t, h, 1, &mut e, &mut term, &mut r, &mut last) };
+    (s, [e, term, r], last)
+}
+
+fn get<M: fmi3_slave::Model>(c: *mut c_void, vrs: &[u32]) -> Vec<f64> {
+    let mut out = vec![f64::NAN; vrs.len()];
+    let s =
+        unsafe { f3::fmi3GetFloat64::<M>(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len()) };
+    assert_eq!(s, fmi3OK, "{}", last_error());
+    out
+}
+
+fn set<M: fmi3_slave::Model>(c: *mut c_void, vrs: &[u32], values: &[f64]) -> fmi3Status {
+    unsafe { f3::fmi3SetFloat64::<M>(c, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
+}
+
+#[test]
+fn instantiation_checks_the_token_and_the_resource_path() {
+    assert!(new!(G, "{00000000-0000-0000-0000-000000000000}", None).is_null());
+    assert!(last_error().contains("does not match this binary"));
+    let t = CString::new(rocket_guidance_fmu::INFO.guid()).unwrap();
+    let c = unsafe {
+        f3::fmi3InstantiateCoSimulation::<G>(
+            c"x".as_ptr(),
+            t.as_ptr(),
+            c"/no/such/folder/".as_ptr(),
+            0,
+            1,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            Some(logger),
+            None,
+        )
+    };
+    assert!(c.is_null());
+    assert!(last_error().contains("is not a folder"));
+    let v = unsafe { CStr::from_ptr(f3::fmi3GetVersion::<G>()) };
+    assert_eq!(v.to_str().unwrap(), "3.0");
+}
+
+#[test]
+fn steps_report_their_end_and_refusals_change_nothing() {
+    let c = guidance();
+    init::<G>(c, Some(1.0));
+    assert_eq!(get::<G>(c, &[0]), [0.0]); // time
+    let (s, flags, last) = step::<G>(c, 0.0, 0.25);
+    assert_eq!((s, flags, last), (fmi3OK, [false; 3], 0.25));
+    assert_eq!(get::<G>(c, &[0]), [0.25]);
+    // The wrong time, a zero step, a step past the stop time: refused, the
+    // report says where the instance still is.
+    for (t, h, why) in [
+        (0.5, 0.1, "expected currentCommunicationPoint = 0.25"),
+        (0.25, 0.0, "must be finite and > 0"),
+        (0.25, 0.8, "passes the stop time 1"),
+    ] {
+        let (s, _, last) = step::<G>(c, t, h);
+        assert_eq!((s, last), (fmi3Error, 0.25), "{why}");
+        assert!(last_error().contains(why), "{}", last_error());
+    }
+    // Within the slack of the current time: accepted.
+    let (s, _, last) = step::<G>(c, 0.25 + 1e-12, 0.25);
+    assert_eq!((s, last), (fmi3OK, 0.25 + 1e-12 + 0.25));
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+}
+
+#[test]
+fn a_discarded_step_stays_at_the_last_good_point() {
+    let c = guidance();
+    let line = vr::LINE_FEEDBACK;
+    assert_eq!(unsafe { f3::fmi3SetInt64::<G>(c, &line, 1, &2, 1) }, fmi3OK);
+    init::<G>(c, None);
+    assert_eq!(step::<G>(c, 0.0, 0.01).0, fmi3OK);
+    assert_eq!(set::<G>(c, &[vr::DEVIATION_IN], &[f64::NAN]), fmi3OK);
+    let (s, flags, last) = step::<G>(c, 0.01, 0.01);
+    assert_eq!((s, flags), (fmi3Discard, [false; 3]));
+    assert!(last == 0.01, "{last}");
+    assert_eq!(get::<G>(c, &[0]), [last]);
+    // Still in step mode: a good input and the step from there succeed.
+    assert_eq!(set::<G>(c, &[vr::DEVIATION_IN], &[0.0]), fmi3OK);
+    assert_eq!(step::<G>(c, last, 0.01).0, fmi3OK);
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+}
+
+/// The bundled table's columns, as the arrays start.
+fn bundled() -> Vec<Vec<f64>> {
+    let t =
+        rocket_guidance::tables::parse_aero(rocket_guidance::params::EXAMPLE_AERO_CSV, "aero.csv")
+            .unwrap();
+    (0..9)
+        .map(|c| t.rows.iter().map(|r| r[c]).collect())
+        .collect()
+}
+
+const ARRAYS: [u32; 9] = [301, 302, 303, 304, 305, 306, 307, 308, 309];
+const AERO_N: u32 = 300;
+
+fn fly_beta(c: *mut c_void) -> f64 {
+    init::<G>(c, None);
+    for k in 0..300 {
+        assert_eq!(step::<G>(c, k as f64 * 1e-2, 1e-2).0, fmi3OK);
+    }
+    get::<G>(c, &[vr::BETA])[0]
+}
+
+#[test]
+fn the_aerodynamic_table_as_arrays() {
+    let columns = bundled();
+    let rows = columns[0].len();
+    // Read back as they start, in instantiated (no get) and initialization mode.
+    let c = guidance();
+    let mut n = 0u64;
+    assert_eq!(
+        unsafe { f3::fmi3GetUInt64::<G>(c, &AERO_N, 1, &mut n, 1) },
+        fmi3Error
+    );
+    init::<G>(c, None);
+    assert_eq!(
+        unsafe { f3::fmi3GetUInt64::<G>(c, &AERO_N, 1, &mut n, 1) },
+        fmi3OK
+    );
+    assert_eq!(n as usize, rows);
+    let mut all = vec![0.0; 9 * rows];
+    let s = unsafe { f3::fmi3GetFloat64::<G>(c, ARRAYS.as_ptr(), 9, all.as_mut_ptr(), all.len()) };
+    assert_eq!(s, fmi3OK);
+    assert_eq!(all, columns.concat());
+    // A scalar and an array in one call, in order.
+    let pair = [vr::T0, ARRAYS[0]];
+    let mut out = vec![0.0; 1 + rows];
+    let s = unsafe { f3::fmi3GetFloat64::<G>(c, pair.as_ptr(), 2, out.as_mut_ptr(), out.len()) };
+    assert_eq!(s, fmi3OK);
+    assert_eq!(out[0], 23000.0);
+    assert_eq!(&out[1..], &columns[0][..]);
+    let s = unsafe { f3::fmi3GetFloat64::<G>(c, pair.as_ptr(), 2, out.as_mut_ptr(), rows) };
+    assert_eq!(s, fmi3Error);
+    assert!(last_error().contains(&format!("aero.mach has {rows} values (aero.n = {rows})")));
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+
+    // The bundled table from the file, and the same values as arrays.
+    let file = fly_beta(guidance());
+    let c = guidance();
+    assert_eq!(set::<G>(c, &ARRAYS, &columns.concat()), fmi3OK);
+    assert_eq!(fly_beta(c), file);
+    // Another table, as arrays: other numbers; every other row through
+    // configuration mode.
+    let c = guidance();
+    let mut changed = columns.clone();
+    changed[5].iter_mut().for_each(|x| *x *= 1.2);
+    assert_eq!(set::<G>(c, &ARRAYS, &changed.concat()), fmi3OK);
+    let more_lift = fly_beta(c);
+    assert_ne!(more_lift, file);
+    let c = guidance();
+    unsafe {
+        assert_eq!(f3::fmi3EnterConfigurationMode::<G>(c), fmi3OK);
+        let half = ((rows + 1) / 2) as u64;
+        assert_eq!(f3::fmi3SetUInt64::<G>(c, &AERO_N, 1, &half, 1), fmi3OK);
+        let too_few = 3u64;
+        assert_eq!(
+            f3::fmi3SetUInt64::<G>(c, &AERO_N, 1, &too_few, 1),
+            fmi3Error
+        );
+        assert!(last_error().contains("aero.n = 3 is outside [4, 100000]"));
+        assert_eq!(f3::fmi3ExitConfigurationMode::<G>(c), fmi3OK);
+    }
+    let coarse: Vec<Vec<f64>> = columns
+        .iter()
+        .map(|c| c.iter().step_by(2).copied().collect())
+        .collect();
+    assert_eq!(set::<G>(c, &ARRAYS, &coarse.concat()), fmi3OK);
+    let b = fly_beta(c);
+    assert!(
+        (b - file).abs() < 1e-2 * file.abs() && b != file,
+        "{b} {file}"
+    );
+    // Resized and not set: initialization names the array.
+    let c = guidance();
+    unsafe {
+        assert_eq!(f3::fmi3EnterConfigurationMode::<G>(c), fmi3OK);
+        assert_eq!(f3::fmi3SetUInt64::<G>(c, &AERO_N, 1, &5, 1), fmi3OK);
+        assert_eq!(f3::fmi3ExitConfigurationMode::<G>(c), fmi3OK);
+        assert_eq!(
+            f3::fmi3EnterInitializationMode::<G>(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi3OK
+        );
+        assert_eq!(f3::fmi3ExitInitializationMode::<G>(c), fmi3Error);
+    }
+    assert!(
+        last_error().contains("aero.mach[0] is not set"),
+        "{}",
+        last_error()
+    );
+}
+
+#[test]
+fn output_derivatives_and_integers() {
+    let c = guidance();
+    init::<G>(c, None);
+    for k in 0..100 {
+        assert_eq!(step::<G>(c, k as f64 * 1e-2, 1e-2).0, fmi3OK);
+    }
+    let vrs = [vr::BETA, vr::BETA, vr::ALPHA];
+    let orders = [1, 2, 1];
+    let mut d = [0.0; 3];
+    let s = unsafe {
+        f3::fmi3GetOutputDerivatives::<G>(c, vrs.as_ptr(), 3, orders.as_ptr(), d.as_mut_ptr(), 3)
+    };
+    assert_eq!(s, fmi3OK);
+    assert!(d.iter().all(|x| x.is_finite() && *x != 0.0), "{d:?}");
+    for (v, o, why) in [
+        (vr::BETA, 3, "orders 1 to 2"),
+        (vr::T0, 1, "'T0' is not an output"),
+        (0, 1, "'time' is not an output"),
+    ] {
+        let s = unsafe { f3::fmi3GetOutputDerivatives::<G>(c, &v, 1, &o, d.as_mut_ptr(), 1) };
+        assert_eq!(s, fmi3Error);
+        assert!(last_error().contains(why), "{}", last_error());
+    }
+    let (mut stage, mut it) = (0i64, 0i32);
+    unsafe {
+        assert_eq!(
+            f3::fmi3GetInt64::<G>(c, &vr::STAGE, 1, &mut stage, 1),
+            fmi3OK
+        );
+        assert_eq!(
+            f3::fmi3GetInt32::<G>(c, &vr::ITERATIONS, 1, &mut it, 1),
+            fmi3OK
+        );
+        assert_eq!(
+            f3::fmi3GetInt32::<G>(c, &vr::STAGE, 1, &mut it, 1),
+            fmi3Error
+        );
+    }
+    assert_eq!(stage, 1);
+    assert!(it >= 1);
+    let mut name: *const i8 = std::ptr::null();
+    assert_eq!(
+        unsafe { f3::fmi3GetString::<G>(c, &vr::AERO_TABLE, 1, &mut name, 1) },
+        fmi3OK
+    );
+    assert_eq!(
+        unsafe { CStr::from_ptr(name) }.to_str().unwrap(),
+        "aero.csv"
+    );
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+}
+
+#[test]
+fn states_roll_back_and_travel_between_instances() {
+    let c = guidance();
+    init::<G>(c, None);
+    for k in 0..100 {
+        step::<G>(c, k as f64 * 1e-2, 1e-2);
+    }
+    let mut s = std::ptr::null_mut();
+    unsafe { assert_eq!(f3::fmi3GetFMUState::<G>(c, &mut s), fmi3OK) };
+    for k in 100..200 {
+        step::<G>(c, k as f64 * 1e-2, 1e-2);
+    }
+    let first = get::<G>(c, &[vr::BETA, vr::X, 0]);
+    let mut size = 0;
+    unsafe {
+        assert_eq!(f3::fmi3SetFMUState::<G>(c, s), fmi3OK);
+        assert_eq!(f3::fmi3SerializedFMUStateSize::<G>(c, s, &mut size), fmi3OK);
+    }
+    let mut bytes = vec![0u8; size];
+    unsafe {
+        assert_eq!(
+            f3::fmi3SerializeFMUState::<G>(c, s, bytes.as_mut_ptr(), size - 1),
+            fmi3Error
+        );
+        assert_eq!(
+            f3::fmi3SerializeFMUState::<G>(c, s, bytes.as_mut_ptr(), size),
+            fmi3OK
+        );
+    }
+    assert_eq!(&bytes[..8], b"FMI3SNAP");
+    for k in 100..200 {
+        step::<G>(c, k as f64 * 1e-2, 1e-2);
+    }
+    assert_eq!(get::<G>(c, &[vr::BETA, vr::X, 0]), first);
+    let other = guidance();
+    let mut r = std::ptr::null_mut();
+    unsafe {
+        assert_eq!(
+            f3::fmi3DeserializeFMUState::<G>(other, bytes.as_ptr(), size, &mut r),
+            fmi3OK
+        );
+        assert_eq!(f3::fmi3SetFMUState::<G>(other, r), fmi3OK);
+    }
+    assert_eq!(get::<G>(other, &[0]), [1.0]);
+    for k in 100..200 {
+        step::<G>(other, k as f64 * 1e-2, 1e-2);
+    }
+    assert_eq!(get::<G>(other, &[vr::BETA, vr::X, 0]), first);
+    unsafe {
+        assert_eq!(f3::fmi3FreeFMUState::<G>(c, &mut s), fmi3OK);
+        assert!(s.is_null());
+        assert_eq!(f3::fmi3FreeFMUState::<G>(other, &mut r), fmi3OK);
+        f3::fmi3FreeInstance::<G>(c);
+        f3::fmi3FreeInstance::<G>(other);
+    }
+}
+
+#[test]
+fn the_description_says_what_the_functions_do() {
+    let xml = fmi3_slave::description::model_description(&rocket_guidance_fmu::INFO);
+    for needle in [
+        r#"fmiVersion="3.0""#,
+        &format!(
+            r#"instantiationToken="{}""#,
+            rocket_guidance_fmu::INFO.guid()
+        ),
+        r#"canGetAndSetFMUState="true""#,
+        r#"canSerializeFMUState="true""#,
+        r#"maxOutputDerivativeOrder="2""#,
+        r#"providesIntermediateUpdate="false""#,
+        r#"hasEventMode="false""#,
+        r#"<Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>"#,
+        r#"<UInt64 name="aero.n" valueReference="300""#,
+        r#"causality="structuralParameter" variability="fixed" initial="exact" min="4" max="100000""#,
+        r#"<Dimension valueReference="300"/>"#,
+        r#"<Enumeration name="atmosphere" valueReference="101""#,
+        r#"<EnumerationType name="Atmosphere">"#,
+        r#"<String name="aeroTable" valueReference="201""#,
+        r#"<Start value="aero.csv"/>"#,
+        r#"<Output valueReference="31" dependencies=""/>"#,
+    ] {
+        assert!(xml.contains(needle), "{needle}");
+    }
+    let plant = fmi3_slave::description::model_description(&rocket_plant_fmu::INFO);
+    assert!(plant.contains(r#"providesIntermediateUpdate="true""#));
+    assert!(
+        plant.contains(r#"causality="input" variability="continuous" intermediateUpdate="true""#)
+    );
+    let null = fmi3_slave::description::model_description(&null_fmu::INFO);
+    assert!(!null.contains("intermediateUpdate=\"true\"") && !null.contains("UInt64"));
+}
+
+// ---- RocketPlant's intermediate update, with a C callback ------------------
+
+struct Seen {
+    instance: *mut c_void,
+    times: Vec<f64>,
+    statuses: Vec<fmi3Status>,
+    beta: Option<f64>,
+}
+
+static SEEN: Mutex<Option<SeenCell>> = Mutex::new(None);
+struct SeenCell(Seen);
+// SAFETY: the test's only thread uses it.
+unsafe impl Send for SeenCell {}
+
+unsafe extern "C" fn update(
+    _: *mut c_void,
+    tau: f64,
+    set_requested: bool,
+    get_ok: bool,
+    finished: bool,
+    early: bool,
+    _: *mut u8,
+    _: *mut f64,
+) {
+    assert!(set_requested && get_ok && finished && !early);
+    let mut g = SEEN.lock().unwrap();
+    let s = &mut g.as_mut().unwrap().0;
+    s.times.push(tau);
+    let c = s.instance;
+    // time is readable at the point; beta settable, a parameter not; no step.
+    s.statuses.push(get_status(c, tau));
+    if let Some(b) = s.beta {
+        s.statuses
+            .push(set::<P>(c, &[rocket_plant_fmu::vr::BETA], &[b]));
+    }
+    s.statuses.push(set::<P>(c, &[vr::T0], &[1.0]));
+    s.statuses.push(step::<P>(c, tau, 1e-3).0);
+    s.statuses.push(unsafe { f3::fmi3Reset::<P>(c) });
+    unsafe { f3::fmi3FreeInstance::<P>(c) };
+}
+
+fn get_status(c: *mut c_void, tau: f64) -> fmi3Status {
+    let t = get::<P>(c, &[0])[0];
+    if t == tau { fmi3OK } else { fmi3Fatal }
+}
+
+fn plant_flight(callback: Update, beta: Option<f64>) -> (Vec<f64>, Vec<f64>, Vec<fmi3Status>) {
+    let c = new!(P, rocket_plant_fmu::INFO.guid(), callback);
+    assert!(!c.is_null());
+    *SEEN.lock().unwrap() = Some(SeenCell(Seen {
+        instance: c,
+        times: Vec::new(),
+        statuses: Vec::new(),
+        beta,
+    }));
+    init::<P>(c, None);
+    assert_eq!(set::<P>(c, &[rocket_plant_fmu::vr::BETA], &[0.02]), fmi3OK);
+    for k in 0..100 {
+        let (s, flags, last) = step::<P>(c, k as f64 * 1e-2, 1e-2);
+        assert_eq!((s, flags), (fmi3OK, [false; 3]));
+        assert_eq!(last, k as f64 * 1e-2 + 1e-2);
+    }
+    let out = get::<P>(c, &[rocket_plant_fmu::vr::X, rocket_plant_fmu::vr::ALPHA]);
+    unsafe { f3::fmi3FreeInstance::<P>(c) };
+    let s = SEEN.lock().unwrap().take().unwrap().0;
+    (out, s.times, s.statuses)
+}
+
+#[test]
+fn the_plant_takes_beta_at_its_substeps() {
+    let (held, none, _) = plant_flight(None, None);
+    assert!(none.is_empty());
+    let (same, times, statuses) = plant_flight(Some(update), None);
+    assert_eq!(same, held, "a callback that sets nothing leaves the bits");
+    assert_eq!(times.len(), 100 * 9);
+    assert!(times.windows(2).all(|w| w[1] > w[0]));
+    assert!((times[0] - 1e-3).abs() < 1e-15 && (times[8] - 9e-3).abs() < 1e-15);
+    // Per call: time read, T0 refused, the step refused, reset refused.
+    assert!(
+        statuses
+            .chunks(4)
+            .all(|c| c == [fmi3OK, fmi3Error, fmi3Error, fmi3Error]),
+        "{:?}",
+        &statuses[..8]
+    );
+    let (moved, _, statuses) = plant_flight(Some(update), Some(0.03));
+    assert!(
+        statuses
+            .chunks(5)
+            .all(|c| c == [fmi3OK, fmi3OK, fmi3Error, fmi3Error, fmi3Error])
+    );
+    assert_ne!(moved, held);
+    // beta set at every inner point to the same value as before the step:
+    // the flight with beta = 0.03 held from the start of each step... only
+    // after the first substep: closer to 0.03 held than to 0.02 held.
+    let c = new!(P, rocket_plant_fmu::INFO.guid(), None);
+    init::<P>(c, None);
+    assert_eq!(set::<P>(c, &[rocket_plant_fmu::vr::BETA], &[0.03]), fmi3OK);
+    for k in 0..100 {
+        step::<P>(c, k as f64 * 1e-2, 1e-2);
+    }
+    let high = get::<P>(c, &[rocket_plant_fmu::vr::X, rocket_plant_fmu::vr::ALPHA]);
+    unsafe { f3::fmi3FreeInstance::<P>(c) };
+    assert!(
+        (moved[1] - high[1]).abs() < (moved[1] - held[1]).abs(),
+        "{moved:?} {high:?} {held:?}"
+    );
+}
