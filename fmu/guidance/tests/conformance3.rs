@@ -255,7 +255,7 @@ fn the_aerodynamic_table_as_arrays() {
     let c = guidance();
     unsafe {
         assert_eq!(f3::fmi3EnterConfigurationMode::<G>(c), fmi3OK);
-        let half = ((rows + 1) / 2) as u64;
+        let half = rows.div_ceil(2) as u64;
         assert_eq!(f3::fmi3SetUInt64::<G>(c, &AERO_N, 1, &half, 1), fmi3OK);
         let too_few = 3u64;
         assert_eq!(
