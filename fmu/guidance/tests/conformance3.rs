@@ -547,3 +547,28 @@ fn the_plant_takes_beta_at_its_substeps() {
         "{moved:?} {high:?} {held:?}"
     );
 }
+
+#[test]
+fn the_experiment_is_checked_at_initialization() {
+    let c = guidance();
+    unsafe {
+        for (start, stop_defined, stop, why) in [
+            (f64::NAN, 0, 0.0, "startTime = NaN is not finite"),
+            (f64::INFINITY, 0, 0.0, "startTime = inf is not finite"),
+            (1.0, 1, 0.5, "stopTime = 0.5 is before startTime = 1"),
+            (1.0, 1, f64::NAN, "stopTime = NaN is before startTime = 1"),
+        ] {
+            let s = f3::fmi3EnterInitializationMode::<G>(c, 0, 0.0, start, stop_defined, stop);
+            assert_eq!(s, fmi3Error, "{why}");
+            assert!(last_error().contains(why), "{}", last_error());
+        }
+        // A stop time equal to the start, or undefined: accepted; the
+        // experiment starts at startTime.
+        assert_eq!(f3::fmi3EnterInitializationMode::<G>(c, 0, 0.0, 2.0, 1, 2.0), fmi3OK);
+        assert_eq!(f3::fmi3ExitInitializationMode::<G>(c), fmi3OK);
+    }
+    assert_eq!(get::<G>(c, &[0]), [2.0]);
+    assert_eq!(step::<G>(c, 2.0, 1e-3).0, fmi3Error);
+    assert!(last_error().contains("passes the stop time 2"));
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+}
