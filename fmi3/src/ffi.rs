@@ -1039,7 +1039,8 @@ pub unsafe fn fmi3DoStep<M: Model>(
 }
 
 /// Writes fmi3DoStep's out-arguments (if the step got as far as a report)
-/// and gives its status.
+/// and gives its status. A report exists only from inside the guard of
+/// fmi3DoStep, after it refused any NULL out-argument.
 fn finish_do_step(
     status: fmi3Status,
     report: Option<StepReport>,
@@ -1048,14 +1049,9 @@ fn finish_do_step(
     early_return: *mut bool,
     last_successful_time: *mut f64,
 ) -> fmi3Status {
-    if let Some(r) = report
-        && !(event_handling_needed.is_null()
-            || terminate_simulation.is_null()
-            || early_return.is_null()
-            || last_successful_time.is_null())
-    {
+    if let Some(r) = report {
         // SAFETY: the four out-arguments are the importer's variables,
-        // checked non-NULL.
+        // checked non-NULL before any report was made.
         unsafe {
             *event_handling_needed = r.event_handling_needed;
             *terminate_simulation = r.terminate_simulation;

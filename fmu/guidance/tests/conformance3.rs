@@ -564,11 +564,47 @@ fn the_experiment_is_checked_at_initialization() {
         }
         // A stop time equal to the start, or undefined: accepted; the
         // experiment starts at startTime.
-        assert_eq!(f3::fmi3EnterInitializationMode::<G>(c, 0, 0.0, 2.0, 1, 2.0), fmi3OK);
+        assert_eq!(
+            f3::fmi3EnterInitializationMode::<G>(c, 0, 0.0, 2.0, 1, 2.0),
+            fmi3OK
+        );
         assert_eq!(f3::fmi3ExitInitializationMode::<G>(c), fmi3OK);
     }
     assert_eq!(get::<G>(c, &[0]), [2.0]);
     assert_eq!(step::<G>(c, 2.0, 1e-3).0, fmi3Error);
     assert!(last_error().contains("passes the stop time 2"));
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+}
+
+/// The slack on the communication point is relative (1e-9 of the time, at
+/// least 1e-9 s), and a step may end exactly on the stop time.
+#[test]
+fn the_time_slack_is_relative_and_the_stop_time_is_reachable() {
+    let c = guidance();
+    init::<G>(c, Some(12.0));
+    for k in 0..10 {
+        assert_eq!(step::<G>(c, k as f64, 1.0).0, fmi3OK);
+    }
+    // At t = 10 s the slack is 1e-8 s: 5e-9 s off is accepted, 5e-8 s not.
+    assert_eq!(step::<G>(c, 10.0 + 5e-8, 1.0).0, fmi3Error);
+    let (s, _, last) = step::<G>(c, 10.0 + 5e-9, 1.0 - 5e-9);
+    assert_eq!((s, last), (fmi3OK, 11.0));
+    // To the stop time exactly, then not beyond it.
+    assert_eq!(step::<G>(c, 11.0, 1.0), (fmi3OK, [false; 3], 12.0));
+    assert_eq!(step::<G>(c, 12.0, 1e-3).0, fmi3Error);
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+}
+
+/// The stop time's slack is relative too: at 12 s, 5e-9 s past it is
+/// within it.
+#[test]
+fn the_stop_time_slack_is_relative() {
+    let c = guidance();
+    init::<G>(c, Some(12.0));
+    assert_eq!(step::<G>(c, 0.0, 12.0 + 5e-9).0, fmi3OK);
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+    let c = guidance();
+    init::<G>(c, Some(12.0));
+    assert_eq!(step::<G>(c, 0.0, 12.0 + 5e-8).0, fmi3Error);
     unsafe { f3::fmi3FreeInstance::<G>(c) };
 }

@@ -1,0 +1,295 @@
+//! The FMI 3.0 layer's defences against its own unit, with a fake model that
+//! misbehaves on purpose: a panic inside fmi3DoStep is caught and reported
+//! as fmi3Fatal with its message, after which only fmi3FreeInstance is
+//! served; intermediate points outside the step, repeated or decreasing are
+//! ignored (the step still ends exactly at its end); and a unit without
+//! structural parameters refuses configuration mode.
+#![allow(clippy::undocumented_unsafe_blocks)]
+
+use fmi_unit::description::{Causality, GuidCache, Kind, ModelInfo, Unit, Variability, Variable};
+use fmi_unit::{Log, Model, StepOutcome};
+use fmi3_slave::ffi as f3;
+use fmi3_slave::types::fmi3Status::{self, *};
+use std::ffi::{CStr, CString, c_void};
+use std::path::Path;
+use std::sync::Mutex;
+
+static INFO: ModelInfo = ModelInfo {
+    model_identifier: "Fake",
+    description: "A unit that misbehaves on purpose",
+    version: "0",
+    log_categories: &[
+        ("logStatusError", ""),
+        ("logStatusWarning", ""),
+        ("logStatusDiscard", ""),
+    ],
+    default_experiment: (0.0, 1.0, 0.1),
+    units: &[Unit {
+        name: "m",
+        base: [0, 1, 0, 0],
+        display: None,
+    }],
+    enumerations: &[],
+    variables: &[
+        Variable {
+            name: "u",
+            vr: 1,
+            description: "input",
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            kind: Kind::Real {
+                start: Some(0.0),
+                unit: Some("m"),
+                display_unit: None,
+            },
+        },
+        Variable {
+            name: "steps",
+            vr: 2,
+            description: "pieces stepped",
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            kind: Kind::Real {
+                start: None,
+                unit: None,
+                display_unit: None,
+            },
+        },
+    ],
+    dimensions: &[],
+    arrays: &[],
+    about_html: "",
+    max_output_derivative_order: 0,
+    can_interpolate_inputs: false,
+    intermediate_update: &[1],
+    guid_cache: GuidCache::new(),
+};
+
+/// u < 0 at a step: panics. Its intermediate points: garbage around the
+/// good ones.
+#[derive(Clone, Default)]
+struct Fake {
+    u: f64,
+    steps: f64,
+    ends: Vec<f64>,
+}
+
+impl Model for Fake {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+    fn new() -> Self {
+        Fake::default()
+    }
+    fn get_real(&self, vr: u32) -> f64 {
+        if vr == 1 { self.u } else { self.steps }
+    }
+    fn get_integer(&self, _: u32) -> i32 {
+        0
+    }
+    fn get_string(&self, _: u32) -> &str {
+        ""
+    }
+    fn set_real(&mut self, _: u32, v: f64) {
+        self.u = v;
+    }
+    fn set_integer(&mut self, _: u32, _: i32) {}
+    fn set_string(&mut self, _: u32, _: &str) {}
+    fn exit_initialization(
+        &mut self,
+        _: f64,
+        _: Option<&Path>,
+        _: &impl Log,
+    ) -> Result<(), String> {
+        Ok(())
+    }
+    fn intermediate_points(&self, t: f64, h: f64) -> Vec<f64> {
+        let q = h / 4.0;
+        // Before the step, a good point, the same again, an earlier one, a
+        // good one, the end, beyond the end.
+        vec![t - q, t + q, t + q, t, t + 2.0 * q, t + h, t + 2.0 * h]
+    }
+    fn do_step(&mut self, t: f64, h: f64, _: &impl Log) -> StepOutcome {
+        if self.u < 0.0 {
+            panic!("u = {} is negative", self.u);
+        }
+        self.steps += 1.0;
+        self.ends.push(t + h);
+        StepOutcome::Done
+    }
+    fn to_bytes(&self) -> Vec<u8> {
+        Vec::new()
+    }
+    fn from_bytes(_: &[u8]) -> Result<Self, String> {
+        Ok(Fake::default())
+    }
+}
+
+static LOG: Mutex<Vec<(i32, String)>> = Mutex::new(Vec::new());
+
+unsafe extern "C" fn logger(_: *mut c_void, s: fmi3Status, _: *const i8, m: *const i8) {
+    let m = unsafe { CStr::from_ptr(m) }.to_string_lossy().into_owned();
+    LOG.lock().unwrap().push((s as i32, m));
+}
+
+static CALLS: Mutex<Vec<f64>> = Mutex::new(Vec::new());
+
+unsafe extern "C" fn update(
+    _: *mut c_void,
+    tau: f64,
+    _: bool,
+    _: bool,
+    _: bool,
+    _: bool,
+    _: *mut u8,
+    _: *mut f64,
+) {
+    CALLS.lock().unwrap().push(tau);
+}
+
+fn instance(with_update: bool) -> *mut c_void {
+    let t = CString::new(INFO.guid()).unwrap();
+    let dir = CString::new(format!("{}/", std::env::temp_dir().display())).unwrap();
+    let c = unsafe {
+        f3::fmi3InstantiateCoSimulation::<Fake>(
+            c"fake".as_ptr(),
+            t.as_ptr(),
+            dir.as_ptr(),
+            0,
+            1,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            Some(logger),
+            if with_update { Some(update) } else { None },
+        )
+    };
+    assert!(!c.is_null());
+    unsafe {
+        assert_eq!(
+            f3::fmi3EnterInitializationMode::<Fake>(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi3OK
+        );
+        assert_eq!(f3::fmi3ExitInitializationMode::<Fake>(c), fmi3OK);
+    }
+    c
+}
+
+fn step(c: *mut c_void, t: f64, h: f64) -> (fmi3Status, f64) {
+    let (mut e, mut term, mut r, mut last) = (false, false, false, -1.0);
+    let s = unsafe { f3::fmi3DoStep::<Fake>(c, t, h, 1, &mut e, &mut term, &mut r, &mut last) };
+    (s, last)
+}
+
+fn get(c: *mut c_void, vr: u32) -> (fmi3Status, f64) {
+    let mut v = f64::NAN;
+    let s = unsafe { f3::fmi3GetFloat64::<Fake>(c, &vr, 1, &mut v, 1) };
+    (s, v)
+}
+
+#[test]
+fn a_panic_in_the_model_is_fatal_with_its_message() {
+    for with_update in [false, true] {
+        let c = instance(with_update);
+        let u = -1.0;
+        assert_eq!(
+            unsafe { f3::fmi3SetFloat64::<Fake>(c, &1, 1, &u, 1) },
+            fmi3OK
+        );
+        LOG.lock().unwrap().clear();
+        assert_eq!(step(c, 0.0, 0.1).0, fmi3Fatal);
+        let log = LOG.lock().unwrap().clone();
+        assert!(
+            log.iter().any(|(s, m)| *s == 4
+                && m == "fmi3DoStep: internal error (panic: u = -1 is negative); the instance is unusable"),
+            "{log:?}"
+        );
+        // Only fmi3FreeInstance now.
+        assert_eq!(get(c, 2).0, fmi3Error);
+        assert_eq!(unsafe { f3::fmi3Reset::<Fake>(c) }, fmi3Error);
+        assert!(
+            LOG.lock()
+                .unwrap()
+                .last()
+                .unwrap()
+                .1
+                .contains("failed fatally before")
+        );
+        unsafe { f3::fmi3FreeInstance::<Fake>(c) };
+    }
+}
+
+#[test]
+fn intermediate_points_outside_the_step_are_ignored() {
+    let c = instance(true);
+    CALLS.lock().unwrap().clear();
+    let (s, last) = step(c, 0.0, 0.4);
+    assert_eq!((s, last), (fmi3OK, 0.4));
+    // The good inner points only, in order; the step in three pieces.
+    assert_eq!(*CALLS.lock().unwrap(), [0.1, 0.2]);
+    assert_eq!(get(c, 2), (fmi3OK, 3.0));
+    assert_eq!(get(c, 0), (fmi3OK, 0.4));
+    unsafe { f3::fmi3FreeInstance::<Fake>(c) };
+    // Without a callback: one piece.
+    let c = instance(false);
+    assert_eq!(step(c, 0.0, 0.4), (fmi3OK, 0.4));
+    assert_eq!(get(c, 2), (fmi3OK, 1.0));
+    unsafe { f3::fmi3FreeInstance::<Fake>(c) };
+}
+
+#[test]
+fn no_structural_parameter_no_configuration_mode() {
+    let t = CString::new(INFO.guid()).unwrap();
+    let c = unsafe {
+        f3::fmi3InstantiateCoSimulation::<Fake>(
+            c"fake".as_ptr(),
+            t.as_ptr(),
+            std::ptr::null(),
+            0,
+            1,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            Some(logger),
+            None,
+        )
+    };
+    assert!(!c.is_null());
+    assert_eq!(
+        unsafe { f3::fmi3EnterConfigurationMode::<Fake>(c) },
+        fmi3Error
+    );
+    assert!(
+        LOG.lock()
+            .unwrap()
+            .iter()
+            .any(|(_, m)| m.contains("the unit has no structural parameter"))
+    );
+    unsafe { f3::fmi3FreeInstance::<Fake>(c) };
+}
+
+#[test]
+fn the_description_gives_time_a_unit_only_if_s_is_declared() {
+    let xml = fmi3_slave::description::model_description(&INFO);
+    assert!(
+        xml.contains(r#"causality="independent" variability="continuous"/>"#),
+        "{xml}"
+    );
+    assert!(!xml.contains(r#"unit="s""#));
+    let ours = fmi3_slave::description::model_description(&rocket_guidance_fmu::INFO);
+    assert!(ours.contains(r#"causality="independent" variability="continuous" unit="s"/>"#));
+}
+
+#[test]
+fn the_packager_reads_the_description_the_writer_writes() {
+    let p = fmi3_slave::ffi::text::<rocket_guidance_fmu::RocketGuidance>();
+    let text = unsafe { CStr::from_ptr(p) }.to_str().unwrap();
+    assert_eq!(
+        text,
+        fmi3_slave::description::model_description(&rocket_guidance_fmu::INFO)
+    );
+}
