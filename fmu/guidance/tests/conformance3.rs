@@ -15,9 +15,16 @@ use std::ffi::{CStr, CString, c_void};
 use std::sync::Mutex;
 
 static LOG: Mutex<Vec<(i32, String)>> = Mutex::new(Vec::new());
+/// The log of the instances made with the environment [`OWN`] (the tests
+/// run in parallel: one test counts its own messages there).
+static OWN_LOG: Mutex<Vec<(i32, String)>> = Mutex::new(Vec::new());
+const OWN: usize = 0x5eed;
 
-unsafe extern "C" fn logger(_: *mut c_void, s: fmi3Status, _: *const i8, m: *const i8) {
+unsafe extern "C" fn logger(env: *mut c_void, s: fmi3Status, _: *const i8, m: *const i8) {
     let m = unsafe { CStr::from_ptr(m) }.to_string_lossy().into_owned();
+    if env as usize == OWN {
+        OWN_LOG.lock().unwrap().push((s as i32, m.clone()));
+    }
     LOG.lock().unwrap().push((s as i32, m));
 }
 
@@ -607,4 +614,74 @@ fn the_stop_time_slack_is_relative() {
     init::<G>(c, Some(12.0));
     assert_eq!(step::<G>(c, 0.0, 12.0 + 5e-8).0, fmi3Error);
     unsafe { f3::fmi3FreeInstance::<G>(c) };
+}
+
+/// startValues.txt in the resources folder replaces start values, as in
+/// FMI 2.0; a line naming no parameter is a warning. Errors reach the
+/// logger with logging off; warnings only once their category is on.
+#[test]
+fn start_values_and_log_categories() {
+    let d = std::env::temp_dir().join(format!("rg-conf3-start-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    for (n, t) in rocket_guidance_fmu::bundled_tables() {
+        std::fs::write(d.join(n), t).unwrap();
+    }
+    std::fs::write(
+        d.join("startValues.txt"),
+        "# the variant\nT0 = 50000\nnoSuch = 1\natmosphere = 2\n",
+    )
+    .unwrap();
+    let r = CString::new(format!("{}/", d.display())).unwrap();
+    let t = CString::new(rocket_guidance_fmu::INFO.guid()).unwrap();
+    let make = |logging: u8| unsafe {
+        f3::fmi3InstantiateCoSimulation::<G>(
+            c"start".as_ptr(),
+            t.as_ptr(),
+            r.as_ptr(),
+            0,
+            logging,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            OWN as *mut c_void,
+            Some(logger),
+            None,
+        )
+    };
+    let c = make(1);
+    assert!(!c.is_null());
+    let warned =
+        OWN_LOG.lock().unwrap().iter().any(|(s, m)| {
+            *s == 1 && m.contains("line 3") && m.contains("'noSuch' is not a parameter")
+        });
+    assert!(warned, "{:?}", OWN_LOG.lock().unwrap());
+    init::<G>(c, None);
+    assert_eq!(get::<G>(c, &[vr::T0]), [50000.0]);
+    let mut atm = 0i64;
+    assert_eq!(
+        unsafe { f3::fmi3GetInt64::<G>(c, &vr::ATMOSPHERE, 1, &mut atm, 1) },
+        fmi3OK
+    );
+    assert_eq!(atm, 2);
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+    // Logging off: the warning is not passed on, an error is.
+    OWN_LOG.lock().unwrap().clear();
+    let c = make(0);
+    assert!(OWN_LOG.lock().unwrap().is_empty());
+    assert_eq!(step::<G>(c, 0.0, 0.1).0, fmi3Error);
+    assert_eq!(OWN_LOG.lock().unwrap().len(), 1);
+    // Warnings on: an unknown category is a warning itself.
+    let cats = [c"logStatusWarning".as_ptr(), c"noSuchCategory".as_ptr()];
+    assert_eq!(
+        unsafe { f3::fmi3SetDebugLogging::<G>(c, 1, 2, cats.as_ptr()) },
+        fmi3Warning
+    );
+    let own = OWN_LOG.lock().unwrap().last().unwrap().1.clone();
+    assert!(
+        own.contains("unknown log categories [\"noSuchCategory\"]"),
+        "{own}"
+    );
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+    std::fs::remove_dir_all(&d).unwrap();
 }
