@@ -342,6 +342,40 @@ fn output_derivatives_and_integers() {
     }
     assert_eq!(stage, 1);
     assert!(it >= 1);
+    // nValues must be the number of scalars asked for, for every type.
+    let mut two = [0i64; 2];
+    let mut two32 = [0i32; 2];
+    let mut two64 = [0u64; 2];
+    let mut names = [std::ptr::null(); 2];
+    unsafe {
+        assert_eq!(
+            f3::fmi3GetInt64::<G>(c, &vr::STAGE, 1, two.as_mut_ptr(), 2),
+            fmi3Error
+        );
+        assert!(last_error().contains("nValues = 2, but the 1 value references take 1 values"));
+        assert_eq!(
+            f3::fmi3GetInt32::<G>(c, &vr::ITERATIONS, 1, two32.as_mut_ptr(), 2),
+            fmi3Error
+        );
+        assert_eq!(
+            f3::fmi3GetUInt64::<G>(c, &300, 1, two64.as_mut_ptr(), 2),
+            fmi3Error
+        );
+        assert_eq!(
+            f3::fmi3GetString::<G>(c, &vr::AERO_TABLE, 1, names.as_mut_ptr(), 2),
+            fmi3Error
+        );
+        assert_eq!(
+            f3::fmi3SetInt64::<G>(c, &vr::ATMOSPHERE, 1, two.as_ptr(), 2),
+            fmi3Error
+        );
+        let mut d2 = [0.0; 2];
+        let o = 1;
+        assert_eq!(
+            f3::fmi3GetOutputDerivatives::<G>(c, &vr::BETA, 1, &o, d2.as_mut_ptr(), 2),
+            fmi3Error
+        );
+    }
     let mut name: *const i8 = std::ptr::null();
     assert_eq!(
         unsafe { f3::fmi3GetString::<G>(c, &vr::AERO_TABLE, 1, &mut name, 1) },
