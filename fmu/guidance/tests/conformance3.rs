@@ -168,6 +168,15 @@ fn steps_report_their_end_and_refusals_change_nothing() {
         assert_eq!((s, last), (fmi3Error, 0.25), "{why}");
         assert!(last_error().contains(why), "{}", last_error());
     }
+    // A fixed parameter after initialization, an output, time: refused.
+    assert_eq!(set::<G>(c, &[vr::T0], &[1.0]), fmi3Error);
+    assert!(last_error().contains("'T0' is a fixed parameter"), "{}", last_error());
+    assert_eq!(set::<G>(c, &[vr::BETA], &[1.0]), fmi3Error);
+    assert!(last_error().contains("'beta' is an output"));
+    assert_eq!(set::<G>(c, &[0], &[1.0]), fmi3Error);
+    assert!(last_error().contains("'time' is the independent variable"));
+    // An input: accepted.
+    assert_eq!(set::<G>(c, &[vr::X_IN], &[1.0]), fmi3OK);
     // Within the slack of the current time: accepted.
     let (s, _, last) = step::<G>(c, 0.25 + 1e-12, 0.25);
     assert_eq!((s, last), (fmi3OK, 0.25 + 1e-12 + 0.25));
