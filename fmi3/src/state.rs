@@ -366,6 +366,55 @@ mod tests {
         assert!(allowed_states("fmi3SetTime").is_empty());
     }
 
+    /// Every function the table allows in no state has its family's
+    /// reason, and the families are the standard's.
+    #[test]
+    fn each_function_not_provided_says_why() {
+        let expect = [
+            ("fmi3SetTime", "Model Exchange"),
+            ("fmi3GetContinuousStates", "Model Exchange"),
+            ("fmi3CompletedIntegratorStep", "Model Exchange"),
+            ("fmi3InstantiateModelExchange", "Model Exchange"),
+            ("fmi3ActivateModelPartition", "Scheduled Execution"),
+            ("fmi3InstantiateScheduledExecution", "Scheduled Execution"),
+            ("fmi3GetIntervalDecimal", "no clocks"),
+            ("fmi3SetShiftFraction", "no clocks"),
+            ("fmi3GetClock", "no clocks"),
+            ("fmi3UpdateDiscreteStates", "no event mode"),
+            ("fmi3EvaluateDiscreteStates", "no event mode"),
+            ("fmi3EnterEventMode", "no event mode"),
+            ("fmi3EnterStepMode", "no event mode"),
+            (
+                "fmi3GetVariableDependencies",
+                "providesPerElementDependencies",
+            ),
+            (
+                "fmi3GetNumberOfVariableDependencies",
+                "providesPerElementDependencies",
+            ),
+            (
+                "fmi3GetDirectionalDerivative",
+                "providesDirectionalDerivatives",
+            ),
+            ("fmi3GetAdjointDerivative", "providesAdjointDerivatives"),
+            ("fmi3DoStep", "not a function of this unit"),
+        ];
+        for (f, why) in expect {
+            assert!(not_provided(f).contains(why), "{f}: {}", not_provided(f));
+        }
+        // Every function of no state is one of the families above.
+        for (f, m) in ALLOWED {
+            if *m == NEVER {
+                assert_ne!(not_provided(f), "not a function of this unit", "{f}");
+            }
+        }
+        assert_eq!(MachineState::StepMode.name(), "stepMode");
+        assert_eq!(
+            allowed_states("fmi3ExitConfigurationMode"),
+            ["configurationMode", "reconfigurationMode"]
+        );
+    }
+
     #[test]
     fn states_round_trip_through_a_byte() {
         for s in MachineState::ALL {

@@ -170,7 +170,11 @@ fn steps_report_their_end_and_refusals_change_nothing() {
     }
     // A fixed parameter after initialization, an output, time: refused.
     assert_eq!(set::<G>(c, &[vr::T0], &[1.0]), fmi3Error);
-    assert!(last_error().contains("'T0' is a fixed parameter"), "{}", last_error());
+    assert!(
+        last_error().contains("'T0' is a fixed parameter"),
+        "{}",
+        last_error()
+    );
     assert_eq!(set::<G>(c, &[vr::BETA], &[1.0]), fmi3Error);
     assert!(last_error().contains("'beta' is an output"));
     assert_eq!(set::<G>(c, &[0], &[1.0]), fmi3Error);

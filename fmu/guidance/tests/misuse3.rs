@@ -305,8 +305,15 @@ fn every_function_in_every_state_with_every_fault() {
                 if !allowed(name, state) {
                     assert_eq!(status, fmi3Status::fmi3Error, "{what}");
                     let m = &log.last().unwrap().1;
+                    let states = fmi3_slave::state::allowed_states(name).join(", ");
+                    let refused = format!(
+                        "not allowed in state {} (allowed in: {states})",
+                        state.name()
+                    );
+                    let reason =
+                        format!("not provided ({})", fmi3_slave::state::not_provided(name));
                     assert!(
-                        m.contains("not allowed in state") || m.contains("not provided"),
+                        m.contains(&refused) || (states.is_empty() && m.contains(&reason)),
                         "{what}: {m}"
                     );
                 }
