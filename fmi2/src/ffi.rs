@@ -284,7 +284,7 @@ pub unsafe fn fmi2Instantiate<M: Model>(
             (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
         };
         let name = read(instance_name).unwrap_or_default();
-        let logger = |on| Logger::new(callbacks, &name, on, M::info().log_categories.len());
+        let logger = |on| Logger::new(callbacks, &name, on, M::info());
         let checked = crate::cosim::check_instantiation::<M>(
             instance_name.is_null(),
             fmu_type,

@@ -49,9 +49,8 @@ impl<M: Model> Data<M> {
 pub struct Logger {
     callbacks: fmi2CallbackFunctions,
     name: CString,
-    logging_on: bool,
-    /// Enabled categories (indices into the model's log categories).
-    enabled: Vec<bool>,
+    /// The categories that reach it.
+    categories: fmi_unit::Categories,
 }
 
 impl Logger {
@@ -60,26 +59,12 @@ impl Logger {
         callbacks: fmi2CallbackFunctions,
         name: &str,
         logging_on: bool,
-        categories: usize,
+        info: &'static ModelInfo,
     ) -> Self {
         Logger {
             callbacks,
             name: CString::new(name.replace('\0', " ")).unwrap_or_default(),
-            logging_on,
-            enabled: vec![true; categories],
-        }
-    }
-
-    /// Sets what fmi2SetDebugLogging asked: with no categories, all of them.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<usize>]) {
-        self.logging_on = on;
-        if categories.is_empty() {
-            self.enabled.iter_mut().for_each(|e| *e = true);
-        } else {
-            self.enabled.iter_mut().for_each(|e| *e = false);
-            for i in categories.iter().flatten() {
-                self.enabled[*i] = true;
-            }
+            categories: fmi_unit::Categories::new(info, logging_on),
         }
     }
 }
@@ -87,26 +72,11 @@ impl Logger {
 /// The logger as seen by a model of info `info`.
 pub struct InstanceLog<'a> {
     logger: &'a Logger,
-    info: &'static ModelInfo,
 }
 
 impl Log for InstanceLog<'_> {
     fn enabled(&self, category: &str) -> bool {
-        // Errors always reach the importer: it must be able to say why a call
-        // failed. With logging off that is the only category, and the answer
-        // needs no search (a unit asks at every step).
-        if category == LOG_ERROR {
-            return true;
-        }
-        if !self.logger.logging_on {
-            return false;
-        }
-        let i = self
-            .info
-            .log_categories
-            .iter()
-            .position(|(c, _)| *c == category);
-        i.is_some_and(|i| self.logger.enabled[i])
+        self.logger.categories.enabled(category)
     }
 
     fn log(&self, status: Status, category: &str, message: &str) {
@@ -231,7 +201,6 @@ impl<M: Model> Instance<M> {
     pub fn log(&self) -> InstanceLog<'_> {
         InstanceLog {
             logger: &self.logger,
-            info: M::info(),
         }
     }
 
@@ -255,29 +224,12 @@ impl<M: Model> Instance<M> {
 
     /// fmi2SetDebugLogging with category names already read.
     pub fn set_debug_logging(&mut self, on: bool, names: &[&str]) -> fmi2Status {
-        let cats = M::info().log_categories;
-        let idx: Vec<Option<usize>> = names
-            .iter()
-            .map(|n| cats.iter().position(|(c, _)| c == n))
-            .collect();
-        self.logger.set_debug_logging(on, &idx);
-        let unknown: Vec<&str> = names
-            .iter()
-            .zip(&idx)
-            .filter(|(_, i)| i.is_none())
-            .map(|(n, _)| *n)
-            .collect();
-        if unknown.is_empty() {
-            fmi2Status::fmi2OK
-        } else {
-            let known: Vec<&str> = cats.iter().map(|(c, _)| *c).collect();
-            self.warning(
-                "fmi2SetDebugLogging",
-                &format!(
-                    "unknown log categories {unknown:?} ignored; the categories are {known:?}"
-                ),
-            );
-            fmi2Status::fmi2Warning
+        match self.logger.categories.set(on, names) {
+            None => fmi2Status::fmi2OK,
+            Some(w) => {
+                self.warning("fmi2SetDebugLogging", &w);
+                fmi2Status::fmi2Warning
+            }
         }
     }
 
@@ -485,7 +437,6 @@ impl<M: Model> Instance<M> {
     pub fn step(&mut self, t: f64, h: f64) -> StepOutcome {
         let log = InstanceLog {
             logger: &self.logger,
-            info: M::info(),
         };
         self.data.model.do_step(t, h, &log)
     }

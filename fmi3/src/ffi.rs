@@ -273,11 +273,7 @@ fn refuse<M: Model>(
     func: &str,
     message: &str,
 ) -> fmi3Instance {
-    Instance::<M>::new(
-        Logger::new(environment, log, false, M::info().log_categories.len()),
-        None,
-    )
-    .error(func, message);
+    Instance::<M>::new(Logger::new(environment, log, false, M::info()), None).error(func, message);
     std::ptr::null_mut()
 }
 
@@ -339,12 +335,7 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
         );
         match checked {
             Ok((resources, warnings)) => {
-                let logger = Logger::new(
-                    environment,
-                    log,
-                    logging_on != 0,
-                    M::info().log_categories.len(),
-                );
+                let logger = Logger::new(environment, log, logging_on != 0, M::info());
                 let mut inst = Instance::<M>::new(logger, resources);
                 for w in warnings {
                     inst.warning(F, &w);

@@ -56,9 +56,8 @@ impl<M: Model> Data<M> {
 pub struct Logger {
     environment: fmi3InstanceEnvironment,
     callback: fmi3LogMessageCallback,
-    logging_on: bool,
-    /// Enabled categories (indices into the model's log categories).
-    enabled: Vec<bool>,
+    /// The categories that reach it.
+    categories: fmi_unit::Categories,
 }
 
 impl Logger {
@@ -67,26 +66,12 @@ impl Logger {
         environment: fmi3InstanceEnvironment,
         callback: fmi3LogMessageCallback,
         logging_on: bool,
-        categories: usize,
+        info: &'static ModelInfo,
     ) -> Self {
         Logger {
             environment,
             callback,
-            logging_on,
-            enabled: vec![true; categories],
-        }
-    }
-
-    /// Sets what fmi3SetDebugLogging asked: with no categories, all of them.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[Option<usize>]) {
-        self.logging_on = on;
-        if categories.is_empty() {
-            self.enabled.iter_mut().for_each(|e| *e = true);
-        } else {
-            self.enabled.iter_mut().for_each(|e| *e = false);
-            for i in categories.iter().flatten() {
-                self.enabled[*i] = true;
-            }
+            categories: fmi_unit::Categories::new(info, logging_on),
         }
     }
 }
@@ -94,24 +79,11 @@ impl Logger {
 /// The logger as seen by a model.
 pub struct InstanceLog<'a> {
     logger: &'a Logger,
-    info: &'static ModelInfo,
 }
 
 impl Log for InstanceLog<'_> {
     fn enabled(&self, category: &str) -> bool {
-        // Errors always reach the importer, as in the FMI 2.0 layer.
-        if category == LOG_ERROR {
-            return true;
-        }
-        if !self.logger.logging_on {
-            return false;
-        }
-        let i = self
-            .info
-            .log_categories
-            .iter()
-            .position(|(c, _)| *c == category);
-        i.is_some_and(|i| self.logger.enabled[i])
+        self.logger.categories.enabled(category)
     }
 
     fn log(&self, status: Status, category: &str, message: &str) {
@@ -300,7 +272,6 @@ impl<M: Model> Instance<M> {
     pub fn log(&self) -> InstanceLog<'_> {
         InstanceLog {
             logger: &self.logger,
-            info: M::info(),
         }
     }
 
@@ -324,29 +295,12 @@ impl<M: Model> Instance<M> {
 
     /// fmi3SetDebugLogging with category names already read.
     pub fn set_debug_logging(&mut self, on: bool, names: &[&str]) -> fmi3Status {
-        let cats = M::info().log_categories;
-        let idx: Vec<Option<usize>> = names
-            .iter()
-            .map(|n| cats.iter().position(|(c, _)| c == n))
-            .collect();
-        self.logger.set_debug_logging(on, &idx);
-        let unknown: Vec<&str> = names
-            .iter()
-            .zip(&idx)
-            .filter(|(_, i)| i.is_none())
-            .map(|(n, _)| *n)
-            .collect();
-        if unknown.is_empty() {
-            fmi3Status::fmi3OK
-        } else {
-            let known: Vec<&str> = cats.iter().map(|(c, _)| *c).collect();
-            self.warning(
-                "fmi3SetDebugLogging",
-                &format!(
-                    "unknown log categories {unknown:?} ignored; the categories are {known:?}"
-                ),
-            );
-            fmi3Status::fmi3Warning
+        match self.logger.categories.set(on, names) {
+            None => fmi3Status::fmi3OK,
+            Some(w) => {
+                self.warning("fmi3SetDebugLogging", &w);
+                fmi3Status::fmi3Warning
+            }
         }
     }
 
@@ -822,7 +776,6 @@ impl<M: Model> Instance<M> {
     pub fn step(&mut self, t: f64, h: f64) -> StepOutcome {
         let log = InstanceLog {
             logger: &self.logger,
-            info: M::info(),
         };
         self.data.model.do_step(t, h, &log)
     }

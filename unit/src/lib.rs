@@ -16,4 +16,6 @@ pub mod model;
 pub mod snapshot;
 
 pub use description::ModelInfo;
-pub use model::{Log, Model, START_VALUES_FILE, StartValue, Status, StepOutcome, start_values};
+pub use model::{
+    Categories, Log, Model, START_VALUES_FILE, StartValue, Status, StepOutcome, start_values,
+};

@@ -180,3 +180,64 @@ pub fn start_values<'a>(info: &'static ModelInfo, text: &'a str) -> Vec<(usize, 
         .map(|(n, l)| (n, one(l)))
         .collect()
 }
+
+/// Which log categories reach the importer: its `loggingOn` and the
+/// selection of `fmi2SetDebugLogging` / `fmi3SetDebugLogging`. Errors
+/// ([`crate::description::LOG_ERROR`]) always do: the importer must be able
+/// to say why a call failed.
+#[derive(Debug, Clone)]
+pub struct Categories {
+    info: &'static ModelInfo,
+    on: bool,
+    /// Per category of the unit (in the order of its description).
+    enabled: Vec<bool>,
+}
+
+impl Categories {
+    /// All of the unit's categories selected, logging `on` or off.
+    pub fn new(info: &'static ModelInfo, on: bool) -> Self {
+        Categories {
+            info,
+            on,
+            enabled: vec![true; info.log_categories.len()],
+        }
+    }
+
+    /// Whether messages of `category` reach the importer. With logging off
+    /// that is the error category only, and the answer needs no search (a
+    /// unit asks at every step).
+    pub fn enabled(&self, category: &str) -> bool {
+        if category == crate::description::LOG_ERROR {
+            return true;
+        }
+        if !self.on {
+            return false;
+        }
+        let i = self
+            .info
+            .log_categories
+            .iter()
+            .position(|(c, _)| *c == category);
+        i.is_some_and(|i| self.enabled[i])
+    }
+
+    /// Sets logging `on` with the categories `names` (none: all of them);
+    /// gives the warning for the names that are no category of the unit
+    /// (ignored), if any.
+    pub fn set(&mut self, on: bool, names: &[&str]) -> Option<String> {
+        let cats = self.info.log_categories;
+        self.on = on;
+        self.enabled.iter_mut().for_each(|e| *e = names.is_empty());
+        let mut unknown = Vec::new();
+        for n in names {
+            match cats.iter().position(|(c, _)| c == n) {
+                Some(i) => self.enabled[i] = true,
+                None => unknown.push(*n),
+            }
+        }
+        (!unknown.is_empty()).then(|| {
+            let known: Vec<&str> = cats.iter().map(|(c, _)| *c).collect();
+            format!("unknown log categories {unknown:?} ignored; the categories are {known:?}")
+        })
+    }
+}
