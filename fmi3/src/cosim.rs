@@ -49,13 +49,8 @@ impl<M: Model> Instance<M> {
     /// are parameters).
     pub fn enter_initialization(&mut self, start: f64, stop: Option<f64>) -> fmi3Status {
         const F: &str = "fmi3EnterInitializationMode";
-        if !start.is_finite() {
-            return self.error(F, &format!("startTime = {start} is not finite"));
-        }
-        if let Some(s) = stop
-            && (s.is_nan() || s < start)
-        {
-            return self.error(F, &format!("stopTime = {s} is before startTime = {start}"));
+        if let Err(e) = fmi_unit::check_experiment(start, stop) {
+            return self.error(F, &e);
         }
         let d = &mut self.data;
         d.start_time = start;

@@ -86,29 +86,7 @@ pub fn model_description(info: &ModelInfo) -> String {
         }
         w.write_event(Event::Empty(cs))?;
 
-        if !info.units.is_empty() {
-            w.write_event(Event::Start(BytesStart::new("UnitDefinitions")))?;
-            for u in info.units {
-                let mut e = BytesStart::new("Unit");
-                e.push_attribute(("name", u.name));
-                w.write_event(Event::Start(e))?;
-                let mut b = BytesStart::new("BaseUnit");
-                for (name, exp) in ["kg", "m", "s", "rad"].iter().zip(u.base) {
-                    if exp != 0 {
-                        b.push_attribute((*name, exp.to_string().as_str()));
-                    }
-                }
-                w.write_event(Event::Empty(b))?;
-                if let Some((name, factor)) = u.display {
-                    let mut d = BytesStart::new("DisplayUnit");
-                    d.push_attribute(("name", name));
-                    d.push_attribute(("factor", format!("{factor:?}").as_str()));
-                    w.write_event(Event::Empty(d))?;
-                }
-                w.write_event(Event::End(BytesEnd::new("Unit")))?;
-            }
-            w.write_event(Event::End(BytesEnd::new("UnitDefinitions")))?;
-        }
+        fmi_unit::xml::units(&mut w, info)?;
 
         if !info.enumerations.is_empty() {
             w.write_event(Event::Start(BytesStart::new("TypeDefinitions")))?;
@@ -128,21 +106,7 @@ pub fn model_description(info: &ModelInfo) -> String {
             w.write_event(Event::End(BytesEnd::new("TypeDefinitions")))?;
         }
 
-        w.write_event(Event::Start(BytesStart::new("LogCategories")))?;
-        for (name, desc) in info.log_categories {
-            let mut c = BytesStart::new("Category");
-            c.push_attribute(("name", *name));
-            c.push_attribute(("description", *desc));
-            w.write_event(Event::Empty(c))?;
-        }
-        w.write_event(Event::End(BytesEnd::new("LogCategories")))?;
-
-        let (start, stop, step) = info.default_experiment;
-        let mut de = BytesStart::new("DefaultExperiment");
-        de.push_attribute(("startTime", format!("{start:?}").trim_end_matches(".0")));
-        de.push_attribute(("stopTime", format!("{stop:?}").trim_end_matches(".0")));
-        de.push_attribute(("stepSize", format!("{step:?}").as_str()));
-        w.write_event(Event::Empty(de))?;
+        fmi_unit::xml::categories_and_experiment(&mut w, info)?;
 
         w.write_event(Event::Start(BytesStart::new("ModelVariables")))?;
         let mut time = BytesStart::new("Float64");

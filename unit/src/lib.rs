@@ -14,8 +14,10 @@ pub mod description;
 pub mod machine;
 pub mod model;
 pub mod snapshot;
+pub mod xml;
 
 pub use description::ModelInfo;
 pub use model::{
-    Categories, Log, Model, START_VALUES_FILE, StartValue, Status, StepOutcome, start_values,
+    Categories, Log, Model, START_VALUES_FILE, StartValue, Status, StepOutcome, check_experiment,
+    start_values,
 };

@@ -241,3 +241,17 @@ impl Categories {
         })
     }
 }
+
+/// The experiment's times, as both versions check them: a finite start, a
+/// stop (if any) not before it. Gives the reason to refuse.
+pub fn check_experiment(start: f64, stop: Option<f64>) -> Result<(), String> {
+    if !start.is_finite() {
+        return Err(format!("startTime = {start} is not finite"));
+    }
+    match stop {
+        Some(s) if s.is_nan() || s < start => {
+            Err(format!("stopTime = {s} is before startTime = {start}"))
+        }
+        _ => Ok(()),
+    }
+}

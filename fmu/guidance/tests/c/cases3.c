@@ -33,24 +33,7 @@
 #include <string.h>
 #include "fmi3FunctionTypes.h"
 
-#ifdef _WIN32
-#include <windows.h>
-typedef HMODULE library;
-static library lib_open(const char *path) { return LoadLibraryA(path); }
-static void *lib_symbol(library h, const char *name) {
-    FARPROC f = GetProcAddress(h, name);
-    void *p;
-    memcpy(&p, &f, sizeof p);
-    return p;
-}
-static void lib_error(void) { printf("LoadLibrary: error %lu\n", (unsigned long)GetLastError()); }
-#else
-#include <dlfcn.h>
-typedef void *library;
-static library lib_open(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
-static void *lib_symbol(library h, const char *name) { return dlsym(h, name); }
-static void lib_error(void) { printf("dlopen: %s\n", dlerror()); }
-#endif
+#include "library.h"
 
 static int messages = 0, quiet = 0;
 static void logger(fmi3InstanceEnvironment env, fmi3Status status, fmi3String category, fmi3String message) {
