@@ -352,6 +352,18 @@ fn output_derivatives_and_integers() {
             f3::fmi3GetInt32::<G>(c, &vr::STAGE, 1, &mut it, 1),
             fmi3Error
         );
+        assert!(
+            last_error().contains("value reference 131 is 'stage', a Int64, not a Int32"),
+            "{}",
+            last_error()
+        );
+        let mut x = 0i64;
+        assert_eq!(f3::fmi3GetInt64::<G>(c, &301, 1, &mut x, 1), fmi3Error);
+        assert!(
+            last_error().contains("'aero.mach', a Float64, not a Int64"),
+            "{}",
+            last_error()
+        );
     }
     assert_eq!(stage, 1);
     assert!(it >= 1);
@@ -698,6 +710,14 @@ fn start_values_and_log_categories() {
     };
     let c = make(1);
     assert!(!c.is_null());
+    let warnings: Vec<String> = OWN_LOG
+        .lock()
+        .unwrap()
+        .iter()
+        .filter(|(s, _)| *s == 1)
+        .map(|(_, m)| m.clone())
+        .collect();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
     let warned =
         OWN_LOG.lock().unwrap().iter().any(|(s, m)| {
             *s == 1 && m.contains("line 3") && m.contains("'noSuch' is not a parameter")
