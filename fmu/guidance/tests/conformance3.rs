@@ -28,6 +28,13 @@ unsafe extern "C" fn logger(env: *mut c_void, s: fmi3Status, _: *const i8, m: *c
     LOG.lock().unwrap().push((s as i32, m));
 }
 
+/// The tests share the log: each runs alone.
+static SERIAL: Mutex<()> = Mutex::new(());
+
+fn serial() -> std::sync::MutexGuard<'static, ()> {
+    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 fn last_error() -> String {
     LOG.lock()
         .unwrap()
@@ -124,6 +131,7 @@ fn set<M: fmi3_slave::Model>(c: *mut c_void, vrs: &[u32], values: &[f64]) -> fmi
 
 #[test]
 fn instantiation_checks_the_token_and_the_resource_path() {
+    let _serial = serial();
     assert!(new!(G, "{00000000-0000-0000-0000-000000000000}", None).is_null());
     assert!(last_error().contains("does not match this binary"));
     let t = CString::new(rocket_guidance_fmu::INFO.guid()).unwrap();
@@ -151,6 +159,7 @@ fn instantiation_checks_the_token_and_the_resource_path() {
 
 #[test]
 fn steps_report_their_end_and_refusals_change_nothing() {
+    let _serial = serial();
     let c = guidance();
     init::<G>(c, Some(1.0));
     assert_eq!(get::<G>(c, &[0]), [0.0]); // time
@@ -189,6 +198,7 @@ fn steps_report_their_end_and_refusals_change_nothing() {
 
 #[test]
 fn a_discarded_step_stays_at_the_last_good_point() {
+    let _serial = serial();
     let c = guidance();
     let line = vr::LINE_FEEDBACK;
     assert_eq!(unsafe { f3::fmi3SetInt64::<G>(c, &line, 1, &2, 1) }, fmi3OK);
@@ -228,6 +238,7 @@ fn fly_beta(c: *mut c_void) -> f64 {
 
 #[test]
 fn the_aerodynamic_table_as_arrays() {
+    let _serial = serial();
     let columns = bundled();
     let rows = columns[0].len();
     // Read back as they start, in instantiated (no get) and initialization mode.
@@ -316,6 +327,7 @@ fn the_aerodynamic_table_as_arrays() {
 
 #[test]
 fn output_derivatives_and_integers() {
+    let _serial = serial();
     let c = guidance();
     init::<G>(c, None);
     for k in 0..100 {
@@ -415,6 +427,7 @@ fn output_derivatives_and_integers() {
 
 #[test]
 fn states_roll_back_and_travel_between_instances() {
+    let _serial = serial();
     let c = guidance();
     init::<G>(c, None);
     for k in 0..100 {
@@ -472,6 +485,7 @@ fn states_roll_back_and_travel_between_instances() {
 
 #[test]
 fn the_description_says_what_the_functions_do() {
+    let _serial = serial();
     let xml = fmi3_slave::description::model_description(&rocket_guidance_fmu::INFO);
     for needle in [
         r#"fmiVersion="3.0""#,
@@ -575,6 +589,7 @@ fn plant_flight(callback: Update, beta: Option<f64>) -> (Vec<f64>, Vec<f64>, Vec
 
 #[test]
 fn the_plant_takes_beta_at_its_substeps() {
+    let _serial = serial();
     let (held, none, _) = plant_flight(None, None);
     assert!(none.is_empty());
     let (same, times, statuses) = plant_flight(Some(update), None);
@@ -616,6 +631,7 @@ fn the_plant_takes_beta_at_its_substeps() {
 
 #[test]
 fn the_experiment_is_checked_at_initialization() {
+    let _serial = serial();
     let c = guidance();
     unsafe {
         for (start, stop_defined, stop, why) in [
@@ -646,6 +662,7 @@ fn the_experiment_is_checked_at_initialization() {
 /// least 1e-9 s), and a step may end exactly on the stop time.
 #[test]
 fn the_time_slack_is_relative_and_the_stop_time_is_reachable() {
+    let _serial = serial();
     let c = guidance();
     init::<G>(c, Some(12.0));
     for k in 0..10 {
@@ -665,6 +682,7 @@ fn the_time_slack_is_relative_and_the_stop_time_is_reachable() {
 /// within it.
 #[test]
 fn the_stop_time_slack_is_relative() {
+    let _serial = serial();
     let c = guidance();
     init::<G>(c, Some(12.0));
     assert_eq!(step::<G>(c, 0.0, 12.0 + 5e-9).0, fmi3OK);
@@ -680,6 +698,7 @@ fn the_stop_time_slack_is_relative() {
 /// logger with logging off; warnings only once their category is on.
 #[test]
 fn start_values_and_log_categories() {
+    let _serial = serial();
     let d = std::env::temp_dir().join(format!("rg-conf3-start-{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
     for (n, t) in rocket_guidance_fmu::bundled_tables() {

@@ -134,6 +134,13 @@ unsafe extern "C" fn logger(_: *mut c_void, s: fmi3Status, _: *const i8, m: *con
 
 static CALLS: Mutex<Vec<f64>> = Mutex::new(Vec::new());
 
+/// The tests share the log and the calls: each runs alone.
+static SERIAL: Mutex<()> = Mutex::new(());
+
+fn serial() -> std::sync::MutexGuard<'static, ()> {
+    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 unsafe extern "C" fn update(
     _: *mut c_void,
     tau: f64,
@@ -191,6 +198,7 @@ fn get(c: *mut c_void, vr: u32) -> (fmi3Status, f64) {
 
 #[test]
 fn a_panic_in_the_model_is_fatal_with_its_message() {
+    let _serial = serial();
     for with_update in [false, true] {
         let c = instance(with_update);
         let u = -1.0;
@@ -223,6 +231,7 @@ fn a_panic_in_the_model_is_fatal_with_its_message() {
 
 #[test]
 fn intermediate_points_outside_the_step_are_ignored() {
+    let _serial = serial();
     let c = instance(true);
     CALLS.lock().unwrap().clear();
     let (s, last) = step(c, 0.0, 0.4);
@@ -241,6 +250,7 @@ fn intermediate_points_outside_the_step_are_ignored() {
 
 #[test]
 fn no_structural_parameter_no_configuration_mode() {
+    let _serial = serial();
     let t = CString::new(INFO.guid()).unwrap();
     let c = unsafe {
         f3::fmi3InstantiateCoSimulation::<Fake>(
@@ -274,6 +284,7 @@ fn no_structural_parameter_no_configuration_mode() {
 
 #[test]
 fn the_description_gives_time_a_unit_only_if_s_is_declared() {
+    let _serial = serial();
     let xml = fmi3_slave::description::model_description(&INFO);
     assert!(
         xml.contains(r#"causality="independent" variability="continuous"/>"#),
@@ -286,6 +297,7 @@ fn the_description_gives_time_a_unit_only_if_s_is_declared() {
 
 #[test]
 fn the_packager_reads_the_description_the_writer_writes() {
+    let _serial = serial();
     let p = fmi3_slave::ffi::text::<rocket_guidance_fmu::RocketGuidance>();
     let text = unsafe { CStr::from_ptr(p) }.to_str().unwrap();
     assert_eq!(
