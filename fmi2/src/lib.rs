@@ -16,10 +16,11 @@
 //! 4. [`instance::Instance`] — safe: value-reference and type checks against the
 //!    unit's [`description::ModelInfo`], the set rules, logging (categories by
 //!    name), snapshots.
-//! 5. [`instance::Model`] — the unit itself: plain Rust that never sees an FMI type.
+//! 5. [`instance::Model`] (`fmi_unit::Model`, the contract the FMI 3.0 layer
+//!    serves too) — the unit itself: plain Rust that never sees an FMI type.
 //!
 //! `modelDescription.xml` is written from the same [`description::ModelInfo`],
-//! and the GUID is a hash of it, so binary and XML always agree.
+//! and the GUID is a hash of that description, so binary and XML always agree.
 
 #![deny(unsafe_code)]
 
