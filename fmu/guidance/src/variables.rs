@@ -321,11 +321,11 @@ the canard deflection beta(t), incidence alpha(t) and speed V(t) through the pow
 };
 
 const ABOUT: &str = r#"<p>After A. Codoban, <i>Determination of necessary commands for the motion of a rocket on a given linear
-trajectory in the atmosphere</i> (Polytechnic Institute of Bucharest). Each <code>fmi2DoStep</code> advances the
+trajectory in the atmosphere</i> (Polytechnic Institute of Bucharest). Each <code>fmi2DoStep</code> (FMI 3.0: <code>fmi3DoStep</code>) advances the
 paper's solver (Runge-Kutta-Gill for x and V, second-order backward differences and a contracting fixed-point
 iteration for alpha, beta from the moment equation) with internal steps no larger than <code>dt</code>, landing
 exactly on the thrust breakpoints t_a - t_tr and t_a. The outputs at t = startTime are valid from
-<code>fmi2ExitInitializationMode</code> on.</p>
+<code>fmi2ExitInitializationMode</code> (<code>fmi3ExitInitializationMode</code>) on.</p>
 <h2>Conventions</h2>
 <ul>
 <li>SI units; angles in rad (display unit deg). Time counts from ignition at the experiment's start time.</li>
@@ -347,7 +347,8 @@ the last thrust breakpoint.</li>
 <li>beta_hold: the mean of beta over the next communication step (holdStep, or the last step's size), from the solver's own look-ahead,
 plus what earlier holds owe (impulse and its first moment, paid back in two steps): connect it to the plant in a master that holds inputs.</li>
 <li>A step the solver cannot finish (alpha leaving |alpha| &lt; 0.2 rad, no convergence) returns fmi2Discard; the unit stays at its last good
-internal point, which fmi2GetRealStatus(fmi2LastSuccessfulTime) reports.</li>
+internal point, which fmi2GetRealStatus(fmi2LastSuccessfulTime) reports (FMI 3.0: fmi3Discard, with that point as fmi3DoStep's
+lastSuccessfulTime).</li>
 </ul>
 <h2>Tables</h2>
 <p><code>aeroTable</code> (header <code>mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq</code>) and <code>massTable</code> (header
