@@ -771,3 +771,38 @@ fn start_values_and_log_categories() {
     unsafe { f3::fmi3FreeInstance::<G>(c) };
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// An enumeration takes its items only; the refusal lists them.
+#[test]
+fn enumerations_take_their_items() {
+    let _serial = serial();
+    let c = guidance();
+    unsafe {
+        assert_eq!(
+            f3::fmi3SetInt64::<G>(c, &vr::ATMOSPHERE, 1, &7, 1),
+            fmi3Error
+        );
+        let e = last_error();
+        assert!(
+            e.contains("atmosphere = 7 is not an item of Atmosphere: allowed 1 (paper), 2 (isa76)"),
+            "{e}"
+        );
+        assert_eq!(f3::fmi3SetInt64::<G>(c, &vr::ATMOSPHERE, 1, &2, 1), fmi3OK);
+        // Another enumeration, other items.
+        let feedback = vr::STATE_SOURCE;
+        assert_eq!(f3::fmi3SetInt64::<G>(c, &feedback, 1, &0, 1), fmi3Error);
+        assert!(
+            last_error().contains("stateSource = 0 is not an item of StateSource"),
+            "{}",
+            last_error()
+        );
+    }
+    init::<G>(c, None);
+    let mut a = 0i64;
+    assert_eq!(
+        unsafe { f3::fmi3GetInt64::<G>(c, &vr::ATMOSPHERE, 1, &mut a, 1) },
+        fmi3OK
+    );
+    assert_eq!(a, 2);
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+}

@@ -324,6 +324,26 @@ fn the_check_covers_the_arrays() {
         e.contains("theta and aero.kD share the value reference 1"),
         "{e}"
     );
+    info.arrays = arrays(&|a| a.unit = Some("furlong"));
+    assert!(
+        info.check()
+            .unwrap_err()
+            .contains("aero.kD has the undeclared unit furlong")
+    );
+    info.arrays = arrays(&|a| a.unit = Some("rad"));
+    assert!(info.check().is_ok());
+    // Intermediate updates set inputs only.
+    let mut info = INFO.clone();
+    info.intermediate_update = &[rocket_guidance_fmu::vr::X_IN];
+    assert!(info.check().is_ok());
+    info.intermediate_update = &[rocket_guidance_fmu::vr::BETA];
+    let e = info.check().unwrap_err();
+    assert!(
+        e.contains("value reference 31 is set in intermediate updates but is no input"),
+        "{e}"
+    );
+    info.intermediate_update = &[999];
+    assert!(info.check().is_err());
     let mut info = INFO.clone();
     let d: &'static mut [Dimension] = Box::leak(INFO.dimensions.to_vec().into_boxed_slice());
     d[0].min = d[0].start + 1;
