@@ -13,10 +13,15 @@
 //! * fmi3DoStep reports through its out-arguments: `eventHandlingNeeded`
 //!   (always false: the unit has no event mode), `terminateSimulation`
 //!   (always false: the unit never asks the importer to stop), `earlyReturn`
-//!   (always false: the unit neither returns early nor offers intermediate
-//!   updates) and `lastSuccessfulTime`: the end of the step, or, for a
-//!   discarded step (`fmi3Discard`), the last point the model reached, where
-//!   the instance now stands;
+//!   (always false: the unit never returns early, also not after an
+//!   intermediate update) and `lastSuccessfulTime`: the end of the step, or,
+//!   for a discarded step (`fmi3Discard`), the last point the model reached,
+//!   where the instance now stands;
+//! * with an importer's intermediate-update callback, a unit that declares
+//!   intermediate inputs steps piece by piece between its
+//!   [`Model::intermediate_points`](fmi_unit::Model::intermediate_points)
+//!   ([`Instance::intermediate_plan`]; `ffi` calls the importer between the
+//!   pieces);
 //! * the status functions of 2.0 are gone (`lastSuccessfulTime` replaces
 //!   fmi2GetRealStatus).
 
