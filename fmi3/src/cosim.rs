@@ -19,7 +19,7 @@
 //!   where the instance now stands;
 //! * with an importer's intermediate-update callback, a unit that declares
 //!   intermediate inputs steps piece by piece between its
-//!   [`Model::intermediate_points`](fmi_unit::Model::intermediate_points)
+//!   [`Model::intermediate_points`]
 //!   ([`Instance::intermediate_plan`]; `ffi` calls the importer between the
 //!   pieces);
 //! * the status functions of 2.0 are gone (`lastSuccessfulTime` replaces
