@@ -355,32 +355,12 @@ impl<M: Model> Instance<M> {
         orders: &[i32],
         out: &mut [f64],
     ) -> fmi2Status {
-        let max = M::info().max_output_derivative_order;
         for (vr, order) in vrs.iter().zip(orders) {
-            let v = match self.lookup(BaseType::Real, *vr) {
-                Ok(v) => v,
-                Err(e) => return self.error(func, &e),
-            };
-            if v.causality != Causality::Output {
-                return self.error(func, &format!("'{}' is not an output", v.name));
-            }
-            if !(1..=max as i32).contains(order) {
-                return self.error(
-                    func,
-                    &format!(
-                        "order = {order} for '{}': this unit provides orders 1 to {max} (maxOutputDerivativeOrder)",
-                        v.name
-                    ),
-                );
-            }
-            if self.data.model.output_derivative(*vr, *order).is_none() {
-                return self.error(
-                    func,
-                    &format!(
-                        "no derivative of '{}' is available (this unit gives derivatives of the outputs its documentation lists, once initialized)",
-                        v.name
-                    ),
-                );
+            let checked = self
+                .lookup(BaseType::Real, *vr)
+                .and_then(|v| fmi_unit::output_derivative(&self.data.model, v, *order));
+            if let Err(e) = checked {
+                return self.error(func, &e);
             }
         }
         for ((vr, order), o) in vrs.iter().zip(orders).zip(out) {

@@ -733,33 +733,14 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.count(func, vrs, out.len()) {
             return s;
         }
-        let max = M::info().max_output_derivative_order;
         for (vr, order) in vrs.iter().zip(orders) {
-            let v = match self.scalar(Type3::Float64, *vr) {
-                Ok(Some(v)) => v,
-                Ok(None) => return self.error(func, "'time' is not an output"),
-                Err(e) => return self.error(func, &e),
+            let checked = match self.scalar(Type3::Float64, *vr) {
+                Ok(Some(v)) => fmi_unit::output_derivative(&self.data.model, v, *order),
+                Ok(None) => Err("'time' is not an output".to_string()),
+                Err(e) => Err(e),
             };
-            if v.causality != Causality::Output {
-                return self.error(func, &format!("'{}' is not an output", v.name));
-            }
-            if !(1..=max as i32).contains(order) {
-                return self.error(
-                    func,
-                    &format!(
-                        "order = {order} for '{}': this unit provides orders 1 to {max} (maxOutputDerivativeOrder)",
-                        v.name
-                    ),
-                );
-            }
-            if self.data.model.output_derivative(*vr, *order).is_none() {
-                return self.error(
-                    func,
-                    &format!(
-                        "no derivative of '{}' is available (this unit gives derivatives of the outputs its documentation lists, once initialized)",
-                        v.name
-                    ),
-                );
+            if let Err(e) = checked {
+                return self.error(func, &e);
             }
         }
         for ((vr, order), o) in vrs.iter().zip(orders).zip(out) {

@@ -19,5 +19,5 @@ pub mod xml;
 pub use description::ModelInfo;
 pub use model::{
     Categories, Log, Model, START_VALUES_FILE, StartValue, Status, StepOutcome, check_experiment,
-    start_values,
+    output_derivative, start_values,
 };

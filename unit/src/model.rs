@@ -255,3 +255,26 @@ pub fn check_experiment(start: f64, stop: Option<f64>) -> Result<(), String> {
         _ => Ok(()),
     }
 }
+
+/// The `order`-th derivative of the variable `v` of `model`, or why the
+/// importer cannot have it: `v` is no output, the order is outside 1 ..=
+/// the unit's `maxOutputDerivativeOrder`, or the model gives none for `v`.
+/// Both layers' output-derivative functions check each request with it.
+pub fn output_derivative<M: Model>(model: &M, v: &Variable, order: i32) -> Result<f64, String> {
+    let max = M::info().max_output_derivative_order;
+    if v.causality != Causality::Output {
+        return Err(format!("'{}' is not an output", v.name));
+    }
+    if !(1..=max as i32).contains(&order) {
+        return Err(format!(
+            "order = {order} for '{}': this unit provides orders 1 to {max} (maxOutputDerivativeOrder)",
+            v.name
+        ));
+    }
+    model.output_derivative(v.vr, order).ok_or_else(|| {
+        format!(
+            "no derivative of '{}' is available (this unit gives derivatives of the outputs its documentation lists, once initialized)",
+            v.name
+        )
+    })
+}
