@@ -510,6 +510,14 @@ fn start_values_file_in_resources_replaces_defaults() {
             .any(|(_, _, t)| t.contains("line 5") && t.contains("'fast'")),
         "{m:?}"
     );
+    // The two good lines set their values without a word.
+    assert_eq!(
+        m.iter()
+            .filter(|(_, _, t)| t.contains("startValues.txt"))
+            .count(),
+        2,
+        "{m:?}"
+    );
     assert_eq!(i.initialize(0.0, None), fmi2OK);
     assert_eq!(i.get_real(&[vr::T0]).unwrap(), vec![50_000.0]);
     assert_eq!(i.get_integer(&[vr::ATMOSPHERE]).unwrap(), vec![2]);

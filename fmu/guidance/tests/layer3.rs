@@ -304,4 +304,15 @@ fn the_packager_reads_the_description_the_writer_writes() {
         text,
         fmi3_slave::description::model_description(&rocket_guidance_fmu::INFO)
     );
+    // And the FMI 2.0 layer's two texts.
+    let text2 = |doc| {
+        let p = fmi2_slave::ffi::text::<rocket_guidance_fmu::RocketGuidance>(doc);
+        unsafe { CStr::from_ptr(p) }.to_str().unwrap().to_string()
+    };
+    let info = &rocket_guidance_fmu::INFO;
+    assert_eq!(
+        text2(false),
+        fmi2_slave::description::model_description(info)
+    );
+    assert_eq!(text2(true), info.documentation());
 }
