@@ -49,3 +49,12 @@ def cli_run(tmp_path_factory):
         return cache[key]
 
     return run
+
+
+def pytest_runtest_logreport(report):
+    """A failure's reason printed when it happens, not only in the summary at
+    the end: a later crash of the process (a foreign library's segfault) would
+    take the summary with it, and CI shows only the tail of the output."""
+    if report.failed:
+        lines = str(report.longrepr).strip().splitlines()
+        print(f"\n[{report.when} failed] {report.nodeid}\n  " + "\n  ".join(lines[-12:]), flush=True)

@@ -4,6 +4,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# What the machine has left, printed where a shortage would show.
+machine() {
+    echo "   (machine: $(nproc) cores, $(awk '/MemAvailable/ {printf "%.1f", $2 / 1048576}' /proc/meminfo) GiB memory available," \
+        "$(df -h --output=avail . | tail -1 | tr -d ' ') disk free here, $(df -h --output=avail "${TMPDIR:-/tmp}" | tail -1 | tr -d ' ') in ${TMPDIR:-/tmp}," \
+        "$(ulimit -n) open files)"
+}
+machine
+
 echo "== data: the bundled tables are what data/derive_tables.py derives"
 python3 data/derive_tables.py --check
 python3 data/derive_path.py --check
@@ -32,5 +40,16 @@ echo "== platforms: the glibc check, the run in glibc 2.17, the DLL's imports, t
 echo "== the Python package: the wheel built, installed into a fresh venv, tested there (python/tests)"
 bash python/test-wheel.sh
 
-echo "== fmu-test: the FMU through fmpy (Python venv with pinned packages)"
-"$venv/bin/python" -m pytest fmu-test -q --ignore=fmu-test/test_platforms.py --ignore=fmu-test/test_fmi3_platforms.py
+echo "== fmu-test: the FMU through fmpy (Python venv with pinned packages), one process per file"
+machine
+# One pytest process per file: a crash of a foreign importer (libcosim is
+# one) or a leak in one file cannot hide the results of the others.
+failed=()
+for file in fmu-test/test_*.py; do
+    case "$file" in *_platforms.py) continue ;; esac
+    "$venv/bin/python" -m pytest "$file" -q -rfE || failed+=("$file")
+done
+if [ ${#failed[@]} -gt 0 ]; then
+    echo "== FAILED: ${failed[*]}"
+    exit 1
+fi
