@@ -12,7 +12,7 @@ rm -rf "$venv"
 python3 -m venv "$venv"
 pins=$(grep -E '^(numpy|pytest|fmpy|dask\[distributed\]|matplotlib)==' fmu-test/requirements.txt)
 # shellcheck disable=SC2086
-"$venv/bin/pip" install -q "$wheel" $pins
+"$venv/bin/pip" install -q "$wheel" $pins -c fmu-test/constraints.txt
 echo "installed $(basename "$wheel") ($(du -h "$wheel" | cut -f1)) into $venv"
 cd "$venv"
 ROCKET_ROOT="$root" "$venv/bin/python" -m pytest "$root/python/tests" -q -p no:cacheprovider --rootdir "$root/python/tests" "$@"
