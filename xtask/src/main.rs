@@ -5,6 +5,7 @@
 //!   (`modelDescription.xml`, `binaries/linux64/<Unit>.so` for glibc 2.17 and
 //!   `binaries/win64/<Unit>.dll`, see [`cross`]; `resources/`, `documentation/index.html`).
 //! * `model-description`: only regenerates `modelDescription/`.
+//! * `docs`: regenerates `docs/variables.md` (the units' variables, [`docs`]).
 //! * `bench`: `fmu`, the release CLI, then the benchmark figures
 //!   (`benches/figures.rs`).
 //! * `example`: `fmu`, then the paper's example through the packaged FMU (a
@@ -12,6 +13,7 @@
 //!   `results/fmu/T*.csv`, and compared with the CLI's `results/T*.csv`.
 
 mod cross;
+mod docs;
 mod package;
 
 use std::path::{Path, PathBuf};
@@ -54,6 +56,7 @@ fn main() -> ExitCode {
             _ => Err("usage: cargo xtask fmu [--out DIR]".into()),
         },
         Some("model-description") => package::write_model_description().map(wrote),
+        Some("docs") => docs::write().map(wrote),
         Some("example") => package::fmu(None).and_then(|ps| package::example(&ps[0])),
         Some("bench") => package::fmu(None)
             .and_then(|_| cargo(&["build", "--release", "--bin", "rocket-guidance"]))
@@ -66,7 +69,10 @@ fn main() -> ExitCode {
                     "figures",
                 ])
             }),
-        _ => Err("usage: cargo xtask fmu [--out DIR] | model-description | example | bench".into()),
+        _ => Err(
+            "usage: cargo xtask fmu [--out DIR] | model-description | docs | example | bench"
+                .into(),
+        ),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,291 @@
+//! `docs/variables.md`: every variable of RocketGuidance and RocketPlant, as
+//! the two versions' `modelDescription.xml` declare them. The tables are read
+//! back from the XML the layers write from the units' variable tables (and so
+//! from the parameter registry), so the page says what an importer sees: the
+//! 2.0 and 3.0 type names, 3.0's `time`, its structural parameter and its
+//! arrays. `cargo xtask docs` rewrites the page; a test fails when the
+//! committed one differs.
+
+use fmi_unit::ModelInfo;
+use quick_xml::Reader;
+use quick_xml::events::Event;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+/// One `<ModelVariables>` entry, by its attributes.
+#[derive(Debug, Default, Clone)]
+struct Var {
+    tag: String,
+    attrs: BTreeMap<String, String>,
+    /// The `<Dimension>` of an array: the value reference of its length.
+    dimension: Option<String>,
+    /// A String's `<Start value=...>`.
+    string_start: Option<String>,
+}
+
+impl Var {
+    fn get(&self, key: &str) -> &str {
+        self.attrs.get(key).map(String::as_str).unwrap_or("")
+    }
+}
+
+/// The variables of a modelDescription, in their order.
+fn variables(xml: &str) -> Result<Vec<Var>, String> {
+    let mut r = Reader::from_str(xml);
+    let (mut inside, mut out, mut open) = (false, Vec::new(), None::<Var>);
+    loop {
+        match r.read_event().map_err(|e| e.to_string())? {
+            Event::Start(e) | Event::Empty(e) if inside => {
+                let tag = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+                let mut attrs = BTreeMap::new();
+                for a in e.attributes() {
+                    let a = a.map_err(|e| e.to_string())?;
+                    let v = a.unescape_value().map_err(|e| e.to_string())?;
+                    attrs.insert(
+                        String::from_utf8_lossy(a.key.as_ref()).into_owned(),
+                        v.into(),
+                    );
+                }
+                match (tag.as_str(), open.as_mut()) {
+                    ("Dimension", Some(v)) => v.dimension = attrs.get("valueReference").cloned(),
+                    ("Start", Some(v)) => v.string_start = attrs.get("value").cloned(),
+                    // 2.0: <ScalarVariable ...><Real .../></ScalarVariable>.
+                    (_, Some(v)) if v.tag == "ScalarVariable" => {
+                        v.tag = tag;
+                        v.attrs.extend(attrs);
+                    }
+                    _ => {
+                        if let Some(v) = open.take() {
+                            out.push(v);
+                        }
+                        open = Some(Var {
+                            tag,
+                            attrs,
+                            ..Var::default()
+                        });
+                    }
+                }
+            }
+            Event::Start(e) if e.name().as_ref() == b"ModelVariables" => inside = true,
+            Event::End(e) if e.name().as_ref() == b"ModelVariables" => {
+                out.extend(open.take());
+                return Ok(out);
+            }
+            Event::Eof => return Err("no </ModelVariables>".into()),
+            _ => {}
+        }
+    }
+}
+
+/// A Markdown table cell: no `|`, no line break.
+fn cell(s: &str) -> String {
+    s.replace('|', "\\|").replace('\n', " ")
+}
+
+/// When an importer may set the variable, from its causality and
+/// variability (and the 3.0 flags).
+fn when(v: &Var) -> &'static str {
+    match (v.get("causality"), v.get("variability")) {
+        ("structuralParameter", _) => "configuration mode (3.0)",
+        ("parameter", "fixed") => "before initialization ends",
+        ("parameter", "tunable") => "between steps",
+        ("input", _) if v.get("intermediateUpdate") == "true" => {
+            "each communication point; in an intermediate update (3.0)"
+        }
+        ("input", _) => "each communication point",
+        ("independent", _) => "read only",
+        _ => "read only",
+    }
+}
+
+/// One unit's section: a table of both versions' variables, then the
+/// enumerations.
+fn section(info: &ModelInfo) -> Result<String, String> {
+    let v2 = variables(&fmi2_slave::description::model_description(info))?;
+    let v3 = variables(&fmi3_slave::description::model_description(info))?;
+    let tag2: BTreeMap<&str, &str> = v2.iter().map(|v| (v.get("name"), v.tag.as_str())).collect();
+    // Every 2.0 variable is a 3.0 one (3.0 adds `time`, the structural
+    // parameter and the arrays).
+    if let Some(v) = v2
+        .iter()
+        .find(|v| !v3.iter().any(|w| w.get("name") == v.get("name")))
+    {
+        return Err(format!(
+            "{}: {} is in the 2.0 description only",
+            info.model_identifier,
+            v.get("name")
+        ));
+    }
+    let names: BTreeMap<&str, &str> = v3
+        .iter()
+        .map(|v| (v.get("valueReference"), v.get("name")))
+        .collect();
+    let id = info.model_identifier;
+    let mut s = format!(
+        "## {id}\n\n{}\n\n| name | vr | FMI 2.0 | FMI 3.0 | causality | variability | set | unit (display) | start | description |\n|---|---|---|---|---|---|---|---|---|---|\n",
+        cell(info.description)
+    );
+    for v in &v3 {
+        let name = v.get("name");
+        let ty3 = match (&v.dimension, v.get("declaredType")) {
+            (Some(d), _) => format!("{}[{}]", v.tag, names.get(d.as_str()).unwrap_or(&"?")),
+            (None, "") => v.tag.clone(),
+            (None, t) => format!("{} ({t})", v.tag),
+        };
+        let ty2 = match tag2.get(name) {
+            Some(t) if v.get("declaredType").is_empty() => t.to_string(),
+            Some(t) => format!("{t} ({})", v.get("declaredType")),
+            None => "—".into(),
+        };
+        let unit = match (v.get("unit"), v.get("displayUnit")) {
+            (u, "") => u.to_string(),
+            (u, d) => format!("{u} ({d})"),
+        };
+        let start = match (&v.dimension, &v.string_start) {
+            (Some(_), _) => "the bundled aero.csv's column".to_string(),
+            (None, Some(s)) if s.is_empty() => "\"\"".into(),
+            (None, Some(s)) => format!("`{s}`"),
+            (None, None) => {
+                let item = info
+                    .enumerations
+                    .iter()
+                    .find(|e| e.name == v.get("declaredType"))
+                    .and_then(|e| e.items.iter().find(|i| i.1.to_string() == v.get("start")));
+                match item {
+                    Some((n, ..)) => format!("{} (`{n}`)", v.get("start")),
+                    None => v.get("start").to_string(),
+                }
+            }
+        };
+        s.push_str(&format!(
+            "| `{name}` | {} | {ty2} | {ty3} | {} | {} | {} | {} | {} | {} |\n",
+            v.get("valueReference"),
+            v.get("causality"),
+            v.get("variability"),
+            when(v),
+            cell(&unit),
+            cell(&start),
+            cell(v.get("description")),
+        ));
+    }
+    if !info.enumerations.is_empty() {
+        s.push_str("\nEnumerations (an Integer in 2.0, an Int64 in 3.0):\n\n");
+        for e in info.enumerations {
+            let items: Vec<String> = e
+                .items
+                .iter()
+                .map(|(n, v, d)| format!("{v} = `{n}` ({d})"))
+                .collect();
+            s.push_str(&format!("* `{}`: {}\n", e.name, items.join("; ")));
+        }
+    }
+    let derived: Vec<&str> = v3
+        .iter()
+        .filter(|v| v.get("causality") == "output")
+        .map(|v| v.get("name"))
+        .collect();
+    s.push_str(&format!(
+        "\nOutputs ({}): valid from the end of initialization. `maxOutputDerivativeOrder` = {}.\n",
+        derived.len(),
+        info.max_output_derivative_order
+    ));
+    Ok(s)
+}
+
+/// The whole page.
+pub fn variables_page() -> Result<String, String> {
+    let mut page = String::from(
+        "# The variables of the units\n\n\
+         Generated by `cargo xtask docs` from the units' variable tables (and so from the\n\
+         parameter registry, `core/src/params.rs`), read back from the `modelDescription.xml`\n\
+         each FMI version's layer writes; a test (`xtask`, `docs_are_up_to_date`) fails when this\n\
+         page differs. Do not edit it by hand. What the variables mean and how to connect them:\n\
+         [the user's guide](guide.md).\n\n\
+         Value references are stable and unique across all variables of a unit. \"set\" says when\n\
+         an importer may set the variable: a fixed parameter until `fmi2ExitInitializationMode`\n\
+         (`fmi3ExitInitializationMode`), an input at each communication point, `aero.n` in FMI\n\
+         3.0's configuration mode. FMI 3.0 adds `time` (value reference 0), the structural\n\
+         parameter `aero.n` and the aerodynamic table as arrays (`aero.*`); FMI 2.0 reads the\n\
+         same table from `aeroTable`.\n\n",
+    );
+    for info in [&rocket_guidance_fmu::INFO, &rocket_plant_fmu::INFO] {
+        page.push_str(&section(info)?);
+        page.push('\n');
+    }
+    Ok(page.trim_end().to_string() + "\n")
+}
+
+/// `docs/variables.md`.
+pub fn variables_path() -> PathBuf {
+    crate::root().join("docs").join("variables.md")
+}
+
+/// Writes `docs/variables.md`.
+pub fn write() -> Result<Vec<PathBuf>, String> {
+    let path = variables_path();
+    std::fs::write(&path, variables_page()?).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(vec![path])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn docs_are_up_to_date() {
+        let committed = std::fs::read_to_string(variables_path()).unwrap_or_default();
+        assert!(
+            committed == variables_page().unwrap(),
+            "docs/variables.md is out of date: run `cargo xtask docs` and commit it"
+        );
+    }
+
+    #[test]
+    fn every_variable_of_both_versions_has_a_row() {
+        let page = variables_page().unwrap();
+        for info in [&rocket_guidance_fmu::INFO, &rocket_plant_fmu::INFO] {
+            for xml in [
+                fmi2_slave::description::model_description(info),
+                fmi3_slave::description::model_description(info),
+            ] {
+                for v in variables(&xml).unwrap() {
+                    let row = format!("| `{}` | {} |", v.get("name"), v.get("valueReference"));
+                    assert!(
+                        page.contains(&row),
+                        "{}: no row {row}",
+                        info.model_identifier
+                    );
+                }
+            }
+        }
+        // Variables the registry has and the page must show with their type
+        // in each version.
+        assert!(page.contains("| `T0` | 7 | Real | Float64 |"), "{page}");
+        assert!(page.contains("| `time` | 0 | — | Float64 |"));
+        assert!(page.contains("| `aero.n` | 300 | — | UInt64 |"));
+        assert!(page.contains("Float64[aero.n]"));
+        assert!(page.contains(
+            "| `atmosphere` | 101 | Enumeration (Atmosphere) | Enumeration (Atmosphere) |"
+        ));
+    }
+
+    #[test]
+    fn the_reader_sees_attributes_dimensions_and_string_starts() {
+        let xml = r#"<fmiModelDescription><ModelVariables>
+            <Float64 name="a" valueReference="1" start="2.5"/>
+            <String name="s" valueReference="2"><Start value="x.csv"/></String>
+            <Float64 name="arr" valueReference="3"><Dimension valueReference="4"/></Float64>
+            <ScalarVariable name="b" valueReference="5"><Real unit="m"/></ScalarVariable>
+            </ModelVariables></fmiModelDescription>"#;
+        let v = variables(xml).unwrap();
+        assert_eq!(v.len(), 4);
+        assert_eq!(
+            (v[3].tag.as_str(), v[3].get("name"), v[3].get("unit")),
+            ("Real", "b", "m")
+        );
+        assert_eq!((v[0].tag.as_str(), v[0].get("start")), ("Float64", "2.5"));
+        assert_eq!(v[1].string_start.as_deref(), Some("x.csv"));
+        assert_eq!(v[2].dimension.as_deref(), Some("4"));
+        assert!(variables("<ModelVariables>").is_err());
+    }
+}
