@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import extract, simulate_fmu
+from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 import rocketsim
@@ -239,17 +239,22 @@ def test_libcosimpy_agrees_with_fmpy(fmu_path, thrust):
 
 
 def test_cross_check_package_is_valid(tmp_path, cli_run):
-    """The package passes fmpy's cross-check validation, and each variant's
-    reference result is the CLI's run for its thrust (the start value comes
-    from resources/startValues.txt)."""
+    """The package (both FMI versions, every platform folder) passes fmpy's
+    cross-check validation, and each variant's reference result is the CLI's
+    run for its thrust (the start value comes from resources/startValues.txt)."""
     import cross_check
     from fmpy.cross_check.validate_vendor_repo import validate_test_fmu
-    base = cross_check.write(tmp_path)
+    for fmi in cross_check.PLATFORMS:
+        cross_check.write(tmp_path, fmi)
     for model, thrust in cross_check.CASES.items():
-        assert validate_test_fmu(str(base / model)) == [], model
-        ref = np.genfromtxt(base / model / f"{model}_ref.csv", delimiter=",", names=True)
         cli = cli_run(thrust=thrust)
-        assert np.max(np.abs(ref["beta"] - cli["beta"][::10])) < 1e-10 * np.max(np.abs(cli["beta"]))
+        for fmi, platforms in cross_check.PLATFORMS.items():
+            for platform in platforms:
+                d = tmp_path / "fmus" / fmi / "cs" / platform / "rocket-guidance" / "0.1.0" / model
+                assert validate_test_fmu(str(d)) == [], d
+                assert read_model_description(str(d / f"{model}.fmu")).fmiVersion == fmi
+                ref = np.genfromtxt(d / f"{model}_ref.csv", delimiter=",", names=True)
+                assert np.max(np.abs(ref["beta"] - cli["beta"][::10])) < 1e-10 * np.max(np.abs(cli["beta"]))
     r = subprocess.run([sys.executable, "-m", "fmpy.cross_check.validate_vendor_repo", str(tmp_path)],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr

@@ -16,7 +16,8 @@ echo "== data: the bundled tables are what data/derive_tables.py derives"
 python3 data/derive_tables.py --check
 python3 data/derive_path.py --check
 
-echo "== format, lints and docs"
+echo "== format, lints and docs (and every relative link of README.md and docs/)"
+python3 scripts/check_links.py
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
@@ -49,6 +50,8 @@ for file in fmu-test/test_*.py; do
     case "$file" in *_platforms.py) continue ;; esac
     "$venv/bin/python" -m pytest "$file" -q -rfE || failed+=("$file")
 done
+echo "== compatibility: the cross-check layout for both FMI versions, every importer run and checked (target/compatibility/), the table of docs/compatibility.md"
+"$venv/bin/python" fmu-test/compatibility.py --check || failed+=(compatibility)
 if [ ${#failed[@]} -gt 0 ]; then
     echo "== FAILED: ${failed[*]}"
     exit 1
