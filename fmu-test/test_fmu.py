@@ -63,7 +63,7 @@ def test_all_34_functions_are_exported_and_zip_names_use_slashes(fmu, tmp_path):
         names = z.namelist()
     assert all("\\" not in n for n in names), names
     for entry in ["modelDescription.xml", f"binaries/linux64/{fmu.stem}.so", "resources/aero.csv",
-                  "resources/mass.csv", "documentation/index.html"]:
+                  "resources/mass.csv", "documentation/index.html", "documentation/fig10_beta.png", "model.png"]:
         assert entry in names
     d = extract(str(fmu), str(tmp_path))
     nm = subprocess.run(["nm", "-D", "--defined-only", os.path.join(d, "binaries", "linux64", fmu.stem + ".so")],

@@ -7,6 +7,7 @@
 //! committed one differs.
 
 use fmi_unit::ModelInfo;
+use pulldown_cmark::{Event as Md, Options, Parser, Tag, TagEnd};
 use quick_xml::Reader;
 use quick_xml::events::Event;
 use std::collections::BTreeMap;
@@ -215,6 +216,52 @@ pub fn variables_page() -> Result<String, String> {
     Ok(page.trim_end().to_string() + "\n")
 }
 
+/// The example's β(t) figure (the CLI's `example` writes it), packaged as
+/// `documentation/fig10_beta.png`.
+pub const FIGURE: &str = "docs/fig10_beta.png";
+/// The icon (`scripts/icon.py` draws it).
+pub const ICON: &str = "assets/model.png";
+
+/// A page of docs/ as HTML for the FMU's `documentation/` folder: links
+/// to other pages of the repository, and to the page's own headings (which
+/// the HTML does not name), are left as their text; links to other sites
+/// are kept.
+fn page_html(markdown: &str) -> String {
+    let mut skip = Vec::new();
+    let events = Parser::new_ext(markdown, Options::ENABLE_TABLES).filter(|e| match e {
+        Md::Start(Tag::Link { dest_url, .. }) => {
+            let local = !dest_url.contains("://");
+            skip.push(local);
+            !local
+        }
+        Md::End(TagEnd::Link) => !skip.pop().unwrap_or(false),
+        _ => true,
+    });
+    let mut html = String::new();
+    pulldown_cmark::html::push_html(&mut html, events);
+    html
+}
+
+/// A unit's `documentation/index.html`: what the binary says of itself
+/// (its description, method and variables, from the same tables), then the
+/// example's β(t) and the user's guide (docs/guide.md).
+pub fn documentation(id: &str, from_binary: &str) -> Result<String, String> {
+    if id == "NullUnit" {
+        return Ok(from_binary.to_string());
+    }
+    let path = crate::root().join("docs").join("guide.md");
+    let guide = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let end = from_binary
+        .rfind("</body>")
+        .ok_or("the binary's documentation has no </body>")?;
+    Ok(format!(
+        "{}<h2>The example's command law</h2>\n<p><img src=\"fig10_beta.png\" alt=\"beta(t) of the paper's example for three thrusts\" style=\"max-width:100%\"></p>\n{}{}",
+        &from_binary[..end],
+        page_html(&guide),
+        &from_binary[end..]
+    ))
+}
+
 /// `docs/variables.md`.
 pub fn variables_path() -> PathBuf {
     crate::root().join("docs").join("variables.md")
@@ -267,6 +314,20 @@ mod tests {
         assert!(page.contains(
             "| `atmosphere` | 101 | Enumeration (Atmosphere) | Enumeration (Atmosphere) |"
         ));
+    }
+
+    #[test]
+    fn the_documentation_keeps_the_guide_and_drops_its_outside_links() {
+        let html = page_html(
+            "# A\n\nsee [the tables](variables.md), [below](#a), [fmpy](https://fmpy.org)\n\n| x | y |\n|---|---|\n| 1 | 2 |\n",
+        );
+        assert!(html.contains("see the tables, below, <a href"), "{html}");
+        assert!(html.contains("<a href=\"https://fmpy.org\">fmpy</a>"));
+        assert!(html.contains("<table>"));
+        let page = documentation("RocketGuidance", "<html><body><h1>R</h1></body></html>").unwrap();
+        assert!(page.starts_with("<html><body><h1>R</h1>") && page.ends_with("</body></html>"));
+        assert!(page.contains("fig10_beta.png") && page.contains("Connecting the two units"));
+        assert!(documentation("RocketGuidance", "no body").is_err());
     }
 
     #[test]

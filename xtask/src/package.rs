@@ -126,7 +126,7 @@ pub fn fmu(out: Option<PathBuf>) -> Result<Vec<PathBuf>, String> {
     }
     let mut out_paths = Vec::new();
     for ((u, so), xml_paths) in native.into_iter().zip(md.chunks(2)) {
-        let doc = texts(&so)?.doc;
+        let doc = crate::docs::documentation(u.id, &texts(&so)?.doc)?;
         for (version, xml_path) in [
             (Version::Fmi2, &xml_paths[0]),
             (Version::Fmi3, &xml_paths[1]),
@@ -190,6 +190,26 @@ fn write_fmu(
         add(&format!("resources/{}", t.resource), t.bundled.as_bytes())?;
     }
     add("documentation/index.html", doc.as_bytes())?;
+    if u.id != "NullUnit" {
+        // The example's β(t), shown by index.html, and the icon where each
+        // version looks for it.
+        for (name, file) in [
+            ("documentation/fig10_beta.png", crate::docs::FIGURE),
+            (
+                match version {
+                    Version::Fmi2 => "model.png",
+                    Version::Fmi3 => "terminalsAndIcons/icon.png",
+                },
+                crate::docs::ICON,
+            ),
+        ] {
+            let path = crate::root().join(file);
+            add(
+                name,
+                &std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?,
+            )?;
+        }
+    }
     z.finish().map_err(|e| e.to_string())?;
     Ok(())
 }
