@@ -173,7 +173,7 @@ def main():
     lines = ["# Does the rocket stay on its line? The closed-loop findings\n",
              "Reproduced by `fmu-test/.venv/bin/python fmu-test/findings.py` (after `cargo xtask fmu` and "
              "`cargo build --release`). Perfect model: RocketPlant has RocketGuidance's parameters; the units "
-             "are connected as in the README (\"Which connection to use\").\n"]
+             "are connected as in docs/guide.md (\"Connecting the two units\").\n"]
     perfect_model(lines)
     model_errors(lines)
     dispersion(lines)

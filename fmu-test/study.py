@@ -1,4 +1,4 @@
-"""The closed-loop study the README reports: how far the rocket leaves the
+"""The closed-loop study docs/closed-loop.md reports: how far the rocket leaves the
 line when RocketPlant flies RocketGuidance's command.
 
     fmu-test/.venv/bin/python fmu-test/study.py      # after `cargo xtask fmu`

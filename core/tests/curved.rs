@@ -66,7 +66,7 @@ fn second_order_on_the_curved_path() {
 }
 
 /// The paper's claim on the curved path: α and V converge whatever C_L^β,
-/// down to 0 (the table of the README, repeated on the curve).
+/// down to 0 (the table of docs/verification.md, repeated on the curve).
 #[test]
 fn the_clb_table_on_the_curved_path() {
     for scale in [1.0, 0.1, 0.01, 0.001, 0.0] {
