@@ -62,3 +62,17 @@ def test_the_pages_have_examples():
     assert len(python_blocks()) >= 4 and len(cli_blocks()) >= 1
     assert any(expected(p.values[0]) for p in python_blocks())
     assert expected("x = 1  # -> 2.0e-05 m") == ["2.0e-05 m"]
+
+
+def test_the_link_checker_finds_broken_links_and_anchors(tmp_path, monkeypatch):
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import check_links
+    monkeypatch.setattr(check_links, "ROOT", tmp_path)
+    (tmp_path / "b.md").write_text("# The `beta_hold`: a title\n\n## Again\n\n## Again\n")
+    page = tmp_path / "a.md"
+    page.write_text("[ok](b.md#the-beta_hold-a-title) [ok2](b.md#again-1) [self](#top) [web](https://x.org)\n"
+                    "# Top\n`[in code](nowhere.md)`\n```\n[fenced](nowhere.md)\n```\n"
+                    "[gone](c.md) [bad anchor](b.md#nothing)\n")
+    broken, external, count = check_links.check([page])
+    assert external == {"https://x.org"} and count == 6, (broken, count)
+    assert broken == ["a.md:7: c.md: no such file", "a.md:7: b.md#nothing: no heading #nothing in b.md"], broken

@@ -88,15 +88,21 @@ fn cell(s: &str) -> String {
 fn when(v: &Var) -> &'static str {
     match (v.get("causality"), v.get("variability")) {
         ("structuralParameter", _) => "configuration mode (3.0)",
-        ("parameter", "fixed") => "before initialization ends",
-        ("parameter", "tunable") => "between steps",
+        ("parameter", _) => "before initialization ends",
         ("input", _) if v.get("intermediateUpdate") == "true" => {
             "each communication point; in an intermediate update (3.0)"
         }
         ("input", _) => "each communication point",
-        ("independent", _) => "read only",
+        // Outputs and 3.0's `time`.
         _ => "read only",
     }
+}
+
+/// The first variable of `a` that `b` has no variable of the same name for.
+fn only_in_first<'a>(a: &'a [Var], b: &[Var]) -> Option<&'a str> {
+    a.iter()
+        .map(|v| v.get("name"))
+        .find(|n| !b.iter().any(|w| w.get("name") == *n))
 }
 
 /// One unit's section: a table of both versions' variables, then the
@@ -106,15 +112,11 @@ fn section(info: &ModelInfo) -> Result<String, String> {
     let v3 = variables(&fmi3_slave::description::model_description(info))?;
     let tag2: BTreeMap<&str, &str> = v2.iter().map(|v| (v.get("name"), v.tag.as_str())).collect();
     // Every 2.0 variable is a 3.0 one (3.0 adds `time`, the structural
-    // parameter and the arrays).
-    if let Some(v) = v2
-        .iter()
-        .find(|v| !v3.iter().any(|w| w.get("name") == v.get("name")))
-    {
+    // parameter and the arrays): the table's rows are the 3.0 ones.
+    if let Some(name) = only_in_first(&v2, &v3) {
         return Err(format!(
-            "{}: {} is in the 2.0 description only",
-            info.model_identifier,
-            v.get("name")
+            "{}: {name} is in the 2.0 description only",
+            info.model_identifier
         ));
     }
     let names: BTreeMap<&str, &str> = v3
@@ -269,7 +271,11 @@ pub fn variables_path() -> PathBuf {
 
 /// Writes `docs/variables.md`.
 pub fn write() -> Result<Vec<PathBuf>, String> {
-    let path = variables_path();
+    write_to(variables_path())
+}
+
+/// Writes the variables page to `path`.
+fn write_to(path: PathBuf) -> Result<Vec<PathBuf>, String> {
     std::fs::write(&path, variables_page()?).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(vec![path])
 }
@@ -328,6 +334,31 @@ mod tests {
         assert!(page.starts_with("<html><body><h1>R</h1>") && page.ends_with("</body></html>"));
         assert!(page.contains("fig10_beta.png") && page.contains("Connecting the two units"));
         assert!(documentation("RocketGuidance", "no body").is_err());
+    }
+
+    #[test]
+    fn a_variable_missing_from_the_3_0_description_is_found() {
+        let v = |n: &str| Var {
+            attrs: [("name".to_string(), n.to_string())].into(),
+            ..Var::default()
+        };
+        assert_eq!(
+            only_in_first(&[v("a"), v("b")], &[v("b"), v("a"), v("c")]),
+            None
+        );
+        assert_eq!(only_in_first(&[v("a"), v("b")], &[v("a")]), Some("b"));
+    }
+
+    #[test]
+    fn the_page_is_written_where_asked() {
+        let path = std::env::temp_dir().join(format!("variables-{}.md", std::process::id()));
+        assert_eq!(write_to(path.clone()).unwrap(), vec![path.clone()]);
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            variables_page().unwrap()
+        );
+        std::fs::remove_file(path).unwrap();
+        assert!(write_to(PathBuf::from("/nonexistent-dir/x.md")).is_err());
     }
 
     #[test]
