@@ -1,12 +1,15 @@
 //! `docs/variables.md`: every variable of RocketGuidance and RocketPlant, as
 //! the two versions' `modelDescription.xml` declare them. The tables are read
-//! back from the XML the layers write from the units' variable tables (and so
-//! from the parameter registry), so the page says what an importer sees: the
-//! 2.0 and 3.0 type names, 3.0's `time`, its structural parameter and its
-//! arrays. `cargo xtask docs` rewrites the page; a test fails when the
-//! committed one differs.
+//! from the committed descriptions (`modelDescription/*.xml`,
+//! `modelDescription/fmi3/*.xml`), which the units' own tests keep equal to
+//! what the layers write from the units' variable tables (and so from the
+//! parameter registry): the page says what an importer sees, the 2.0 and 3.0
+//! type names, 3.0's `time`, its structural parameter and its arrays.
+//! `cargo xtask docs` rewrites the page; a test fails when the committed one
+//! differs. (Read from the files rather than from the units' crates: linking
+//! two units, each exporting the FMI symbols, into one binary is a
+//! duplicate-symbol error as soon as the linker keeps both.)
 
-use fmi_unit::ModelInfo;
 use pulldown_cmark::{Event as Md, Options, Parser, Tag, TagEnd};
 use quick_xml::Reader;
 use quick_xml::events::Event;
@@ -78,6 +81,56 @@ fn variables(xml: &str) -> Result<Vec<Var>, String> {
     }
 }
 
+/// What a unit's section needs besides the variables, from its 3.0
+/// description: its name and description, the output-derivative order and
+/// the enumeration types with their items (name, value, description).
+#[derive(Debug, Default)]
+struct Head {
+    id: String,
+    description: String,
+    max_order: String,
+    enums: Vec<(String, Vec<[String; 3]>)>,
+}
+
+fn head(xml: &str) -> Result<Head, String> {
+    let mut r = Reader::from_str(xml);
+    let mut h = Head::default();
+    loop {
+        let e = match r.read_event().map_err(|e| e.to_string())? {
+            Event::Start(e) | Event::Empty(e) => e,
+            Event::Eof => return Ok(h),
+            _ => continue,
+        };
+        let mut attr = BTreeMap::new();
+        for a in e.attributes() {
+            let a = a.map_err(|e| e.to_string())?;
+            let v = a.unescape_value().map_err(|e| e.to_string())?;
+            attr.insert(
+                String::from_utf8_lossy(a.key.as_ref()).into_owned(),
+                v.into_owned(),
+            );
+        }
+        let mut get = |k: &str| attr.remove(k).unwrap_or_default();
+        match e.name().as_ref() {
+            b"fmiModelDescription" => h.description = get("description"),
+            b"CoSimulation" => {
+                h.id = get("modelIdentifier");
+                h.max_order = get("maxOutputDerivativeOrder");
+            }
+            b"EnumerationType" => h.enums.push((get("name"), Vec::new())),
+            b"Item" => {
+                let item = [get("name"), get("value"), get("description")];
+                h.enums
+                    .last_mut()
+                    .ok_or("an Item outside an EnumerationType")?
+                    .1
+                    .push(item);
+            }
+            _ => {}
+        }
+    }
+}
+
 /// A Markdown table cell: no `|`, no line break.
 fn cell(s: &str) -> String {
     s.replace('|', "\\|").replace('\n', " ")
@@ -107,26 +160,27 @@ fn only_in_first<'a>(a: &'a [Var], b: &[Var]) -> Option<&'a str> {
 
 /// One unit's section: a table of both versions' variables, then the
 /// enumerations.
-fn section(info: &ModelInfo) -> Result<String, String> {
-    let v2 = variables(&fmi2_slave::description::model_description(info))?;
-    let v3 = variables(&fmi3_slave::description::model_description(info))?;
+fn section(xml2: &str, xml3: &str) -> Result<String, String> {
+    let v2 = variables(xml2)?;
+    let v3 = variables(xml3)?;
+    let info = head(xml3)?;
     let tag2: BTreeMap<&str, &str> = v2.iter().map(|v| (v.get("name"), v.tag.as_str())).collect();
     // Every 2.0 variable is a 3.0 one (3.0 adds `time`, the structural
     // parameter and the arrays): the table's rows are the 3.0 ones.
     if let Some(name) = only_in_first(&v2, &v3) {
         return Err(format!(
             "{}: {name} is in the 2.0 description only",
-            info.model_identifier
+            info.id
         ));
     }
     let names: BTreeMap<&str, &str> = v3
         .iter()
         .map(|v| (v.get("valueReference"), v.get("name")))
         .collect();
-    let id = info.model_identifier;
+    let id = &info.id;
     let mut s = format!(
         "## {id}\n\n{}\n\n| name | vr | FMI 2.0 | FMI 3.0 | causality | variability | set | unit (display) | start | description |\n|---|---|---|---|---|---|---|---|---|---|\n",
-        cell(info.description)
+        cell(&info.description)
     );
     for v in &v3 {
         let name = v.get("name");
@@ -150,12 +204,12 @@ fn section(info: &ModelInfo) -> Result<String, String> {
             (None, Some(s)) => format!("`{s}`"),
             (None, None) => {
                 let item = info
-                    .enumerations
+                    .enums
                     .iter()
-                    .find(|e| e.name == v.get("declaredType"))
-                    .and_then(|e| e.items.iter().find(|i| i.1.to_string() == v.get("start")));
+                    .find(|e| e.0 == v.get("declaredType"))
+                    .and_then(|e| e.1.iter().find(|i| i[1] == v.get("start")));
                 match item {
-                    Some((n, ..)) => format!("{} (`{n}`)", v.get("start")),
+                    Some([n, ..]) => format!("{} (`{n}`)", v.get("start")),
                     None => v.get("start").to_string(),
                 }
             }
@@ -171,15 +225,14 @@ fn section(info: &ModelInfo) -> Result<String, String> {
             cell(v.get("description")),
         ));
     }
-    if !info.enumerations.is_empty() {
+    if !info.enums.is_empty() {
         s.push_str("\nEnumerations (an Integer in 2.0, an Int64 in 3.0):\n\n");
-        for e in info.enumerations {
-            let items: Vec<String> = e
-                .items
+        for (name, items) in &info.enums {
+            let items: Vec<String> = items
                 .iter()
-                .map(|(n, v, d)| format!("{v} = `{n}` ({d})"))
+                .map(|[n, v, d]| format!("{v} = `{n}` ({d})"))
                 .collect();
-            s.push_str(&format!("* `{}`: {}\n", e.name, items.join("; ")));
+            s.push_str(&format!("* `{name}`: {}\n", items.join("; ")));
         }
     }
     let derived: Vec<&str> = v3
@@ -190,19 +243,34 @@ fn section(info: &ModelInfo) -> Result<String, String> {
     s.push_str(&format!(
         "\nOutputs ({}): valid from the end of initialization. `maxOutputDerivativeOrder` = {}.\n",
         derived.len(),
-        info.max_output_derivative_order
+        info.max_order
     ));
     Ok(s)
+}
+
+/// The units the page shows.
+const UNITS: [&str; 2] = ["RocketGuidance", "RocketPlant"];
+
+/// A unit's committed FMI 2.0 and FMI 3.0 descriptions.
+fn descriptions(unit: &str) -> Result<[String; 2], String> {
+    let dir = crate::root().join("modelDescription");
+    let read =
+        |p: PathBuf| std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()));
+    Ok([
+        read(dir.join(format!("{unit}.xml")))?,
+        read(dir.join("fmi3").join(format!("{unit}.xml")))?,
+    ])
 }
 
 /// The whole page.
 pub fn variables_page() -> Result<String, String> {
     let mut page = String::from(
         "# The variables of the units\n\n\
-         Generated by `cargo xtask docs` from the units' variable tables (and so from the\n\
-         parameter registry, `core/src/params.rs`), read back from the `modelDescription.xml`\n\
-         each FMI version's layer writes; a test (`xtask`, `docs_are_up_to_date`) fails when this\n\
-         page differs. Do not edit it by hand. What the variables mean and how to connect them:\n\
+         Generated by `cargo xtask docs` from the committed `modelDescription.xml` of each unit\n\
+         and FMI version (`modelDescription/`), which the units' tests keep equal to what their\n\
+         variable tables, and so the parameter registry (`core/src/params.rs`), generate; a test\n\
+         (`xtask`, `docs_are_up_to_date`) fails when this page differs.\n\
+         Do not edit it by hand. What the variables mean and how to connect them:\n\
          [the user's guide](guide.md).\n\n\
          Value references are stable and unique across all variables of a unit. \"set\" says when\n\
          an importer may set the variable: a fixed parameter until `fmi2ExitInitializationMode`\n\
@@ -211,8 +279,9 @@ pub fn variables_page() -> Result<String, String> {
          parameter `aero.n` and the aerodynamic table as arrays (`aero.*`); FMI 2.0 reads the\n\
          same table from `aeroTable`.\n\n",
     );
-    for info in [&rocket_guidance_fmu::INFO, &rocket_plant_fmu::INFO] {
-        page.push_str(&section(info)?);
+    for unit in UNITS {
+        let [xml2, xml3] = descriptions(unit)?;
+        page.push_str(&section(&xml2, &xml3)?);
         page.push('\n');
     }
     Ok(page.trim_end().to_string() + "\n")
@@ -296,18 +365,11 @@ mod tests {
     #[test]
     fn every_variable_of_both_versions_has_a_row() {
         let page = variables_page().unwrap();
-        for info in [&rocket_guidance_fmu::INFO, &rocket_plant_fmu::INFO] {
-            for xml in [
-                fmi2_slave::description::model_description(info),
-                fmi3_slave::description::model_description(info),
-            ] {
+        for unit in UNITS {
+            for xml in descriptions(unit).unwrap() {
                 for v in variables(&xml).unwrap() {
                     let row = format!("| `{}` | {} |", v.get("name"), v.get("valueReference"));
-                    assert!(
-                        page.contains(&row),
-                        "{}: no row {row}",
-                        info.model_identifier
-                    );
+                    assert!(page.contains(&row), "{unit}: no row {row}");
                 }
             }
         }
@@ -359,6 +421,21 @@ mod tests {
         );
         std::fs::remove_file(path).unwrap();
         assert!(write_to(PathBuf::from("/nonexistent-dir/x.md")).is_err());
+    }
+
+    #[test]
+    fn the_head_has_the_name_the_order_and_the_enumerations() {
+        let h = head(r#"<fmiModelDescription description="d"><CoSimulation modelIdentifier="U" maxOutputDerivativeOrder="2"/>
+            <TypeDefinitions><EnumerationType name="E"><Item name="a" value="1" description="A"/>
+            <Item name="b" value="2" description="B"/></EnumerationType></TypeDefinitions></fmiModelDescription>"#).unwrap();
+        assert_eq!(
+            (h.id.as_str(), h.description.as_str(), h.max_order.as_str()),
+            ("U", "d", "2")
+        );
+        assert_eq!(h.enums.len(), 1);
+        assert_eq!(h.enums[0].0, "E");
+        assert_eq!(h.enums[0].1[1], ["b".to_string(), "2".into(), "B".into()]);
+        assert!(head("<Item name=\"x\"/>").is_err());
     }
 
     #[test]
