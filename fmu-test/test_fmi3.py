@@ -648,7 +648,8 @@ def test_intermediate_updates_that_change_nothing_are_the_held_step():
         seen.append((tau, set_requested, get_allowed, step_finished, can_return_early, holder[0].get("time")[0]))
 
     p, with_cb = plant_run(cb, holder=holder)
-    _, without = plant_run()
+    q, without = plant_run()
+    q.close()
     assert np.array_equal(with_cb, without)
     assert len(seen) == 200 * 9
     assert all(s[1] and s[2] and s[3] and not s[4] for s in seen)
