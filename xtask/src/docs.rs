@@ -12,7 +12,7 @@
 
 use pulldown_cmark::{Event as Md, Options, Parser, Tag, TagEnd};
 use quick_xml::Reader;
-use quick_xml::events::Event;
+use quick_xml::events::{BytesStart, Event};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -33,6 +33,20 @@ impl Var {
     }
 }
 
+/// An element's attributes, unescaped, by name.
+fn attributes(e: &BytesStart) -> Result<BTreeMap<String, String>, String> {
+    let mut attrs = BTreeMap::new();
+    for a in e.attributes() {
+        let a = a.map_err(|e| e.to_string())?;
+        let v = a.unescape_value().map_err(|e| e.to_string())?;
+        attrs.insert(
+            String::from_utf8_lossy(a.key.as_ref()).into_owned(),
+            v.into_owned(),
+        );
+    }
+    Ok(attrs)
+}
+
 /// The variables of a modelDescription, in their order.
 fn variables(xml: &str) -> Result<Vec<Var>, String> {
     let mut r = Reader::from_str(xml);
@@ -41,15 +55,7 @@ fn variables(xml: &str) -> Result<Vec<Var>, String> {
         match r.read_event().map_err(|e| e.to_string())? {
             Event::Start(e) | Event::Empty(e) if inside => {
                 let tag = String::from_utf8_lossy(e.name().as_ref()).into_owned();
-                let mut attrs = BTreeMap::new();
-                for a in e.attributes() {
-                    let a = a.map_err(|e| e.to_string())?;
-                    let v = a.unescape_value().map_err(|e| e.to_string())?;
-                    attrs.insert(
-                        String::from_utf8_lossy(a.key.as_ref()).into_owned(),
-                        v.into(),
-                    );
-                }
+                let attrs = attributes(&e)?;
                 match (tag.as_str(), open.as_mut()) {
                     ("Dimension", Some(v)) => v.dimension = attrs.get("valueReference").cloned(),
                     ("Start", Some(v)) => v.string_start = attrs.get("value").cloned(),
@@ -101,15 +107,7 @@ fn head(xml: &str) -> Result<Head, String> {
             Event::Eof => return Ok(h),
             _ => continue,
         };
-        let mut attr = BTreeMap::new();
-        for a in e.attributes() {
-            let a = a.map_err(|e| e.to_string())?;
-            let v = a.unescape_value().map_err(|e| e.to_string())?;
-            attr.insert(
-                String::from_utf8_lossy(a.key.as_ref()).into_owned(),
-                v.into_owned(),
-            );
-        }
+        let mut attr = attributes(&e)?;
         let mut get = |k: &str| attr.remove(k).unwrap_or_default();
         match e.name().as_ref() {
             b"fmiModelDescription" => h.description = get("description"),
