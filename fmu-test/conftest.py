@@ -51,6 +51,24 @@ def cli_run(tmp_path_factory):
     return run
 
 
+@pytest.fixture(autouse=True)
+def the_working_directory_is_left_as_it_was():
+    """Each test leaves the process's working directory where it found it.
+    fmpy changes it while it loads a unit's library; a test that loads units
+    from several threads at once, or one whose load fails, can leave it in an
+    extracted FMU's folder that is then deleted, and every later test that
+    loads a unit fails on os.getcwd(). This names the test that did it."""
+    before = os.getcwd()
+    yield
+    try:
+        after = os.getcwd()
+    except FileNotFoundError:
+        after = "a deleted folder"
+    if after != before:
+        os.chdir(before)
+        pytest.fail(f"the test left the working directory at {after}, not {before}")
+
+
 def pytest_runtest_logreport(report):
     """A failure's reason printed when it happens, not only in the summary at
     the end: a later crash of the process (a foreign library's segfault) would

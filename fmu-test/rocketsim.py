@@ -9,6 +9,7 @@ with their inputs held (RocketPlant holds beta constant over the step).
 """
 import shutil
 import tempfile
+import threading
 import zipfile
 from pathlib import Path
 
@@ -26,6 +27,15 @@ GUIDANCE3 = FMU_DIR / "fmi3" / "RocketGuidance.fmu"
 PLANT3 = FMU_DIR / "fmi3" / "RocketPlant.fmu"
 
 
+# fmpy's FMU2Slave and FMU3Slave change the process's working directory while
+# they load the shared library (to the library's folder, and back), and do not
+# change it back if the load fails. The working directory is the process's, not
+# a thread's: two threads loading at once can leave it in one unit's extracted
+# folder, which close() then deletes, and every later os.getcwd() fails. Units
+# are therefore loaded one at a time; instantiation and stepping are not locked.
+_LOAD = threading.Lock()
+
+
 class Unit:
     """One instance of an FMU through fmpy's FMU2Slave or FMU3Slave (by the
     FMU's fmiVersion); the same calls for both."""
@@ -39,8 +49,9 @@ class Unit:
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}
         slave = FMU2Slave if self.version == 2 else FMU3Slave
-        self.fmu = slave(guid=self.md.guid, unzipDirectory=self.dir,
-                         modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        with _LOAD:
+            self.fmu = slave(guid=self.md.guid, unzipDirectory=self.dir,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
         if intermediate_update is None:
             self.fmu.instantiate()
         else:
