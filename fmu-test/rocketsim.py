@@ -7,6 +7,7 @@ Every master here is a fixed-step Jacobi scheme: at each communication point
 the outputs are read, the connections applied, then both units step over H
 with their inputs held (RocketPlant holds beta constant over the step).
 """
+import os
 import shutil
 import tempfile
 import threading
@@ -32,7 +33,8 @@ PLANT3 = FMU_DIR / "fmi3" / "RocketPlant.fmu"
 # change it back if the load fails. The working directory is the process's, not
 # a thread's: two threads loading at once can leave it in one unit's extracted
 # folder, which close() then deletes, and every later os.getcwd() fails. Units
-# are therefore loaded one at a time; instantiation and stepping are not locked.
+# are therefore loaded one at a time, and the working directory is put back
+# whatever the load did; instantiation and stepping are not locked.
 _LOAD = threading.Lock()
 
 
@@ -50,8 +52,12 @@ class Unit:
         self.types = {v.name: v.type for v in self.md.modelVariables}
         slave = FMU2Slave if self.version == 2 else FMU3Slave
         with _LOAD:
-            self.fmu = slave(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+            here = os.getcwd()
+            try:
+                self.fmu = slave(guid=self.md.guid, unzipDirectory=self.dir,
+                                 modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+            finally:
+                os.chdir(here)  # fmpy leaves it in binaries/ when the load fails
         if intermediate_update is None:
             self.fmu.instantiate()
         else:

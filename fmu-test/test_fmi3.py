@@ -456,7 +456,9 @@ print(refused, accepted)
 
 def test_instances_in_threads_match_serial_runs():
     """Eight instances in eight threads at once (ctypes releases the GIL in
-    each call), each its own thrust: the same bits as one at a time."""
+    each call), each its own thrust: the same bits as one at a time. (fmpy's
+    loading of the library is not thread-safe; rocketsim.Unit serializes it,
+    and the units' own calls run concurrently.)"""
     thrusts = [23000.0 + 5000.0 * k for k in range(8)]
 
     def run(thrust, out, i):

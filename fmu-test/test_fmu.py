@@ -258,3 +258,19 @@ def test_cross_check_package_is_valid(tmp_path, cli_run):
     r = subprocess.run([sys.executable, "-m", "fmpy.cross_check.validate_vendor_repo", str(tmp_path)],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_a_library_that_does_not_load_is_refused_and_the_harness_stays_where_it_was(tmp_path):
+    """A unit whose binary is not a shared library: fmpy refuses it naming the
+    file, and rocketsim.Unit puts the working directory back (fmpy leaves it in
+    the unit's binaries/ folder when the load fails, and a later load in the
+    same process would then fail on os.getcwd() once that folder is gone)."""
+    bad = tmp_path / "Broken.fmu"
+    with zipfile.ZipFile(rocketsim.GUIDANCE) as zi, zipfile.ZipFile(bad, "w") as zo:
+        for item in zi.infolist():
+            data = zi.read(item.filename)
+            zo.writestr(item, b"not an ELF file" if item.filename.endswith(".so") else data)
+    here = os.getcwd()
+    with pytest.raises(Exception, match="Failed to load shared library .*RocketGuidance.so"):
+        rocketsim.Unit(bad, "broken")
+    assert os.getcwd() == here
