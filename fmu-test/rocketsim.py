@@ -56,6 +56,9 @@ class Unit:
             try:
                 self.fmu = slave(guid=self.md.guid, unzipDirectory=self.dir,
                                  modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+            except Exception:
+                shutil.rmtree(self.dir, ignore_errors=True)  # no close() will follow
+                raise
             finally:
                 os.chdir(here)  # fmpy leaves it in binaries/ when the load fails
         if intermediate_update is None:
