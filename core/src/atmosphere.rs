@@ -211,6 +211,34 @@ impl Atmosphere {
         })
     }
 
+    /// The speed of sound at `h` and its first two derivatives with
+    /// altitude, `[a, da/dh, d²a/dh²]` (m/s, 1/s, 1/(m·s)), analytically
+    /// from the model's law: the paper's linear law (29) has `−k_s` and 0
+    /// below 10 668 m, 0 and 0 above; the 1976 standard's `a = √(γ R T)`
+    /// with `T` linear in geopotential altitude `H = r0 z/(r0 + z)` in each
+    /// layer gives `a' = γR T'/(2a)`, `a'' = γR T''/(2a) − γR T' a'/(2a²)`,
+    /// `T' = L dH/dz`, `T'' = L d²H/dz²`. At a layer boundary, the
+    /// derivatives of the law [`Atmosphere::at`] takes there. Outside the
+    /// range, the range error.
+    pub fn sound_speed_rates(self, h: f64) -> Result<[f64; 3], AltitudeOutOfRange> {
+        let a = self.at(h)?.a;
+        match self {
+            Atmosphere::Paper if h <= PAPER_H_ISOTHERMAL => Ok([a, -PAPER_KS, 0.0]),
+            Atmosphere::Paper => Ok([a, 0.0, 0.0]),
+            Atmosphere::Isa76 => {
+                let hp = geopotential(h);
+                let layer = LAYERS.iter().rposition(|&(h_b, _)| hp >= h_b).unwrap_or(0);
+                let lapse = LAYERS[layer].1;
+                let r = R0 + h;
+                let (dh, ddh) = (R0 * R0 / (r * r), -2.0 * R0 * R0 / (r * r * r));
+                let k = GAMMA * R_AIR;
+                let a1 = k * lapse * dh / (2.0 * a);
+                let a2 = k * lapse * ddh / (2.0 * a) - k * lapse * dh * a1 / (2.0 * a * a);
+                Ok([a, a1, a2])
+            }
+        }
+    }
+
     /// The range of geometric altitude the model accepts, m.
     pub fn range(self) -> (f64, f64) {
         match self {
@@ -543,6 +571,42 @@ mod tests {
                 .is_none()
         );
         assert!(Atmosphere::Isa76.near(1000.5, (1000.0, 1.1), 0).is_none());
+    }
+
+    /// The sound speed's derivatives with altitude are those of central
+    /// differences of [`Atmosphere::at`] (a step of 1 m: error of order
+    /// a''' h²/6), in every layer of both models, away from the layers'
+    /// boundaries.
+    #[test]
+    fn sound_speed_rates_are_the_laws_derivatives() {
+        let cases: [(Atmosphere, &[f64]); 2] = [
+            (Atmosphere::Paper, &[0.0, 3000.0, 10_000.0, 15_000.0]),
+            (
+                Atmosphere::Isa76,
+                &[
+                    -2000.0, 5000.0, 15_000.0, 25_000.0, 40_000.0, 49_000.0, 60_000.0,
+                ],
+            ),
+        ];
+        for (m, hs) in cases {
+            for &h in hs {
+                let a = |z: f64| m.at(z).unwrap().a;
+                let [a0, a1, a2] = m.sound_speed_rates(h).unwrap();
+                let d = 1.0;
+                assert_eq!(a0, a(h));
+                let fd1 = (a(h + d) - a(h - d)) / (2.0 * d);
+                let fd2 = (a(h + d) - 2.0 * a(h) + a(h - d)) / (d * d);
+                assert!((a1 - fd1).abs() < 1e-9, "{m} at {h}: {a1} vs {fd1}");
+                assert!((a2 - fd2).abs() < 1e-9, "{m} at {h}: {a2} vs {fd2}");
+            }
+        }
+        // The 1976 troposphere: a' = γR L / (2a) = -0.0041 1/s; a'' is the
+        // square root's, about -a'²/a = -5.2e-8 1/(m s), less the
+        // geopotential's share (2.5 %).
+        let [a, a1, a2] = Atmosphere::Isa76.sound_speed_rates(5000.0).unwrap();
+        assert!((a1 + 0.00407).abs() < 1e-4, "{a1}");
+        assert!((a2 + a1 * a1 / a).abs() < 0.05 * a1 * a1 / a, "{a2}");
+        assert!(Atmosphere::Paper.sound_speed_rates(25_000.0).is_err());
     }
 
     #[test]

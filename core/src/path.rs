@@ -160,6 +160,16 @@ impl Path {
         }
     }
 
+    /// d²κ/ds² at arc length `s`, 1/m³: the spline's θ''' (constant on each
+    /// piece of the cubic; at a knot, the piece the point look-up takes); 0
+    /// on the line and on the straight ends. (The output derivatives' κ̈.)
+    pub fn dkappa_rate(&self, s: f64) -> f64 {
+        match self {
+            Path::Line(_) => 0.0,
+            Path::Curve(c) => c.dkappa_rate(s),
+        }
+    }
+
     /// Position `(X, Z)` at arc length `s`, relative to the start of the path.
     pub fn position(&self, s: f64) -> (f64, f64) {
         self.position_hinted(s, &mut 0)
@@ -380,6 +390,13 @@ impl Curve {
 
     fn inside(&self, s: f64) -> bool {
         s >= 0.0 && s <= self.end_point[0]
+    }
+
+    fn dkappa_rate(&self, s: f64) -> f64 {
+        if !self.inside(s) {
+            return 0.0;
+        }
+        6.0 * self.pieces[self.subs[self.locate(s, &mut 0)].piece][3]
     }
 
     #[inline]
@@ -621,6 +638,30 @@ mod tests {
                 "s = {s}: ({px}, {pz}) vs ({x}, {z})"
             );
         }
+    }
+
+    /// d²κ/ds² is the central difference of dκ/ds inside each piece (exact:
+    /// κ' is linear there), 0 on the line and beyond the table.
+    #[test]
+    fn dkappa_rate_is_the_derivative_of_dkappa() {
+        let p = wavy();
+        let Path::Curve(c) = &p else {
+            panic!("a curve")
+        };
+        for w in c.knots.windows(2) {
+            let s = 0.5 * (w[0] + w[1]);
+            let d = 0.25 * (w[1] - w[0]);
+            let fd = (p.point(s + d).dkappa - p.point(s - d).dkappa) / (2.0 * d);
+            let got = p.dkappa_rate(s);
+            assert!(
+                (got - fd).abs() <= 1e-9 * fd.abs().max(1e-15),
+                "s = {s}: {got} vs {fd}"
+            );
+        }
+        assert!(c.pieces.iter().any(|q| q[3] != 0.0));
+        assert_eq!(p.dkappa_rate(-1.0), 0.0);
+        assert_eq!(p.dkappa_rate(c.end_point[0] + 1.0), 0.0);
+        assert_eq!(Path::line(0.3).dkappa_rate(100.0), 0.0);
     }
 
     /// The rows are interpolated; θ, κ and κ' are continuous at every knot,

@@ -175,6 +175,19 @@ impl Vehicle {
             ),
         }
     }
+
+    /// The time derivatives of [`Vehicle::mass_thrust`] under the law of
+    /// `stage`: `([ṁ, m̈], [Ṫ, T̈])`, exact (the laws are linear in t on each
+    /// stage: ṁ = −m0 q over the burn, Ṫ = −T0/t_tr over the tail-off, all
+    /// else 0).
+    pub fn mass_thrust_rates(&self, stage: Stage) -> ([f64; 2], [f64; 2]) {
+        let p = &self.params;
+        match stage {
+            Stage::Coast => ([0.0; 2], [0.0; 2]),
+            Stage::Powered => ([-p.m0 * self.q_rate, 0.0], [0.0; 2]),
+            Stage::Transition => ([-p.m0 * self.q_rate, 0.0], [-p.thrust / p.t_tr, 0.0]),
+        }
+    }
 }
 
 #[cfg(test)]
@@ -217,6 +230,28 @@ mod tests {
         assert!((v.at(3.0, Stage::Transition).mass - 400.0).abs() < 1e-9);
         let c = v.at(10.0, Stage::Coast);
         assert_eq!((c.mass, c.thrust, c.j, c.xi), (400.0, 0.0, 100.0, 0.5));
+    }
+
+    /// The rates are the slopes of the stages' laws: central differences
+    /// inside each stage (exact for linear laws, to rounding).
+    #[test]
+    fn mass_and_thrust_rates_are_the_laws_slopes() {
+        let v = vehicle();
+        for (t, stage) in [
+            (1.0, Stage::Powered),
+            (2.8, Stage::Transition),
+            (5.0, Stage::Coast),
+        ] {
+            let d = 0.01;
+            let (m1, t1) = v.mass_thrust(t + d, stage);
+            let (m0, t0) = v.mass_thrust(t - d, stage);
+            let ([dm, ddm], [dt, ddt]) = v.mass_thrust_rates(stage);
+            assert!((dm - (m1 - m0) / (2.0 * d)).abs() < 1e-9, "{stage:?}: {dm}");
+            assert!((dt - (t1 - t0) / (2.0 * d)).abs() < 1e-6, "{stage:?}: {dt}");
+            assert_eq!((ddm, ddt), (0.0, 0.0));
+        }
+        assert!((v.mass_thrust_rates(Stage::Powered).0[0] + 200.0 / 3.0).abs() < 1e-12);
+        assert!((v.mass_thrust_rates(Stage::Transition).1[0] + 23_000.0 / 0.4).abs() < 1e-9);
     }
 
     #[test]

@@ -734,10 +734,75 @@ impl Guidance {
         Ok(u)
     }
 
-    /// The first and second time derivatives of x, V, α, q and β at the
-    /// current point, from the solver's own points ([`rates`]).
+    /// The first and second time derivatives of the outputs at the current
+    /// point. x, V, α, q and β from the solver's own points ([`rates`]); the
+    /// others analytically from those, with `ẋ = V` along the path
+    /// (γ = θ(x), κ = θ'(x)):
+    ///
+    /// * `γ̇ = κV`, `γ̈ = κ'V² + κV̇`; `κ̇ = κ'V`, `κ̈ = κ''V² + κ'V̇`
+    ///   (κ' = dκ/ds, κ'' = d²κ/ds² of the path's spline), plus, with the
+    ///   loop on, its share: γ and κ are then the flown ones, `θ(x) + δγ`
+    ///   and `κ + k` (`k = u_f/V²`, `δγ̇ = kV`), so γ̇ gains `kV`, γ̈
+    ///   `k̇V + kV̇`, κ̇ and κ̈ the loop's k̇, k̈;
+    /// * `ḣ = V sin γ`, `ḧ = V̇ sin γ + V γ̇ cos γ`; the downrange distance
+    ///   the same with cos γ and −sin γ;
+    /// * Mach `M = V/A`, `A(t) = a(h(t))`: `Ṁ = V̇/A − V Ȧ/A²`,
+    ///   `M̈ = V̈/A − 2V̇Ȧ/A² − V Ä/A² + 2V Ȧ²/A³`, `Ȧ = a' ḣ`,
+    ///   `Ä = a'' ḣ² + a' ḧ` ([`crate::atmosphere::Atmosphere::sound_speed_rates`]);
+    ///   V̈ is the differences' (second order);
+    /// * thrust and mass from their laws ([`crate::vehicle::Vehicle::mass_thrust_rates`]),
+    ///   the stage's: at a breakpoint the left limit's, as the values are;
+    /// * the loop's curvature `k = u_f/V²` from the filter's lags
+    ///   (`u̇_f = ω_f (y₂ − y₃)`, `ü_f = ω_f² (y₁ − 2y₂ + y₃)`):
+    ///   `k̇ = u̇_f/V² − 2u_f V̇/V³`,
+    ///   `k̈ = ü_f/V² − 4u̇_f V̇/V³ − 2u_f V̈/V³ + 6u_f V̇²/V⁴`.
+    ///
+    /// **Approximation** (named): x advances at V, also on the steered
+    /// trajectory (see [`steer`]), so γ's and κ's rates are the path's at
+    /// the solver's x.
     pub fn output_rates(&self) -> rates::OutputRates {
-        self.state.history.rates(self.state.v)
+        let mut r = self.state.history.rates(self.state.v);
+        let s = &self.state.sample;
+        let m = &*self.model;
+        let (v, [v1, v2]) = (s.v, r.v);
+        let st = &self.state.steer;
+        if st.on {
+            let (y, w, vs) = (st.filter, st.rate, self.state.v);
+            let (u, u1, u2) = (y[2], w * (y[1] - y[2]), w * w * (y[0] - 2.0 * y[1] + y[2]));
+            let (vv, vvv) = (vs * vs, vs * vs * vs);
+            r.kappa_loop = [
+                u1 / vv - 2.0 * u * v1 / vvv,
+                u2 / vv - 4.0 * u1 * v1 / vvv - 2.0 * u * v2 / vvv + 6.0 * u * v1 * v1 / (vv * vv),
+            ];
+        }
+        let p = m.path.point(s.x);
+        let (k, k1, k2) = (p.kappa, p.dkappa, m.path.dkappa_rate(s.x));
+        // γ and κ are the trajectory's flown: the path's plus the loop's
+        // (δγ̇ = u_f/V = k_loop V).
+        let kl = self.feedback_curvature();
+        r.gamma = [
+            (k + kl) * v,
+            k1 * v * v + k * v1 + r.kappa_loop[0] * v + kl * v1,
+        ];
+        r.kappa = [
+            k1 * v + r.kappa_loop[0],
+            k2 * v * v + k1 * v1 + r.kappa_loop[1],
+        ];
+        // h and the downrange distance are the path's at x.
+        let (sin, cos, g1) = (p.sin, p.cos, k * v);
+        r.h = [v * sin, v1 * sin + v * g1 * cos];
+        r.downrange = [v * cos, v1 * cos - v * g1 * sin];
+        let [a, a_h, a_hh] = m
+            .atmosphere
+            .sound_speed_rates(s.h)
+            .unwrap_or([s.a, 0.0, 0.0]);
+        let (a1, a2) = (a_h * r.h[0], a_hh * r.h[0] * r.h[0] + a_h * r.h[1]);
+        r.mach = [
+            v1 / a - v * a1 / (a * a),
+            v2 / a - 2.0 * v1 * a1 / (a * a) - v * a2 / (a * a) + 2.0 * v * a1 * a1 / (a * a * a),
+        ];
+        (r.mass, r.thrust) = m.vehicle.mass_thrust_rates(s.stage);
+        r
     }
 
     /// The loop's share of the curvature flown at the current point,

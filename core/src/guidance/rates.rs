@@ -11,6 +11,12 @@
 //!   to V̇, ε and β (second order, the same weights as α̇'s); β̈: the
 //!   four-point formula of (16) (second order).
 //!
+//! * The other outputs' rates follow from these analytically
+//!   ([`crate::guidance::Guidance::output_rates`]): ḣ, γ̇, κ̇ and the
+//!   downrange's from ẋ = V along the path, the Mach number's from V̇, V̈
+//!   and the sound speed's derivatives with altitude, the thrust's and the
+//!   mass's from their laws, the loop's curvature from its filter's state.
+//!
 //! The differences use the points since the last stage change only: at the
 //! thrust breakpoints the thrust's rate jumps, and α̇ with it, so a difference
 //! across one would mix the two sides. After a breakpoint (and at t0) they
@@ -54,6 +60,22 @@ pub struct OutputRates {
     pub q: [f64; 2],
     /// β̇, β̈.
     pub beta: [f64; 2],
+    /// ḣ, ḧ (from V, V̇ and the path's angle: [`crate::guidance::Guidance::output_rates`]).
+    pub h: [f64; 2],
+    /// The downrange distance's rates.
+    pub downrange: [f64; 2],
+    /// γ̇, γ̈ of the path's angle θ(x).
+    pub gamma: [f64; 2],
+    /// κ̇, κ̈ of the path's curvature κ(x).
+    pub kappa: [f64; 2],
+    /// The Mach number's rates.
+    pub mach: [f64; 2],
+    /// Ṫ, T̈.
+    pub thrust: [f64; 2],
+    /// ṁ, m̈.
+    pub mass: [f64; 2],
+    /// The rates of the loop's share of the curvature, `u_f / V²`.
+    pub kappa_loop: [f64; 2],
 }
 
 /// One point's values: (t, β, V̇, ε).
@@ -94,7 +116,8 @@ impl History {
         std::array::from_fn(|j| a[(h + 4 - j) & 3])
     }
 
-    /// The derivatives at the newest point, with V there.
+    /// The derivatives of x, V, α, q and β at the newest point, with V
+    /// there (the other fields 0).
     pub fn rates(&self, v: f64) -> OutputRates {
         let t = self.ordered(&self.t);
         let d1 = |f: &[f64; 4]| first(&t, &self.ordered(f), self.n);
@@ -106,6 +129,7 @@ impl History {
             alpha: self.alpha,
             q: [self.eps[self.head as usize & 3], d1(&self.eps)],
             beta: [d1(&self.beta), d2(&self.beta)],
+            ..OutputRates::default()
         }
     }
 
