@@ -164,25 +164,73 @@ def test_the_closed_loop_as_fmi3_units_gives_the_same_deviations(flags):
     assert np.max(np.abs(three["deviation"])) < 0.1
 
 
+def real_outputs(md):
+    """The names of a description's Real outputs, in its order."""
+    return [v.name for v in md.modelVariables if v.causality == "output" and v.type in ("Real", "Float64")]
+
+
 def test_output_derivatives_equal_the_fmi2_ones():
-    """fmi3GetOutputDerivatives of beta (orders 1, 2) against
-    fmi2GetRealOutputDerivatives over 2 s of the paper's case."""
-    g2 = rocketsim.Unit(FMI2["RocketGuidance"], "g2")
-    g3 = rocketsim.Unit(FMI3["RocketGuidance"], "g3")
+    """fmi3GetOutputDerivatives of every Real output (orders 1, 2) against
+    fmi2GetRealOutputDerivatives over 2 s of the curved path."""
+    start = {"pathTable": "path.csv"}
+    g2 = rocketsim.Unit(FMI2["RocketGuidance"], "g2", start)
+    g3 = rocketsim.Unit(FMI3["RocketGuidance"], "g3", start)
     for u in (g2, g3):
         u.initialize(3.0)
-    vr = g2.vr["beta"]
-    assert g3.vr["beta"] == vr
+    names = real_outputs(g2.md)
+    assert len(names) == 14 and names == real_outputs(g3.md)
+    vrs = [g2.vr[n] for n in names]
+    assert vrs == [g3.vr[n] for n in names]
     for k in range(200):
         for u in (g2, g3):
             u.step(k * 0.01, 0.01)
-        d2 = g2.fmu.getRealOutputDerivatives([vr, vr], [1, 2])
-        d3 = g3.fmu.getOutputDerivatives([vr, vr], [1, 2])
-        assert list(d2) == list(d3)
+        for order in (1, 2):
+            d2 = g2.fmu.getRealOutputDerivatives(vrs, [order] * len(vrs))
+            d3 = g3.fmu.getOutputDerivatives(vrs, [order] * len(vrs))
+            assert list(d2) == list(d3)
     with pytest.raises(FMICallException):
-        g3.fmu.getOutputDerivatives([vr], [3])
+        g3.fmu.getOutputDerivatives([g3.vr["beta"]], [3])
     g2.close()
     g3.close()
+
+
+def test_every_continuous_output_has_derivatives_that_match_finite_differences():
+    """The checker's trace, fmi3GetOutputDerivatives([kappa, alpha, gamma],
+    orders [2, 2, 2]), is served; on the curved path at 1 ms the first and
+    second derivatives of the outputs the method does not difference (h,
+    mach, gamma, kappa, downrange, x, V) equal central differences of the
+    run to 1e-3 of their range, away from the spline's knots, where kappa's
+    second derivative jumps (conformance3.rs checks all of them)."""
+    g = rocketsim.Unit(FMI3["RocketGuidance"], "fd", {"pathTable": "path.csv"})
+    g.initialize(3.0)
+    names = ["h", "mach", "gamma", "kappa", "downrange", "x", "V"]
+    vrs = [g.vr[n] for n in names]
+    h = 1e-3
+    y, d1, d2 = [], [], []
+    for k in range(1500):
+        y.append(g.get(*names))
+        d1.append(g.fmu.getOutputDerivatives(vrs, [1] * len(vrs)))
+        d2.append(g.fmu.getOutputDerivatives(vrs, [2] * len(vrs)))
+        g.step(k * h, h)
+    trace = g.fmu.getOutputDerivatives([g.vr["kappa"], g.vr["alpha"], g.vr["gamma"]], [2, 2, 2])
+    assert all(np.isfinite(trace)) and trace[0] != 0.0 and trace[2] != 0.0
+    g.close()
+    y, d1, d2 = np.array(y), np.array(d1), np.array(d2)
+    fd1 = (y[2:] - y[:-2]) / (2 * h)
+    fd2 = (y[2:] - 2 * y[1:-1] + y[:-2]) / h**2
+    rows = (rocketsim.ROOT / "data" / "path.csv").read_text().splitlines()
+    knots = np.array([float(r.split(",")[0]) for r in rows if r and r[0].isdigit()])
+    x = y[:, names.index("x")]
+    near = np.array([np.any((knots >= x[k] - 2.0) & (knots <= x[k + 2] + 2.0)) for k in range(len(x) - 2)])
+    inner = np.zeros(len(x) - 2, bool)
+    inner[4:-4] = True  # the first points: the differences' start
+    inner &= ~near
+    assert inner.sum() > 1000
+    for j, n in enumerate(names):
+        for got, fd in ((d1[1:-1, j], fd1[:, j]), (d2[1:-1, j], fd2[:, j])):
+            err = np.max(np.abs(got[inner] - fd[inner]))
+            noise = 64 * np.finfo(float).eps * np.max(np.abs(y[:, j])) / h**2
+            assert err <= 1e-3 * np.max(np.abs(fd[inner])) + noise, n
 
 
 def fly(u, t0, t1, h=1e-3):
@@ -222,24 +270,72 @@ def test_states_roll_back_and_resume_in_another_instance():
         x.close()
 
 
-def test_a_discarded_step_reports_the_last_good_point():
-    """A NaN deviation with the loop on: fmi3DoStep returns fmi3Discard with
-    lastSuccessfulTime at the last good point and earlyReturn false (an
-    early return is not an error's), the reason in the log."""
-    messages = []
+def raw_do_step(fmu, t, h):
+    """fmi3DoStep through ctypes: the status and the four out-arguments
+    (fmpy's doStep raises on a discard and drops them)."""
+    event, terminate, early, last = (ctypes.c_bool(), ctypes.c_bool(), ctypes.c_bool(), ctypes.c_double())
+    status = fmu.dll.fmi3DoStep(ctypes.c_void_p(fmu.component), ctypes.c_double(t), ctypes.c_double(h),
+                                ctypes.c_bool(True), ctypes.byref(event), ctypes.byref(terminate),
+                                ctypes.byref(early), ctypes.byref(last))
+    return status, event.value, terminate.value, early.value, last.value
+
+
+def test_a_discarded_step_leaves_the_unit_as_before_the_call():
+    """FMI 3.0 4.2.1: fmi3Discard "if the FMU is in the same state as before
+    the call". The checker's trace: after 0.5 s, a step to 120 s fails where
+    the law leaves the incidence range (53.7 s): fmi3Discard with
+    lastSuccessfulTime = 0.5 and earlyReturn false, every output (and stage)
+    as before, the failure's time in the log; the retry of a smaller step
+    from 0.5 s through FMU3Slave is accepted and equals a fresh instance's.
+    A NaN deviation with the loop on is the same."""
+    names = real_outputs(read_model_description(str(FMI3["RocketGuidance"]))) + ["time"]
+    g = rocketsim.Unit(FMI3["RocketGuidance"], "g")
+    g.initialize(200.0)
+    g.step(0.0, 0.5)
+    stage = lambda u: u.fmu.getInt64([u.vr["stage"]])[0]
+    before = (g.get(*names), stage(g))
+    assert before[1] == 1
+    assert raw_do_step(g.fmu, 0.5, 120.0) == (2, False, False, False, 0.5)
+    assert (g.get(*names), stage(g)) == before
+    with pytest.raises(FMICallException):
+        g.fmu.doStep(0.5, 120.0)
+    g.step(0.5, 0.01)
+    fresh = rocketsim.Unit(FMI3["RocketGuidance"], "fresh")
+    fresh.initialize(200.0)
+    fresh.step(0.0, 0.5)
+    fresh.step(0.5, 0.01)
+    assert g.get(*names) == fresh.get(*names)
+    for u in (g, fresh):
+        u.close()
+    # The log says where the law failed.
+    r = Raw()
+    r.init(stop=200.0)
+    assert r.step(0.0, 0.5) == 0 and r.step(0.5, 120.0) == 2
+    assert any(s == 2 and "the model failed at t = 53." in m and "back at t = 0.5" in m for s, c, m in r.log), r.log
+    r.free()
+
     g = rocketsim.Unit(FMI3["RocketGuidance"], "g", {"lineFeedback": 2})
     g.initialize(1.0)
     g.step(0.0, 0.01)
+    before = g.get(*names)
     g.set("deviation_in", float("nan"))
-    fmu = g.fmu
-    event, terminate, early, last = (ctypes.c_bool(), ctypes.c_bool(), ctypes.c_bool(), ctypes.c_double())
-    status = fmu.dll.fmi3DoStep(ctypes.c_void_p(fmu.component), ctypes.c_double(0.01), ctypes.c_double(0.01),
-                                ctypes.c_bool(True), ctypes.byref(event), ctypes.byref(terminate),
-                                ctypes.byref(early), ctypes.byref(last))
-    assert status == 2  # fmi3Discard
-    assert last.value == pytest.approx(0.01) and not early.value and not event.value and not terminate.value
-    assert g.get("time")[0] == last.value
+    assert raw_do_step(g.fmu, 0.01, 0.01) == (2, False, False, False, 0.01)
+    assert g.get(*names) == before
+    g.set("deviation_in", 0.0)
+    g.step(0.01, 0.01)
     g.close()
+
+
+def test_event_mode_is_refused_at_instantiation():
+    """FMI 3.0 2.3: eventModeUsed may be fmi3True only if hasEventMode; the
+    units have none, so the instantiation fails with the reason logged."""
+    for unit in UNITS:
+        r = Raw(unit, event_mode_used=True)
+        assert r.c is None
+        assert any("eventModeUsed = fmi3True, but this unit has no Event Mode" in m for m in r.errors()), r.log
+        r = Raw(unit, early_return_allowed=True)
+        assert r.c is not None
+        r.free()
 
 
 # ------------------------------------------------------------------ misuse
@@ -249,7 +345,7 @@ class Raw:
     """fmi3 calls through ctypes with the statuses returned, not raised, and
     the log collected."""
 
-    def __init__(self, unit="RocketGuidance", token=None):
+    def __init__(self, unit="RocketGuidance", token=None, event_mode_used=False, early_return_allowed=False):
         self.md = read_model_description(str(FMI3[unit]))
         self.dir = extract(str(FMI3[unit]))
         self.dll = ctypes.CDLL(os.path.join(self.dir, "binaries", "x86_64-linux", unit + ".so"))
@@ -260,7 +356,8 @@ class Raw:
         f = self.dll.fmi3InstantiateCoSimulation
         f.restype = ctypes.c_void_p
         self.c = f(b"raw", (token or self.md.instantiationToken).encode(),
-                   (os.path.join(self.dir, "resources") + os.sep).encode(), False, True, False, False, None,
+                   (os.path.join(self.dir, "resources") + os.sep).encode(), False, True, event_mode_used,
+                   early_return_allowed, None,
                    ctypes.c_size_t(0), None, self.callback, None)
         self.c = ctypes.c_void_p(self.c) if self.c else None
 

@@ -15,8 +15,10 @@
 //!   (always false: the unit never asks the importer to stop), `earlyReturn`
 //!   (always false: the unit never returns early, also not after an
 //!   intermediate update) and `lastSuccessfulTime`: the end of the step, or,
-//!   for a discarded step (`fmi3Discard`), the last point the model reached,
-//!   where the instance now stands;
+//!   for a discarded step (`fmi3Discard`), its start: unlike 2.0's, a
+//!   discarded 3.0 step leaves the unit as before the call (the model's
+//!   [`Model::checkpoint`] put back), so that the importer can retry a
+//!   smaller step from the same point;
 //! * with an importer's intermediate-update callback, a unit that declares
 //!   intermediate inputs steps piece by piece between its
 //!   [`Model::intermediate_points`]
@@ -25,7 +27,7 @@
 //! * the status functions of 2.0 are gone (`lastSuccessfulTime` replaces
 //!   fmi2GetRealStatus).
 
-use crate::instance::{Data, Instance, Model, StepOutcome};
+use crate::instance::{Data, Instance, Model, StepOutcome, StepStart};
 use crate::state::MachineState;
 use crate::types::*;
 use fmi_unit::Log;
@@ -126,6 +128,8 @@ impl<M: Model> Instance<M> {
     /// `fmi3Error`'s refusals, where `lastSuccessfulTime` is the current
     /// time and nothing moved.
     pub fn do_step(&mut self, t: f64, h: f64) -> (fmi3Status, StepReport) {
+        // (`ffi` runs the same sequence, piece by piece with the importer's
+        // callback between the pieces, when it takes intermediate updates.)
         match self.begin_step(t, h) {
             Err(refused) => refused,
             Ok(end) => {
@@ -146,8 +150,9 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi3DoStep's checks; gives the end of the step, or the refusal with
-    /// its report.
-    pub fn begin_step(&self, t: f64, h: f64) -> Result<f64, (fmi3Status, StepReport)> {
+    /// its report. An accepted step takes the model's checkpoint, for a
+    /// discard to put back.
+    pub fn begin_step(&mut self, t: f64, h: f64) -> Result<f64, (fmi3Status, StepReport)> {
         const F: &str = "fmi3DoStep";
         let now = self.data.time;
         let refuse = |message: String| Err((self.error(F, &message), Self::report(now)));
@@ -170,6 +175,11 @@ impl<M: Model> Instance<M> {
                 "the step to {end} passes the stop time {stop} set by fmi3EnterInitializationMode"
             ));
         }
+        self.step_start = Some(StepStart {
+            checkpoint: self.data.model.checkpoint(),
+            time: now,
+            last_successful_time: self.data.last_successful_time,
+        });
         Ok(end)
     }
 
@@ -186,9 +196,12 @@ impl<M: Model> Instance<M> {
     }
 
     /// The status and report of a step from `t` to `end` that ended with
-    /// `outcome`. A discarded step leaves the instance in stepMode at the
-    /// point the model reached (the importer may go on from there or restore
-    /// a state); an error moves it to the error state.
+    /// `outcome`. A discarded step puts the model, its time and every
+    /// variable back as they were before the call (FMI 3.0 section 4.2.1:
+    /// fmi3Discard "if the FMU is in the same state as before the call"), in
+    /// stepMode, with `lastSuccessfulTime = t`: the importer may retry a
+    /// smaller step from `t`, or restore a state. Where the model failed is
+    /// in the log. An error moves the instance to the error state.
     pub fn finish_step(
         &mut self,
         t: f64,
@@ -196,18 +209,25 @@ impl<M: Model> Instance<M> {
         outcome: StepOutcome,
     ) -> (fmi3Status, StepReport) {
         const F: &str = "fmi3DoStep";
+        let start = self.step_start.take();
         match outcome {
             StepOutcome::Done => (fmi3Status::fmi3OK, Self::report(end)),
             StepOutcome::Discard { reached, reason } => {
-                self.data.time = reached;
-                self.data.last_successful_time = reached;
+                if let Some(s) = start {
+                    self.data.model.rollback(s.checkpoint);
+                    self.data.time = s.time;
+                    self.data.last_successful_time = s.last_successful_time;
+                }
                 self.data.state = MachineState::StepMode;
+                let now = self.data.time;
                 self.log().log(
                     fmi_unit::Status::Discard,
                     LOG_DISCARD,
-                    &format!("{F}: step from {t} to {end} discarded at t = {reached}: {reason}"),
+                    &format!(
+                        "{F}: step from {t} to {end} discarded (the model failed at t = {reached}): {reason}; the unit is back at t = {now}, as before the call"
+                    ),
                 );
-                (fmi3Status::fmi3Discard, Self::report(reached))
+                (fmi3Status::fmi3Discard, Self::report(now))
             }
             StepOutcome::Error(e) => {
                 self.data.state = MachineState::Error;
@@ -259,16 +279,25 @@ impl<M: Model> Instance<M> {
 }
 
 /// fmi3InstantiateCoSimulation's checks: the instantiation token of this
-/// binary, a resource path that is a folder. Gives the resources folder and
-/// the warnings to log, or the reason to refuse.
+/// binary, a resource path that is a folder, no Event Mode asked for (the
+/// units declare `hasEventMode = false`; section 2.3: "The flag may only be
+/// fmi3True, if hasEventMode = true, otherwise the FMU must raise an
+/// error"). Gives the resources folder and the warnings to log, or the
+/// reason to refuse.
 pub fn check_instantiation<M: Model>(
     name_is_null: bool,
     token: Option<&str>,
     resource_path: Option<&str>,
+    event_mode_used: bool,
 ) -> Result<(Option<PathBuf>, Vec<String>), String> {
     let info = M::info();
     if name_is_null {
         return Err("instanceName is NULL".into());
+    }
+    if event_mode_used {
+        return Err(
+            "eventModeUsed = fmi3True, but this unit has no Event Mode (hasEventMode = false): instantiate it with eventModeUsed = fmi3False".into(),
+        );
     }
     let expected = info.guid();
     match token {

@@ -314,7 +314,7 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
     resource_path: fmi3String,
     _visible: fmi3BooleanIn,
     logging_on: fmi3BooleanIn,
-    _event_mode_used: fmi3BooleanIn,
+    event_mode_used: fmi3BooleanIn,
     _early_return_allowed: fmi3BooleanIn,
     _required_intermediate: *const fmi3ValueReference,
     _n_required_intermediate: usize,
@@ -332,6 +332,7 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
             name.is_null(),
             read(token).as_deref(),
             read(resource_path).as_deref(),
+            event_mode_used != 0,
         );
         match checked {
             Ok((resources, warnings)) => {

@@ -156,6 +156,16 @@ pub struct Instance<M: Model> {
     /// Whether the importer gave an intermediate-update callback (the
     /// callback itself is kept by `ffi`).
     intermediate: bool,
+    /// Where the step under way started: what a discard puts back
+    /// ([`crate::cosim`]).
+    pub(crate) step_start: Option<StepStart<M>>,
+}
+
+/// The model and the clock at the start of a step.
+pub(crate) struct StepStart<M: Model> {
+    pub(crate) checkpoint: M::Checkpoint,
+    pub(crate) time: f64,
+    pub(crate) last_successful_time: f64,
 }
 
 /// What a value reference names.
@@ -222,6 +232,7 @@ impl<M: Model> Instance<M> {
             strings: Vec::new(),
             index: build_index(M::info()),
             intermediate: false,
+            step_start: None,
         };
         inst.apply_start_values();
         inst

@@ -46,7 +46,7 @@ pub enum fmi3Status {
     fmi3OK = 0,
     /// Done, with something to say.
     fmi3Warning = 1,
-    /// This step could not be completed; the state is the last good point.
+    /// This step could not be completed; the unit is as before the call.
     fmi3Discard = 2,
     /// The call failed.
     fmi3Error = 3,

@@ -39,7 +39,8 @@ pub trait Log {
 pub enum StepOutcome {
     /// The whole step was done.
     Done,
-    /// Only part of it: the model stands at `reached` (its last good point).
+    /// Only part of it: the model stands at `reached` (its last good point;
+    /// FMI 3.0 then puts it back where the step started, [`Model::rollback`]).
     Discard {
         /// Time reached, s (absolute, the importer's clock).
         reached: f64,
@@ -86,6 +87,17 @@ pub trait Model: Clone + Send + 'static {
     ) -> Result<(), String>;
     /// Advances from `t` (the instance's current time) by `h`.
     fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome;
+    /// What a step changes (the solver's state and the inputs a step may
+    /// take), copied without allocating: FMI 3.0 puts it back when a step is
+    /// discarded, so that the unit is as before the call
+    /// ([`Model::rollback`]).
+    type Checkpoint: Send + 'static;
+    /// The checkpoint of the model as it is (called before each FMI 3.0
+    /// step; must not allocate).
+    fn checkpoint(&self) -> Self::Checkpoint;
+    /// Puts the model back to `checkpoint`: every variable, the solver and
+    /// its time as they were when it was taken.
+    fn rollback(&mut self, checkpoint: Self::Checkpoint);
     /// The `order`-th time derivative (1 ..= the info's
     /// `max_output_derivative_order`) of the Real output `vr` at the
     /// current communication point; `None` where the unit provides none for

@@ -153,6 +153,10 @@ struct Run {
     ahead: Option<(f64, Impulse, Guidance)>,
 }
 
+/// What a step changes ([`Model::checkpoint`]): the run.
+#[derive(Debug)]
+pub struct Checkpoint(Option<Run>);
+
 /// One RocketGuidance instance. (The resources folder is the instance's,
 /// not part of this state: it comes with each initialization.)
 #[derive(Debug, Clone)]
@@ -510,7 +514,7 @@ impl Model for RocketGuidance {
         let (x_in, v_in, fb) = (self.x_in, self.v_in, self.feedback);
         let Some(run) = self.run.as_mut() else {
             return StepOutcome::Error(
-                "no solver: fmi2ExitInitializationMode did not succeed".into(),
+                "no solver: the end of initialization mode did not succeed".into(),
             );
         };
         let m = Measurement {
@@ -578,18 +582,55 @@ impl Model for RocketGuidance {
         }
     }
 
+    /// Every Real output's first and second derivative (the solver's
+    /// [`Guidance::output_rates`]); `beta_hold`'s are those of the mean of
+    /// β over the coming hold step of length H, `(β(t + H) − β(t))/H` and
+    /// `(β̇(t + H) − β̇(t))/H`, from the look-ahead's point (what earlier
+    /// holds owe is constant between communication points: no share); where
+    /// there is no look-ahead (the next step will be a discard), β's own.
     fn output_derivative(&self, r: u32, order: i32) -> Option<f64> {
-        let d = self.run.as_ref()?.solver.output_rates();
+        let run = self.run.as_ref()?;
+        let d = run.solver.output_rates();
         let pair = match r {
             vr::ALPHA => d.alpha,
             vr::BETA => d.beta,
             vr::V => d.v,
             vr::X => d.x,
+            vr::H => d.h,
+            vr::MACH => d.mach,
             vr::Q => d.q,
+            vr::THRUST => d.thrust,
+            vr::MASS => d.mass,
+            vr::GAMMA => d.gamma,
+            vr::KAPPA => d.kappa,
+            vr::DOWNRANGE => d.downrange,
+            vr::KAPPA_LOOP => d.kappa_loop,
+            vr::BETA_HOLD => match &run.ahead {
+                Some((end, _, ahead)) => {
+                    let h = end - run.solver.current().t;
+                    let (b0, b1) = (run.solver.current().beta, ahead.current().beta);
+                    let r1 = ahead.output_rates().beta[0];
+                    [(b1 - b0) / h, (r1 - d.beta[0]) / h]
+                }
+                None => d.beta,
+            },
             _ => return None,
         };
         pair.get(usize::try_from(order).ok()?.checked_sub(1)?)
             .copied()
+    }
+
+    /// The run: the solver, the hold and the look-ahead (`Arc`s to the
+    /// model and the tables, and plain data: no allocation). The inputs and
+    /// parameters are not changed by a step.
+    type Checkpoint = Checkpoint;
+
+    fn checkpoint(&self) -> Checkpoint {
+        Checkpoint(self.run.clone())
+    }
+
+    fn rollback(&mut self, c: Checkpoint) {
+        self.run = c.0;
     }
 
     fn to_bytes(&self) -> Vec<u8> {

@@ -192,7 +192,7 @@ const OWN: [Variable; 26] = [
     Variable {
         name: "holdStep",
         vr: vr::HOLD_STEP,
-        description: "The communication step beta_hold averages over, s (>= 0; 0: the size of the last fmi2DoStep, and before the first one the default experiment's step)",
+        description: "The communication step beta_hold averages over, s (>= 0; 0: the size of the last communication step, and before the first one the default experiment's step)",
         causality: Parameter,
         variability: Fixed,
         kind: Kind::Real {
@@ -341,14 +341,18 @@ commands the normal acceleration u = -(k_p d + k_d d' + k_i integral of d), d' =
 (s^2 + 2 zeta omega s + omega^2)(s + a) (lineBandwidth omega, lineDamping zeta, lineIntegral a); u passes three lags at 10 omega and is flown
 as the curvature u/V^2 on top of the path's through the curved-path law. kappa_loop is that share. A measurement that is not finite, or a
 deviation that needs |alpha| &gt;= 0.2 rad, is a discard.</li>
-<li>Output derivatives (maxOutputDerivativeOrder = 2) of alpha, beta, V, x and q: alpha's from the method's own backward differences, x' = V,
-V' from the equation of motion, q' the pitch acceleration, the others by second-order backward differences of the solver's points since
-the last thrust breakpoint.</li>
+<li>Output derivatives (maxOutputDerivativeOrder = 2) of every Real output: alpha's from the method's own backward differences, x' = V,
+V' from the equation of motion, q' the pitch acceleration, V'', q'', beta' and beta'' by second-order backward differences of the solver's
+points since the last thrust breakpoint; from those, analytically: h, downrange, gamma and kappa along the path (x' = V), mach (with the
+sound speed's derivatives with altitude), thrust and mass from their laws (the left limit at a breakpoint), kappa_loop from the loop's filter;
+beta_hold's are those of the mean of beta over the coming hold step H, (beta(t + H) - beta(t))/H and (beta'(t + H) - beta'(t))/H, from the
+look-ahead.</li>
 <li>beta_hold: the mean of beta over the next communication step (holdStep, or the last step's size), from the solver's own look-ahead,
 plus what earlier holds owe (impulse and its first moment, paid back in two steps): connect it to the plant in a master that holds inputs.</li>
-<li>A step the solver cannot finish (alpha leaving |alpha| &lt; 0.2 rad, no convergence) returns fmi2Discard; the unit stays at its last good
-internal point, which fmi2GetRealStatus(fmi2LastSuccessfulTime) reports (FMI 3.0: fmi3Discard, with that point as fmi3DoStep's
-lastSuccessfulTime).</li>
+<li>A step the solver cannot finish (alpha leaving |alpha| &lt; 0.2 rad, no convergence) is discarded, with the time where the law failed
+in the log. FMI 2.0: fmi2Discard; the unit stays at its last good internal point, which fmi2GetRealStatus(fmi2LastSuccessfulTime) reports.
+FMI 3.0: fmi3Discard; the unit is back where the step started, every variable as before the call, and fmi3DoStep's lastSuccessfulTime is
+that start (a smaller step may be tried from there).</li>
 </ul>
 <h2>Tables</h2>
 <p><code>aeroTable</code> (header <code>mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq</code>) and <code>massTable</code> (header

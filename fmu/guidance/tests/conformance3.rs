@@ -153,6 +153,38 @@ fn instantiation_checks_the_token_and_the_resource_path() {
     };
     assert!(c.is_null());
     assert!(last_error().contains("is not a folder"));
+    // eventModeUsed = fmi3True without an Event Mode (section 2.3: "the FMU
+    // must raise an error"): NULL, the reason logged; earlyReturnAllowed is
+    // accepted (the unit never returns early).
+    let r = resources();
+    for (event_mode, early, ok) in [(1, 0, false), (1, 1, false), (0, 1, true)] {
+        let c = unsafe {
+            f3::fmi3InstantiateCoSimulation::<G>(
+                c"x".as_ptr(),
+                t.as_ptr(),
+                r.as_ptr(),
+                0,
+                1,
+                event_mode,
+                early,
+                std::ptr::null(),
+                0,
+                std::ptr::null_mut(),
+                Some(logger),
+                None,
+            )
+        };
+        assert_eq!(!c.is_null(), ok, "eventModeUsed {event_mode}");
+        if ok {
+            unsafe { f3::fmi3FreeInstance::<G>(c) };
+        } else {
+            assert!(
+                last_error().contains("eventModeUsed = fmi3True, but this unit has no Event Mode"),
+                "{}",
+                last_error()
+            );
+        }
+    }
     let v = unsafe { CStr::from_ptr(f3::fmi3GetVersion::<G>()) };
     assert_eq!(v.to_str().unwrap(), "3.0");
 }
@@ -196,23 +228,330 @@ fn steps_report_their_end_and_refusals_change_nothing() {
     unsafe { f3::fmi3FreeInstance::<G>(c) };
 }
 
+/// The layer's three leniencies, where FMI 3.0 tells the importer not to
+/// make a call and the unit serves it (docs/reliability.md): after a call
+/// refused with fmi3Error in step mode the unit stays there and goes on
+/// (the standard's table has it enter Terminated); outputs read after a
+/// set with no step in between are the last communication point's; in
+/// Configuration Mode every variable can be read, not only the structural
+/// parameters (the start values).
 #[test]
-fn a_discarded_step_stays_at_the_last_good_point() {
+fn the_leniencies_behave_as_documented() {
     let _serial = serial();
+    let c = guidance();
+    unsafe {
+        assert_eq!(f3::fmi3EnterConfigurationMode::<G>(c), fmi3OK);
+    }
+    assert_eq!(get::<G>(c, &[vr::V, vr::T0]), [900.0, 23_000.0]);
+    unsafe {
+        assert_eq!(f3::fmi3ExitConfigurationMode::<G>(c), fmi3OK);
+    }
+    init::<G>(c, None);
+    assert_eq!(step::<G>(c, 0.0, 0.01).0, fmi3OK);
+    let before = everything(c);
+    assert_eq!(set::<G>(c, &[vr::V_IN], &[850.0]), fmi3OK);
+    assert_eq!(everything(c), before);
+    assert_eq!(set::<G>(c, &[9999], &[1.0]), fmi3Error);
+    assert_eq!(everything(c), before);
+    assert_eq!(step::<G>(c, 0.01, 0.01).0, fmi3OK);
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+}
+
+/// The value references of the unit's Real outputs, in the table's order.
+fn real_outputs() -> Vec<u32> {
+    use fmi_unit::description::{Causality, Kind};
+    rocket_guidance_fmu::INFO
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output && matches!(v.kind, Kind::Real { .. }))
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// Everything an importer can read of the guidance after a step: time,
+/// every Real output, stage and iterations, and the output derivatives.
+fn everything(c: *mut c_void) -> Vec<f64> {
+    let outs = real_outputs();
+    let mut all = get::<G>(c, &[0]);
+    all.extend(get::<G>(c, &outs));
+    let (mut stage, mut it) = (0i64, 0i32);
+    unsafe {
+        assert_eq!(
+            f3::fmi3GetInt64::<G>(c, &vr::STAGE, 1, &mut stage, 1),
+            fmi3OK
+        );
+        assert_eq!(
+            f3::fmi3GetInt32::<G>(c, &vr::ITERATIONS, 1, &mut it, 1),
+            fmi3OK
+        );
+    }
+    all.extend([stage as f64, it as f64]);
+    for order in [1, 2] {
+        all.extend(derivatives(c, &outs, order));
+    }
+    all
+}
+
+/// fmi3GetOutputDerivatives of `vrs`, all of one order.
+fn derivatives(c: *mut c_void, vrs: &[u32], order: i32) -> Vec<f64> {
+    let orders = vec![order; vrs.len()];
+    let mut d = vec![f64::NAN; vrs.len()];
+    let s = unsafe {
+        f3::fmi3GetOutputDerivatives::<G>(
+            c,
+            vrs.as_ptr(),
+            vrs.len(),
+            orders.as_ptr(),
+            d.as_mut_ptr(),
+            d.len(),
+        )
+    };
+    assert_eq!(s, fmi3OK, "{}", last_error());
+    d
+}
+
+/// FMI 3.0 section 4.2.1: fmi3DoStep "can return with fmi3Discard, if the
+/// FMU is in the same state as before the call". The issue's trace: from
+/// 0.5 s a step to 120 s fails where the law leaves the incidence range
+/// (53.7 s): fmi3Discard, lastSuccessfulTime = 0.5, every variable (and the
+/// output derivatives, the solver's history) as before the call, the
+/// failure's time in the log; the importer's retry of a smaller step from
+/// 0.5 s is accepted and gives a fresh instance's bits. A discard before
+/// any point is computed (a NaN measurement) is the same.
+#[test]
+fn a_discarded_step_leaves_the_unit_as_before_the_call() {
+    let _serial = serial();
+    let c = guidance();
+    init::<G>(c, None);
+    assert_eq!(step::<G>(c, 0.0, 0.5).0, fmi3OK);
+    let before = everything(c);
+    assert_eq!(before[1 + real_outputs().len()], 1.0, "powered");
+    LOG.lock().unwrap().clear();
+    let (s, flags, last) = step::<G>(c, 0.5, 120.0);
+    assert_eq!((s, flags, last), (fmi3Discard, [false; 3], 0.5));
+    let same: Vec<bool> = everything(c)
+        .iter()
+        .zip(&before)
+        .map(|(a, b)| a.to_bits() == b.to_bits())
+        .collect();
+    assert!(same.iter().all(|s| *s), "{same:?}");
+    let log = LOG.lock().unwrap().clone();
+    assert!(
+        log.iter().any(|(s, m)| *s == 2
+            && m.contains("the model failed at t = 53.")
+            && m.contains("back at t = 0.5")),
+        "{log:?}"
+    );
+    // The retry from the same point, against a fresh instance.
+    assert_eq!(step::<G>(c, 0.5, 0.01), (fmi3OK, [false; 3], 0.51));
+    let fresh = guidance();
+    init::<G>(fresh, None);
+    assert_eq!(step::<G>(fresh, 0.0, 0.5).0, fmi3OK);
+    assert_eq!(step::<G>(fresh, 0.5, 0.01).0, fmi3OK);
+    let (a, b) = (everything(c), everything(fresh));
+    assert!(
+        a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()),
+        "{a:?}\n{b:?}"
+    );
+    unsafe {
+        f3::fmi3FreeInstance::<G>(c);
+        f3::fmi3FreeInstance::<G>(fresh);
+    }
+
+    // With the loop on, a NaN measurement: refused before the step moves.
     let c = guidance();
     let line = vr::LINE_FEEDBACK;
     assert_eq!(unsafe { f3::fmi3SetInt64::<G>(c, &line, 1, &2, 1) }, fmi3OK);
     init::<G>(c, None);
     assert_eq!(step::<G>(c, 0.0, 0.01).0, fmi3OK);
+    let before = everything(c);
     assert_eq!(set::<G>(c, &[vr::DEVIATION_IN], &[f64::NAN]), fmi3OK);
     let (s, flags, last) = step::<G>(c, 0.01, 0.01);
-    assert_eq!((s, flags), (fmi3Discard, [false; 3]));
-    assert!(last == 0.01, "{last}");
-    assert_eq!(get::<G>(c, &[0]), [last]);
+    assert_eq!((s, flags, last), (fmi3Discard, [false; 3], 0.01));
+    assert!(
+        everything(c)
+            .iter()
+            .zip(&before)
+            .all(|(a, b)| a.to_bits() == b.to_bits())
+    );
     // Still in step mode: a good input and the step from there succeed.
     assert_eq!(set::<G>(c, &[vr::DEVIATION_IN], &[0.0]), fmi3OK);
     assert_eq!(step::<G>(c, last, 0.01).0, fmi3OK);
     unsafe { f3::fmi3FreeInstance::<G>(c) };
+}
+
+/// Each point's Real outputs, their first and second derivatives, and the
+/// stage.
+struct Points {
+    y: Vec<Vec<f64>>,
+    d: [Vec<Vec<f64>>; 2],
+    stages: Vec<i64>,
+}
+
+/// A guidance on the bundled curved path, initialized, stepped at `h` to
+/// `t1` with `each` called before each step.
+fn derivative_run(
+    t1: f64,
+    h: f64,
+    loop_on: bool,
+    mut each: impl FnMut(*mut c_void, &[f64]),
+) -> Points {
+    let c = guidance();
+    let path = c"path.csv";
+    let s = unsafe { f3::fmi3SetString::<G>(c, &vr::PATH_TABLE, 1, &path.as_ptr(), 1) };
+    assert_eq!(s, fmi3OK);
+    if loop_on {
+        let line = vr::LINE_FEEDBACK;
+        assert_eq!(unsafe { f3::fmi3SetInt64::<G>(c, &line, 1, &2, 1) }, fmi3OK);
+    }
+    init::<G>(c, None);
+    let outs = real_outputs();
+    let (mut y, mut d, mut stages) = (Vec::new(), [Vec::new(), Vec::new()], Vec::new());
+    let n = (t1 / h).round() as usize;
+    for k in 0..=n {
+        let now = get::<G>(c, &outs);
+        for (order, dk) in d.iter_mut().enumerate() {
+            dk.push(derivatives(c, &outs, order as i32 + 1));
+        }
+        let mut stage = 0i64;
+        unsafe { f3::fmi3GetInt64::<G>(c, &vr::STAGE, 1, &mut stage, 1) };
+        stages.push(stage);
+        if k < n {
+            each(c, &now);
+            assert_eq!(step::<G>(c, k as f64 * h, h).0, fmi3OK, "{}", last_error());
+        }
+        y.push(now);
+    }
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+    Points { y, d, stages }
+}
+
+/// Every Real output of RocketGuidance has its first and second
+/// derivatives (FMI 3.0 section 4.1.2 and maxOutputDerivativeOrder = 2),
+/// and they are the derivatives of the outputs: against central
+/// differences of a run at 1 ms on the bundled curved path, through the
+/// powered stage, the tail-off and the coast (points within 3 ms of a
+/// thrust breakpoint or of a knot of the path's spline left out: the
+/// second derivatives jump there). Once with the loop off (for beta_hold,
+/// whose hold then owes nothing), once with the loop on and a measured
+/// deviation of 0.2 m (for kappa_loop). The error allowed is a fraction of
+/// the derivative's range over the run (1e-3 for the analytic ones; 5e-3
+/// and 0.3 for the first and second derivatives the method takes by
+/// backward differences, whose worst is just after the tail-off starts)
+/// plus the central differences' rounding; `--nocapture` prints them.
+#[test]
+fn every_real_output_has_its_derivatives() {
+    let _serial = serial();
+    // The issue's trace: three second derivatives in one call.
+    let c = guidance();
+    init::<G>(c, None);
+    assert_eq!(step::<G>(c, 0.0, 0.01).0, fmi3OK);
+    let vrs = [vr::KAPPA, vr::ALPHA, vr::GAMMA];
+    let mut d = [f64::NAN; 3];
+    let s = unsafe {
+        f3::fmi3GetOutputDerivatives::<G>(c, vrs.as_ptr(), 3, [2, 2, 2].as_ptr(), d.as_mut_ptr(), 3)
+    };
+    assert_eq!(s, fmi3OK, "{}", last_error());
+    // On the line: no curvature, the angle constant.
+    assert_eq!((d[0], d[2]), (0.0, 0.0));
+    assert!(d[1] != 0.0);
+    unsafe { f3::fmi3FreeInstance::<G>(c) };
+
+    let outs = real_outputs();
+    let name = |vr: u32| {
+        rocket_guidance_fmu::INFO
+            .variables
+            .iter()
+            .find(|v| v.vr == vr)
+            .unwrap()
+            .name
+    };
+    let h = 1e-3;
+    let knots: Vec<f64> = rocket_guidance_fmu::bundled_tables()
+        .iter()
+        .find(|(n, _)| *n == "path.csv")
+        .unwrap()
+        .1
+        .lines()
+        .filter_map(|l| l.split(',').next()?.parse().ok())
+        .collect();
+    assert!(knots.len() > 10);
+    let ix = outs.iter().position(|v| *v == vr::X).unwrap();
+    let mut worst = Vec::new();
+    for loop_on in [false, true] {
+        let Points { y, d, stages } = derivative_run(6.0, h, loop_on, |c, now| {
+            if loop_on {
+                // The guidance's own x and angle, a deviation of 0.2 m.
+                let at = |v| now[outs.iter().position(|o| *o == v).unwrap()];
+                set::<G>(
+                    c,
+                    &[vr::X_IN, vr::GAMMA_IN, vr::DEVIATION_IN],
+                    &[at(vr::X), at(vr::GAMMA), 0.2],
+                );
+            }
+        });
+        let n = y.len();
+        let quiet = |k: usize| {
+            k >= 4
+                && k + 4 < n
+                && stages[k - 4..=k + 4].iter().all(|s| *s == stages[k])
+                && !knots
+                    .iter()
+                    .any(|s| (y[k - 4][ix]..=y[k + 4][ix]).contains(s))
+        };
+        for (j, &v) in outs.iter().enumerate() {
+            if (v == vr::BETA_HOLD && loop_on) || (v == vr::KAPPA_LOOP && !loop_on) {
+                continue;
+            }
+            for (order, d) in d.iter().enumerate() {
+                let fd = |k: usize| match order {
+                    0 => (y[k + 1][j] - y[k - 1][j]) / (2.0 * h),
+                    _ => (y[k + 1][j] - 2.0 * y[k][j] + y[k - 1][j]) / (h * h),
+                };
+                let ks: Vec<usize> = (0..n).filter(|k| quiet(*k)).collect();
+                assert!(ks.len() > 5000, "{}", ks.len());
+                let range = ks.iter().map(|&k| fd(k).abs()).fold(0.0, f64::max);
+                // The differences' rounding: a few ulps of the output over h^order.
+                let size = y.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
+                let noise = 64.0 * f64::EPSILON * size / h.powi(order as i32 + 1);
+                let (err, at) = ks
+                    .iter()
+                    .map(|&k| ((d[k][j] - fd(k)).abs(), k))
+                    .fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a });
+                // Backward differences (the method's own: α, β, q and
+                // through the look-ahead's β̇ beta_hold) lag where β swings
+                // fastest, just after the tail-off starts; the others are
+                // analytic in the solver's x, V, V̇, V̈ and the filter.
+                let differenced = [vr::ALPHA, vr::BETA, vr::Q, vr::BETA_HOLD].contains(&v);
+                let tol = match (differenced, order) {
+                    (true, 0) => 5e-3,
+                    (true, _) => 0.3,
+                    (false, _) => 1e-3,
+                };
+                assert!(
+                    err <= tol * range + noise,
+                    "{} order {} (loop {loop_on}): error {err:e} at t = {} of the range {range:e}",
+                    name(v),
+                    order + 1,
+                    at as f64 * h
+                );
+                worst.push((
+                    name(v),
+                    order + 1,
+                    loop_on,
+                    err / range,
+                    range,
+                    at as f64 * h,
+                ));
+            }
+        }
+    }
+    for w in &worst {
+        eprintln!(
+            "{:>11} order {} loop {:5}: max error {:.2e} of the range {:.3e} (at t = {:.3} s)",
+            w.0, w.1, w.2, w.3, w.4, w.5
+        );
+    }
 }
 
 /// The bundled table's columns, as the arrays start.
@@ -627,6 +966,77 @@ fn the_plant_takes_beta_at_its_substeps() {
         (moved[1] - high[1]).abs() < (moved[1] - held[1]).abs(),
         "{moved:?} {high:?} {held:?}"
     );
+}
+
+/// The plant's instance for [`poison`], and the inner points it has seen.
+static POISONED: std::sync::atomic::AtomicPtr<c_void> =
+    std::sync::atomic::AtomicPtr::new(std::ptr::null_mut());
+static POISON_CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// At the fifth inner point of the step, beta = NaN: the next piece fails.
+unsafe extern "C" fn poison(
+    _: *mut c_void,
+    _: f64,
+    _: bool,
+    _: bool,
+    _: bool,
+    _: bool,
+    _: *mut u8,
+    _: *mut f64,
+) {
+    use std::sync::atomic::Ordering::SeqCst;
+    if POISON_CALLS.fetch_add(1, SeqCst) == 4 {
+        let c = POISONED.load(SeqCst);
+        assert_eq!(
+            set::<P>(c, &[rocket_plant_fmu::vr::BETA], &[f64::NAN]),
+            fmi3OK
+        );
+    }
+}
+
+/// A step discarded in its sixth piece, after five intermediate updates
+/// (the importer set beta = NaN in the fifth): the plant is back where the
+/// step started, beta as it was before the call (the importer's set inside
+/// the call undone with the rest), and the retry flies to a plain run's
+/// bits.
+#[test]
+fn a_step_discarded_between_intermediate_updates_is_undone_whole() {
+    use rocket_plant_fmu::vr as pv;
+    use std::sync::atomic::Ordering::SeqCst;
+    let _serial = serial();
+    let c = new!(P, rocket_plant_fmu::INFO.guid(), Some(poison));
+    POISONED.store(c, SeqCst);
+    init::<P>(c, None);
+    assert_eq!(set::<P>(c, &[pv::BETA], &[0.02]), fmi3OK);
+    let outs = [0, pv::BETA, pv::X, pv::V, pv::ALPHA, pv::Q, pv::DEVIATION];
+    POISON_CALLS.store(100, SeqCst);
+    assert_eq!(step::<P>(c, 0.0, 1e-2).0, fmi3OK);
+    let before = get::<P>(c, &outs);
+    POISON_CALLS.store(0, SeqCst);
+    let (s, flags, last) = step::<P>(c, 1e-2, 1e-2);
+    assert_eq!((s, flags, last), (fmi3Discard, [false; 3], 1e-2));
+    assert!(POISON_CALLS.load(SeqCst) == 5, "the sixth piece failed");
+    let after = get::<P>(c, &outs);
+    assert!(
+        after
+            .iter()
+            .zip(&before)
+            .all(|(a, b)| a.to_bits() == b.to_bits()),
+        "{after:?} {before:?}"
+    );
+    // The retry (the callback now sets nothing: its count is past 4).
+    assert_eq!(step::<P>(c, 1e-2, 1e-2).0, fmi3OK);
+    let plain = new!(P, rocket_plant_fmu::INFO.guid(), None);
+    init::<P>(plain, None);
+    assert_eq!(set::<P>(plain, &[pv::BETA], &[0.02]), fmi3OK);
+    for k in 0..2 {
+        assert_eq!(step::<P>(plain, k as f64 * 1e-2, 1e-2).0, fmi3OK);
+    }
+    assert_eq!(get::<P>(c, &outs), get::<P>(plain, &outs));
+    unsafe {
+        f3::fmi3FreeInstance::<P>(c);
+        f3::fmi3FreeInstance::<P>(plain);
+    }
 }
 
 #[test]

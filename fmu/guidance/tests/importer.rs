@@ -829,9 +829,10 @@ fn beta_hold_delivers_the_commands_impulse() {
     );
 }
 
-/// fmi2GetRealOutputDerivatives: orders 1 and 2 of alpha, beta, V, x and q
-/// are the library's [`Guidance::output_rates`] at the same point, to the
-/// bit; other outputs, inputs, order 0 or 3 are refused with the reason.
+/// fmi2GetRealOutputDerivatives: orders 1 and 2 of every Real output but
+/// beta_hold are the library's [`Guidance::output_rates`] at the same
+/// point, to the bit (beta_hold's: `conformance3.rs`, against finite
+/// differences); inputs, order 0 or 3 are refused with the reason.
 #[test]
 fn output_derivatives_are_the_solvers() {
     let mut lib = library(23_000.0);
@@ -843,21 +844,51 @@ fn output_derivatives_are_the_solvers() {
         lib.step_to(t + 0.05, |_| {}).unwrap();
     }
     let r = lib.output_rates();
-    let vrs = [vr::ALPHA, vr::BETA, vr::V, vr::X, vr::Q];
-    let wanted = [r.alpha, r.beta, r.v, r.x, r.q];
+    let vrs = [
+        vr::ALPHA,
+        vr::BETA,
+        vr::V,
+        vr::X,
+        vr::Q,
+        vr::H,
+        vr::MACH,
+        vr::THRUST,
+        vr::MASS,
+        vr::GAMMA,
+        vr::KAPPA,
+        vr::DOWNRANGE,
+        vr::KAPPA_LOOP,
+    ];
+    let wanted = [
+        r.alpha,
+        r.beta,
+        r.v,
+        r.x,
+        r.q,
+        r.h,
+        r.mach,
+        r.thrust,
+        r.mass,
+        r.gamma,
+        r.kappa,
+        r.downrange,
+        r.kappa_loop,
+    ];
     for order in [1, 2] {
-        let got = inst.get_output_derivatives(&vrs, &[order; 5]).unwrap();
+        let got = inst.get_output_derivatives(&vrs, &[order; 13]).unwrap();
         let expected: Vec<f64> = wanted.iter().map(|p| p[order as usize - 1]).collect();
         assert_eq!(got, expected, "order {order}");
     }
     assert!(r.beta.iter().chain(&r.alpha).all(|v| *v != 0.0));
+    assert!(
+        r.mach
+            .iter()
+            .chain(&r.h)
+            .chain(&r.mass[..1])
+            .all(|v| *v != 0.0)
+    );
     inst.messages();
     for (vrs, orders, why) in [
-        (
-            vec![vr::MACH],
-            vec![1],
-            "no derivative of 'mach' is available",
-        ),
         (vec![vr::X_IN], vec![1], "not an output"),
         (vec![vr::BETA], vec![3], "orders 1 to 2"),
         (vec![vr::BETA, vr::BETA], vec![1, 0], "order = 0"),

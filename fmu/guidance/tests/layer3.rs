@@ -117,6 +117,13 @@ impl Model for Fake {
         self.ends.push(t + h);
         StepOutcome::Done
     }
+    type Checkpoint = (f64, f64);
+    fn checkpoint(&self) -> (f64, f64) {
+        (self.u, self.steps)
+    }
+    fn rollback(&mut self, (u, steps): (f64, f64)) {
+        (self.u, self.steps) = (u, steps);
+    }
     fn to_bytes(&self) -> Vec<u8> {
         Vec::new()
     }

@@ -103,6 +103,13 @@ impl Model for NullUnit {
         self.y = self.u;
         StepOutcome::Done
     }
+    type Checkpoint = NullUnit;
+    fn checkpoint(&self) -> NullUnit {
+        self.clone()
+    }
+    fn rollback(&mut self, c: NullUnit) {
+        *self = c;
+    }
     fn to_bytes(&self) -> Vec<u8> {
         [self.u.to_le_bytes(), self.y.to_le_bytes()].concat()
     }

@@ -192,6 +192,14 @@ pub struct RocketPlant {
     run: Option<Run>,
 }
 
+/// What a step changes ([`Model::checkpoint`]).
+#[derive(Debug)]
+pub struct Checkpoint {
+    beta: f64,
+    beta_rates: [f64; 2],
+    plant: Option<Plant>,
+}
+
 #[derive(Serialize, Deserialize)]
 struct Saved {
     rocket: Rocket,
@@ -347,7 +355,7 @@ impl Model for RocketPlant {
         let [b1, b2] = std::mem::take(&mut self.beta_rates);
         let Some(run) = self.run.as_mut() else {
             return StepOutcome::Error(
-                "no plant: fmi2ExitInitializationMode did not succeed".into(),
+                "no plant: the end of initialization mode did not succeed".into(),
             );
         };
         if !beta.is_finite() {
@@ -386,6 +394,26 @@ impl Model for RocketPlant {
                 reached: run.plant.time() + run.start_time,
                 reason: e.to_string(),
             },
+        }
+    }
+
+    /// The input, its derivatives and the plant (an `Arc` to the model and
+    /// plain data: no allocation).
+    type Checkpoint = Checkpoint;
+
+    fn checkpoint(&self) -> Checkpoint {
+        Checkpoint {
+            beta: self.beta,
+            beta_rates: self.beta_rates,
+            plant: self.run.as_ref().map(|r| r.plant.clone()),
+        }
+    }
+
+    fn rollback(&mut self, c: Checkpoint) {
+        self.beta = c.beta;
+        self.beta_rates = c.beta_rates;
+        if let (Some(run), Some(plant)) = (self.run.as_mut(), c.plant) {
+            run.plant = plant;
         }
     }
 
