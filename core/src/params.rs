@@ -252,338 +252,271 @@ impl Param {
     }
 }
 
-/// Line angle above the horizontal θ.
-pub const THETA: Param = Param {
-    name: "theta",
-    flag: "theta-deg",
-    flag_unit: FlagUnit::Degrees,
-    id: 1,
-    unit: Unit::Rad,
-    range: Range::Open {
-        min: -std::f64::consts::FRAC_PI_2,
-        max: std::f64::consts::FRAC_PI_2,
-        text: "-90 deg < theta < 90 deg",
-    },
-    // 15°: 15f64.to_radians() (tested).
-    default: 0.261_799_387_799_149_4,
-    description: "Angle of the commanded line above the horizontal (-90 deg < theta < 90 deg)",
-    scope: Scope::Both,
-    get: |p| p.launch.theta,
-    set: |p, v| p.launch.theta = v,
-};
-
-/// Altitude of the line at x = 0, h0.
-pub const H0: Param = Param {
-    name: "h0",
-    flag: "h0",
+/// The defaults of a [`Param`] declaration: the command line takes the
+/// value in its SI unit, both units carry it, any finite value.
+const BASE: Param = Param {
+    name: "",
+    flag: "",
     flag_unit: FlagUnit::Si,
-    id: 2,
-    unit: Unit::M,
+    id: 0,
+    unit: Unit::One,
     range: Range::Finite,
-    default: 1000.0,
-    description: "Altitude of the line at x = 0",
+    default: f64::NAN,
+    description: "",
     scope: Scope::Both,
-    get: |p| p.launch.h0,
-    set: |p, v| p.launch.h0 = v,
+    get: |_| f64::NAN,
+    set: |_, _| {},
 };
 
-/// Initial distance along the line x0.
-pub const X0: Param = Param {
-    name: "x0",
-    flag: "x0",
-    flag_unit: FlagUnit::Si,
-    id: 3,
-    unit: Unit::M,
-    range: Range::Finite,
-    default: 0.0,
-    description: "Initial distance along the line",
-    scope: Scope::Both,
-    get: |p| p.launch.x0,
-    set: |p, v| p.launch.x0 = v,
-};
+/// Declares the Real parameters, each once: `CONST = id => field.path {
+/// name: …, … }` gives `pub const CONST: Param` with that id, reading and
+/// writing that field of [`Parameters`], and the fields given (the others
+/// are [`BASE`]'s: `FlagUnit::Si`, `Scope::Both`, `Range::Finite`); then
+/// [`REAL`], every one in the order declared, and [`ids`], their value
+/// references as constants. The FMU variables, the command line's flags,
+/// the Python keywords and the dispersion names are derived from these.
+macro_rules! registry {
+    ($($(#[$doc:meta])* $c:ident = $id:literal => $($field:ident).+ { $($key:ident: $value:expr),+ $(,)? };)+) => {
+        $(
+            $(#[$doc])*
+            pub const $c: Param = Param {
+                id: $id,
+                get: |p| p.$($field).+,
+                set: |p, v| p.$($field).+ = v,
+                $($key: $value,)+
+                ..BASE
+            };
+        )+
+        /// Every Real parameter, in the order declared (their ids increasing).
+        pub const REAL: [Param; [$($id),+].len()] = [$($c),+];
 
-/// Initial speed V0.
-pub const V0: Param = Param {
-    name: "V0",
-    flag: "v0",
-    flag_unit: FlagUnit::Si,
-    id: 4,
-    unit: Unit::MPerS,
-    range: Range::Positive,
-    default: 900.0,
-    description: "Initial speed (V0 > 0)",
-    scope: Scope::Both,
-    get: |p| p.launch.v0,
-    set: |p, v| p.launch.v0 = v,
-};
-
-/// Initial pitch rate q0 (α̇(0) on the line, α̇(0) + κ V0 on a path).
-pub const Q0: Param = Param {
-    name: "q0",
-    flag: "q0",
-    flag_unit: FlagUnit::Si,
-    id: 5,
-    unit: Unit::RadPerS,
-    range: Range::Finite,
-    default: 0.0,
-    description: "Initial pitch rate at t = 0 (d(alpha)/dt on the straight line; d(alpha)/dt + kappa V on a path)",
-    scope: Scope::Both,
-    get: |p| p.launch.q0,
-    set: |p, v| p.launch.q0 = v,
-};
-
-/// Initial pitch acceleration ε0 (α̈(0) on the line, α̈(0) + γ̈(0) on a path).
-pub const EPS0: Param = Param {
-    name: "eps0",
-    flag: "eps0",
-    flag_unit: FlagUnit::Si,
-    id: 6,
-    unit: Unit::RadPerS2,
-    range: Range::Finite,
-    default: 0.0,
-    description: "Initial pitch acceleration at t = 0 (d2(alpha)/dt2 on the straight line; plus d2(gamma)/dt2 on a path)",
-    scope: Scope::Both,
-    get: |p| p.launch.eps0,
-    set: |p, v| p.launch.eps0 = v,
-};
-
-/// Full thrust T0.
-pub const T0: Param = Param {
-    name: "T0",
-    flag: "thrust",
-    flag_unit: FlagUnit::Si,
-    id: 7,
-    unit: Unit::N,
-    range: Range::NonNegative,
-    default: 23_000.0,
-    description: "Full thrust (T0 >= 0)",
-    scope: Scope::Both,
-    get: |p| p.vehicle.thrust,
-    set: |p, v| p.vehicle.thrust = v,
-};
-
-/// Burn time t_a, tail-off included.
-pub const T_A: Param = Param {
-    name: "t_a",
-    flag: "t-burn",
-    flag_unit: FlagUnit::Si,
-    id: 8,
-    unit: Unit::S,
-    range: Range::Positive,
-    default: 3.0,
-    description: "Burn time, tail-off included (t_a > 0); the mass table must cover [0, t_a]",
-    scope: Scope::Both,
-    get: |p| p.vehicle.t_a,
-    set: |p, v| p.vehicle.t_a = v,
-};
-
-/// Duration of the linear thrust tail-off t_tr.
-pub const T_TR: Param = Param {
-    name: "t_tr",
-    flag: "t-tail",
-    flag_unit: FlagUnit::Si,
-    id: 9,
-    unit: Unit::S,
-    range: Range::NonNegativeAtMost("t_a"),
-    default: 0.4,
-    description: "Duration of the linear thrust tail-off (0 <= t_tr <= t_a)",
-    scope: Scope::Both,
-    get: |p| p.vehicle.t_tr,
-    set: |p, v| p.vehicle.t_tr = v,
-};
-
-/// Initial mass m0.
-pub const M0: Param = Param {
-    name: "m0",
-    flag: "m0",
-    flag_unit: FlagUnit::Si,
-    id: 10,
-    unit: Unit::Kg,
-    range: Range::Positive,
-    default: 600.0,
-    description: "Initial mass (m0 > 0)",
-    scope: Scope::Both,
-    get: |p| p.vehicle.m0,
-    set: |p, v| p.vehicle.m0 = v,
-};
-
-/// Mass after burn-out m_f.
-pub const M_F: Param = Param {
-    name: "m_f",
-    flag: "mf",
-    flag_unit: FlagUnit::Si,
-    id: 11,
-    unit: Unit::Kg,
-    range: Range::PositiveAtMost("m0"),
-    default: 400.0,
-    description: "Mass after burn-out (0 < m_f <= m0)",
-    scope: Scope::Both,
-    get: |p| p.vehicle.m_f,
-    set: |p, v| p.vehicle.m_f = v,
-};
-
-/// Reference area S of the aerodynamic coefficients.
-pub const S: Param = Param {
-    name: "S",
-    flag: "area",
-    flag_unit: FlagUnit::Si,
-    id: 12,
-    unit: Unit::M2,
-    range: Range::Positive,
-    default: 1.0,
-    description: "Reference area of the aerodynamic coefficients (S > 0)",
-    scope: Scope::Both,
-    get: |p| p.vehicle.area,
-    set: |p, v| p.vehicle.area = v,
-};
-
-/// Reference length l of the moment coefficients.
-pub const L: Param = Param {
-    name: "l",
-    flag: "ref-length",
-    flag_unit: FlagUnit::Si,
-    id: 13,
-    unit: Unit::M,
-    range: Range::Positive,
-    default: 0.7,
-    description: "Reference length of the moment coefficients (l > 0)",
-    scope: Scope::Both,
-    get: |p| p.vehicle.ref_length,
-    set: |p, v| p.vehicle.ref_length = v,
-};
-
-/// Gravity g.
-pub const G: Param = Param {
-    name: "g",
-    flag: "g",
-    flag_unit: FlagUnit::Si,
-    id: 14,
-    unit: Unit::MPerS2,
-    range: Range::Positive,
-    default: G0,
-    description: "Gravity (g > 0)",
-    scope: Scope::Both,
-    get: |p| p.g,
-    set: |p, v| p.g = v,
-};
-
-/// Largest internal step Δt.
-pub const DT: Param = Param {
-    name: "dt",
-    flag: "dt",
-    flag_unit: FlagUnit::Si,
-    id: 15,
-    unit: Unit::S,
-    range: Range::Positive,
-    default: 1e-3,
-    description: "Largest internal step (dt > 0); each communication step is split into steps no larger than this",
-    scope: Scope::Both,
-    get: |p| p.solver.dt,
-    set: |p, v| p.solver.dt = v,
-};
-
-/// Stopping tolerance of the fixed-point iteration for α.
-pub const ALPHA_TOLERANCE: Param = Param {
-    name: "alphaTolerance",
-    flag: "alpha-tol",
-    flag_unit: FlagUnit::Si,
-    id: 16,
-    unit: Unit::Rad,
-    range: Range::Positive,
-    default: 1e-12,
-    description: "Stopping tolerance of the fixed-point iteration for alpha, the error bound of eq. (22) (alphaTolerance > 0)",
-    scope: Scope::Guidance,
-    get: |p| p.solver.iteration.tolerance,
-    set: |p, v| p.solver.iteration.tolerance = v,
-};
-
-macro_rules! factor {
-    ($(#[$doc:meta])* $c:ident, $name:literal, $flag:literal, $id:literal, $field:ident, $range:expr, $description:literal) => {
-        $(#[$doc])*
-        pub const $c: Param = Param {
-            name: $name,
-            flag: $flag,
-            flag_unit: FlagUnit::Si,
-            id: $id,
-            unit: Unit::One,
-            range: $range,
-            default: 1.0,
-            description: $description,
-            scope: Scope::Both,
-            get: |p| p.factors.$field,
-            set: |p, v| p.factors.$field = v,
-        };
+        /// The value references of the registry's FMU variables: the Real
+        /// parameters' ids, the atmosphere's and the tables'.
+        pub mod ids {
+            #![allow(missing_docs)]
+            $(pub const $c: u32 = $id;)+
+            pub const ATMOSPHERE: u32 = super::ATMOSPHERE.id;
+            pub const AERO_TABLE: u32 = super::AERO_TABLE.id;
+            pub const MASS_TABLE: u32 = super::MASS_TABLE.id;
+            pub const PATH_TABLE: u32 = super::PATH_TABLE.id;
+        }
     };
 }
 
-factor!(
+registry! {
+    /// Line angle above the horizontal θ.
+    THETA = 1 => launch.theta {
+        name: "theta",
+        flag: "theta-deg",
+        flag_unit: FlagUnit::Degrees,
+        unit: Unit::Rad,
+        range: Range::Open {
+            min: -std::f64::consts::FRAC_PI_2,
+            max: std::f64::consts::FRAC_PI_2,
+            text: "-90 deg < theta < 90 deg",
+        },
+        // 15°: 15f64.to_radians() (tested).
+        default: 0.261_799_387_799_149_4,
+        description: "Angle of the commanded line above the horizontal (-90 deg < theta < 90 deg)",
+    };
+    /// Altitude of the line at x = 0, h0.
+    H0 = 2 => launch.h0 {
+        name: "h0",
+        flag: "h0",
+        unit: Unit::M,
+        default: 1000.0,
+        description: "Altitude of the line at x = 0",
+    };
+    /// Initial distance along the line x0.
+    X0 = 3 => launch.x0 {
+        name: "x0",
+        flag: "x0",
+        unit: Unit::M,
+        default: 0.0,
+        description: "Initial distance along the line",
+    };
+    /// Initial speed V0.
+    V0 = 4 => launch.v0 {
+        name: "V0",
+        flag: "v0",
+        unit: Unit::MPerS,
+        range: Range::Positive,
+        default: 900.0,
+        description: "Initial speed (V0 > 0)",
+    };
+    /// Initial pitch rate q0 (α̇(0) on the line, α̇(0) + κ V0 on a path).
+    Q0 = 5 => launch.q0 {
+        name: "q0",
+        flag: "q0",
+        unit: Unit::RadPerS,
+        default: 0.0,
+        description: "Initial pitch rate at t = 0 (d(alpha)/dt on the straight line; d(alpha)/dt + kappa V on a path)",
+    };
+    /// Initial pitch acceleration ε0 (α̈(0) on the line, α̈(0) + γ̈(0) on a path).
+    EPS0 = 6 => launch.eps0 {
+        name: "eps0",
+        flag: "eps0",
+        unit: Unit::RadPerS2,
+        default: 0.0,
+        description: "Initial pitch acceleration at t = 0 (d2(alpha)/dt2 on the straight line; plus d2(gamma)/dt2 on a path)",
+    };
+    /// Full thrust T0.
+    T0 = 7 => vehicle.thrust {
+        name: "T0",
+        flag: "thrust",
+        unit: Unit::N,
+        range: Range::NonNegative,
+        default: 23_000.0,
+        description: "Full thrust (T0 >= 0)",
+    };
+    /// Burn time t_a, tail-off included.
+    T_A = 8 => vehicle.t_a {
+        name: "t_a",
+        flag: "t-burn",
+        unit: Unit::S,
+        range: Range::Positive,
+        default: 3.0,
+        description: "Burn time, tail-off included (t_a > 0); the mass table must cover [0, t_a]",
+    };
+    /// Duration of the linear thrust tail-off t_tr.
+    T_TR = 9 => vehicle.t_tr {
+        name: "t_tr",
+        flag: "t-tail",
+        unit: Unit::S,
+        range: Range::NonNegativeAtMost("t_a"),
+        default: 0.4,
+        description: "Duration of the linear thrust tail-off (0 <= t_tr <= t_a)",
+    };
+    /// Initial mass m0.
+    M0 = 10 => vehicle.m0 {
+        name: "m0",
+        flag: "m0",
+        unit: Unit::Kg,
+        range: Range::Positive,
+        default: 600.0,
+        description: "Initial mass (m0 > 0)",
+    };
+    /// Mass after burn-out m_f.
+    M_F = 11 => vehicle.m_f {
+        name: "m_f",
+        flag: "mf",
+        unit: Unit::Kg,
+        range: Range::PositiveAtMost("m0"),
+        default: 400.0,
+        description: "Mass after burn-out (0 < m_f <= m0)",
+    };
+    /// Reference area S of the aerodynamic coefficients.
+    S = 12 => vehicle.area {
+        name: "S",
+        flag: "area",
+        unit: Unit::M2,
+        range: Range::Positive,
+        default: 1.0,
+        description: "Reference area of the aerodynamic coefficients (S > 0)",
+    };
+    /// Reference length l of the moment coefficients.
+    L = 13 => vehicle.ref_length {
+        name: "l",
+        flag: "ref-length",
+        unit: Unit::M,
+        range: Range::Positive,
+        default: 0.7,
+        description: "Reference length of the moment coefficients (l > 0)",
+    };
+    /// Gravity g.
+    G = 14 => g {
+        name: "g",
+        flag: "g",
+        unit: Unit::MPerS2,
+        range: Range::Positive,
+        default: G0,
+        description: "Gravity (g > 0)",
+    };
+    /// Largest internal step Δt.
+    DT = 15 => solver.dt {
+        name: "dt",
+        flag: "dt",
+        unit: Unit::S,
+        range: Range::Positive,
+        default: 1e-3,
+        description: "Largest internal step (dt > 0); each communication step is split into steps no larger than this",
+    };
+    /// Stopping tolerance of the fixed-point iteration for α.
+    ALPHA_TOLERANCE = 16 => solver.iteration.tolerance {
+        name: "alphaTolerance",
+        flag: "alpha-tol",
+        unit: Unit::Rad,
+        range: Range::Positive,
+        default: 1e-12,
+        description: "Stopping tolerance of the fixed-point iteration for alpha, the error bound of eq. (22) (alphaTolerance > 0)",
+        scope: Scope::Guidance,
+    };
     /// Factor on the C_D0 column.
-    CD0_FACTOR, "cd0Factor", "cd0-factor", 40, cd0, Range::Finite,
-    "Factor on the CD0 column of the aerodynamic table (dispersion, model error)"
-);
-factor!(
+    CD0_FACTOR = 40 => factors.cd0 {
+        name: "cd0Factor",
+        flag: "cd0-factor",
+        unit: Unit::One,
+        default: 1.0,
+        description: "Factor on the CD0 column of the aerodynamic table (dispersion, model error)",
+    };
     /// Factor on the C_L^α column.
-    CLA_FACTOR, "claFactor", "cla-factor", 41, cla, Range::Finite,
-    "Factor on the CLa column of the aerodynamic table"
-);
-factor!(
+    CLA_FACTOR = 41 => factors.cla {
+        name: "claFactor",
+        flag: "cla-factor",
+        unit: Unit::One,
+        default: 1.0,
+        description: "Factor on the CLa column of the aerodynamic table",
+    };
     /// Factor on the C_L^β column.
-    CLB_FACTOR, "clbFactor", "clb-factor", 42, clb, Range::Finite,
-    "Factor on the CLb column of the aerodynamic table"
-);
-factor!(
+    CLB_FACTOR = 42 => factors.clb {
+        name: "clbFactor",
+        flag: "clb-factor",
+        unit: Unit::One,
+        default: 1.0,
+        description: "Factor on the CLb column of the aerodynamic table",
+    };
     /// Factor on the C_m^α column.
-    CMA_FACTOR, "cmaFactor", "cma-factor", 43, cma, Range::Finite,
-    "Factor on the Cma column of the aerodynamic table"
-);
-factor!(
+    CMA_FACTOR = 43 => factors.cma {
+        name: "cmaFactor",
+        flag: "cma-factor",
+        unit: Unit::One,
+        default: 1.0,
+        description: "Factor on the Cma column of the aerodynamic table",
+    };
     /// Factor on the C_m^β column.
-    CMB_FACTOR, "cmbFactor", "cmb-factor", 44, cmb, Range::Finite,
-    "Factor on the Cmb column of the aerodynamic table"
-);
-factor!(
+    CMB_FACTOR = 44 => factors.cmb {
+        name: "cmbFactor",
+        flag: "cmb-factor",
+        unit: Unit::One,
+        default: 1.0,
+        description: "Factor on the Cmb column of the aerodynamic table",
+    };
     /// Factor on the C_m^q column.
-    CMQ_FACTOR, "cmqFactor", "cmq-factor", 45, cmq, Range::Finite,
-    "Factor on the Cmq column of the aerodynamic table"
-);
-factor!(
+    CMQ_FACTOR = 45 => factors.cmq {
+        name: "cmqFactor",
+        flag: "cmq-factor",
+        unit: Unit::One,
+        default: 1.0,
+        description: "Factor on the Cmq column of the aerodynamic table",
+    };
     /// Factor on the J column.
-    J_FACTOR, "JFactor", "j-factor", 46, j, Range::Positive,
-    "Factor on the J column of the mass table (JFactor > 0)"
-);
-factor!(
+    J_FACTOR = 46 => factors.j {
+        name: "JFactor",
+        flag: "j-factor",
+        unit: Unit::One,
+        range: Range::Positive,
+        default: 1.0,
+        description: "Factor on the J column of the mass table (JFactor > 0)",
+    };
     /// Factor on the ξ column.
-    XI_FACTOR, "xiFactor", "xi-factor", 47, xi, Range::Finite,
-    "Factor on the xi column of the mass table"
-);
-
-/// Every Real parameter, in the order of their ids.
-pub const REAL: [Param; 24] = [
-    THETA,
-    H0,
-    X0,
-    V0,
-    Q0,
-    EPS0,
-    T0,
-    T_A,
-    T_TR,
-    M0,
-    M_F,
-    S,
-    L,
-    G,
-    DT,
-    ALPHA_TOLERANCE,
-    CD0_FACTOR,
-    CLA_FACTOR,
-    CLB_FACTOR,
-    CMA_FACTOR,
-    CMB_FACTOR,
-    CMQ_FACTOR,
-    J_FACTOR,
-    XI_FACTOR,
-];
+    XI_FACTOR = 47 => factors.xi {
+        name: "xiFactor",
+        flag: "xi-factor",
+        unit: Unit::One,
+        default: 1.0,
+        description: "Factor on the xi column of the mass table",
+    };
+}
 
 /// The Real parameter called `name`.
 pub fn find(name: &str) -> Option<&'static Param> {
@@ -591,7 +524,17 @@ pub fn find(name: &str) -> Option<&'static Param> {
 }
 
 /// The largest Real parameter id, plus one.
-const ID_END: usize = 48;
+const ID_END: usize = {
+    let mut end = 0;
+    let mut i = 0;
+    while i < REAL.len() {
+        if REAL[i].id as usize >= end {
+            end = REAL[i].id as usize + 1;
+        }
+        i += 1;
+    }
+    end
+};
 
 /// Real parameter index by id, built at compile time.
 const BY_ID: [u8; ID_END] = {
@@ -599,10 +542,7 @@ const BY_ID: [u8; ID_END] = {
     let mut i = 0;
     while i < REAL.len() {
         let id = REAL[i].id as usize;
-        assert!(
-            id < ID_END && t[id] == u8::MAX,
-            "Real ids are unique and < 48"
-        );
+        assert!(t[id] == u8::MAX, "Real ids are unique");
         t[id] = i as u8;
         i += 1;
     }
