@@ -6,10 +6,12 @@
 //! layer (`fmi2-slave`) and the FMI 3.0 layer (`fmi3-slave`) each turn that
 //! into their standard's C functions and `modelDescription.xml`. A unit
 //! written against this crate is exported in both versions by two macro
-//! calls, from one binary.
+//! calls, from one binary. Its own variables are declared once each, with
+//! [`declare!`] ([`access`]).
 
 #![forbid(unsafe_code)]
 
+pub mod access;
 pub mod description;
 pub mod machine;
 pub mod model;

@@ -10,45 +10,18 @@ use fmi_unit::description::{
     ArrayVariable, Causality::*, Dimension, Enumeration, Kind, Unit, Variability::*, Variable,
 };
 use rocket_guidance::atmosphere::Atmosphere;
-use rocket_guidance::params::{self, ATMOSPHERE, Param, Parameters, REAL, Scope, TABLES};
+use rocket_guidance::params::{
+    self, ATMOSPHERE, Param, Parameters, REAL, Scope, TABLES, TableParam,
+};
 use rocket_guidance::tables::{self, AeroTable, MassTable, PathTable, Table};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
-/// Value references of the registry's parameters (Real: the parameter ids;
-/// Integer 1: atmosphere; String 1-2: the tables), as constants for the units
-/// and their tests.
+/// Value references of the registry's parameters (the Real parameters' ids,
+/// the atmosphere's, the tables'), as constants for the units and their
+/// tests: the registry's own [`rocket_guidance::params::ids`].
 pub mod vr {
-    #![allow(missing_docs)]
-    use rocket_guidance::params as p;
-    pub const THETA: u32 = p::THETA.id;
-    pub const H0: u32 = p::H0.id;
-    pub const X0: u32 = p::X0.id;
-    pub const V0: u32 = p::V0.id;
-    pub const Q0: u32 = p::Q0.id;
-    pub const EPS0: u32 = p::EPS0.id;
-    pub const T0: u32 = p::T0.id;
-    pub const T_A: u32 = p::T_A.id;
-    pub const T_TR: u32 = p::T_TR.id;
-    pub const M0: u32 = p::M0.id;
-    pub const M_F: u32 = p::M_F.id;
-    pub const S: u32 = p::S.id;
-    pub const L: u32 = p::L.id;
-    pub const G: u32 = p::G.id;
-    pub const DT: u32 = p::DT.id;
-    pub const ALPHA_TOLERANCE: u32 = p::ALPHA_TOLERANCE.id;
-    pub const CD0_FACTOR: u32 = p::CD0_FACTOR.id;
-    pub const CLA_FACTOR: u32 = p::CLA_FACTOR.id;
-    pub const CLB_FACTOR: u32 = p::CLB_FACTOR.id;
-    pub const CMA_FACTOR: u32 = p::CMA_FACTOR.id;
-    pub const CMB_FACTOR: u32 = p::CMB_FACTOR.id;
-    pub const CMQ_FACTOR: u32 = p::CMQ_FACTOR.id;
-    pub const J_FACTOR: u32 = p::J_FACTOR.id;
-    pub const XI_FACTOR: u32 = p::XI_FACTOR.id;
-    pub const ATMOSPHERE: u32 = p::ATMOSPHERE.id;
-    pub const AERO_TABLE: u32 = p::AERO_TABLE.id;
-    pub const MASS_TABLE: u32 = p::MASS_TABLE.id;
-    pub const PATH_TABLE: u32 = p::PATH_TABLE.id;
+    pub use rocket_guidance::params::ids::*;
 }
 
 /// A Real with a unit.
@@ -72,11 +45,15 @@ pub const fn of_unit(start: Option<f64>, u: params::Unit) -> Kind {
     }
 }
 
+// The helpers below describe a variable; its value reference comes from
+// where it is declared (`fmi_unit::declare!` for a unit's own, the
+// registry's id for a registry parameter).
+
 /// A fixed parameter.
-pub const fn param(name: &'static str, vr: u32, kind: Kind, description: &'static str) -> Variable {
+pub const fn param(name: &'static str, kind: Kind, description: &'static str) -> Variable {
     Variable {
         name,
-        vr,
+        vr: 0,
         description,
         causality: Parameter,
         variability: Fixed,
@@ -85,19 +62,14 @@ pub const fn param(name: &'static str, vr: u32, kind: Kind, description: &'stati
 }
 
 /// An output (Real continuous, others discrete).
-pub const fn output(
-    name: &'static str,
-    vr: u32,
-    kind: Kind,
-    description: &'static str,
-) -> Variable {
+pub const fn output(name: &'static str, kind: Kind, description: &'static str) -> Variable {
     let variability = match kind {
         Kind::Real { .. } => Continuous,
         _ => Discrete,
     };
     Variable {
         name,
-        vr,
+        vr: 0,
         description,
         causality: Output,
         variability,
@@ -106,10 +78,10 @@ pub const fn output(
 }
 
 /// An input.
-pub const fn input(name: &'static str, vr: u32, kind: Kind, description: &'static str) -> Variable {
+pub const fn input(name: &'static str, kind: Kind, description: &'static str) -> Variable {
     Variable {
         name,
-        vr,
+        vr: 0,
         description,
         causality: Input,
         variability: Continuous,
@@ -119,12 +91,10 @@ pub const fn input(name: &'static str, vr: u32, kind: Kind, description: &'stati
 
 /// A registry parameter as a fixed FMI parameter.
 pub const fn real_parameter(p: &Param) -> Variable {
-    param(
-        p.name,
-        p.id,
-        of_unit(Some(p.default), p.unit),
-        p.description,
-    )
+    Variable {
+        vr: p.id,
+        ..param(p.name, of_unit(Some(p.default), p.unit), p.description)
+    }
 }
 
 const fn in_scope(p: &Param, unit: Scope) -> bool {
@@ -159,27 +129,31 @@ pub const fn parameters<const N: usize>(scope: Scope) -> [Variable; N] {
         }
         i += 1;
     }
-    out[n] = param(
-        ATMOSPHERE.name,
-        ATMOSPHERE.id,
-        Kind::Enumeration {
-            declared_type: ATMOSPHERE.type_name,
-            start: Some(ATMOSPHERE.default.number()),
-        },
-        ATMOSPHERE.description,
-    );
+    out[n] = Variable {
+        vr: ATMOSPHERE.id,
+        ..param(
+            ATMOSPHERE.name,
+            Kind::Enumeration {
+                declared_type: ATMOSPHERE.type_name,
+                start: Some(ATMOSPHERE.default.number()),
+            },
+            ATMOSPHERE.description,
+        )
+    };
     n += 1;
     let mut k = 0;
     while k < TABLES.len() {
         let t = &TABLES[k];
-        out[n] = param(
-            t.name,
-            t.id,
-            Kind::String {
-                start: Some(t.start),
-            },
-            t.description,
-        );
+        out[n] = Variable {
+            vr: t.id,
+            ..param(
+                t.name,
+                Kind::String {
+                    start: Some(t.start),
+                },
+                t.description,
+            )
+        };
         n += 1;
         k += 1;
     }
@@ -363,12 +337,10 @@ impl AeroArrays {
 pub struct Rocket {
     /// The registry's Real parameters and the atmosphere.
     pub params: Parameters,
-    /// aeroTable.
-    pub aero_table: String,
-    /// massTable.
-    pub mass_table: String,
-    /// pathTable (empty: the straight line at theta).
-    pub path_table: String,
+    /// The table parameters' values, in the order of [`params::TABLES`]
+    /// (aeroTable, massTable, pathTable; an empty pathTable: the straight
+    /// line at theta).
+    pub tables: [String; TABLES.len()],
     /// The aerodynamic table as FMI 3.0 arrays (used only once set).
     pub aero: AeroArrays,
 }
@@ -377,9 +349,7 @@ impl Default for Rocket {
     fn default() -> Self {
         Rocket {
             params: Parameters::default(),
-            aero_table: params::AERO_TABLE.start.into(),
-            mass_table: params::MASS_TABLE.start.into(),
-            path_table: params::PATH_TABLE.start.into(),
+            tables: TABLES.map(|t| t.start.to_string()),
             aero: AeroArrays::default(),
         }
     }
@@ -425,25 +395,29 @@ impl Rocket {
         true
     }
 
+    /// The value of the table parameter `t`.
+    pub fn table(&self, t: &TableParam) -> &str {
+        TABLES
+            .iter()
+            .position(|p| p.id == t.id)
+            .map_or("", |i| &self.tables[i])
+    }
+
     /// A table parameter.
     pub fn get_string(&self, r: u32) -> Option<&str> {
-        match r {
-            vr::AERO_TABLE => Some(&self.aero_table),
-            vr::MASS_TABLE => Some(&self.mass_table),
-            vr::PATH_TABLE => Some(&self.path_table),
-            _ => None,
-        }
+        let i = TABLES.iter().position(|t| t.id == r)?;
+        Some(&self.tables[i])
     }
 
     /// Sets a table parameter; false if `r` is not one.
     pub fn set_string(&mut self, r: u32, v: &str) -> bool {
-        match r {
-            vr::AERO_TABLE => self.aero_table = v.to_string(),
-            vr::MASS_TABLE => self.mass_table = v.to_string(),
-            vr::PATH_TABLE => self.path_table = v.to_string(),
-            _ => return false,
+        match TABLES.iter().position(|t| t.id == r) {
+            Some(i) => {
+                v.clone_into(&mut self.tables[i]);
+                true
+            }
+            None => false,
         }
-        true
     }
 
     /// The array dimension `vr`, if it is `aero.n`.
@@ -494,10 +468,10 @@ impl Rocket {
         let aero = if self.aero.used {
             self.aero.table()?
         } else {
-            tables::load_aero(&resolve(resources, a.name, &self.aero_table)?)
+            tables::load_aero(&resolve(resources, a.name, self.table(a))?)
                 .map_err(|e| format!("{}: {e}", a.name))?
         };
-        let mass = tables::load_mass(&resolve(resources, m.name, &self.mass_table)?)
+        let mass = tables::load_mass(&resolve(resources, m.name, self.table(m))?)
             .map_err(|e| format!("{}: {e}", m.name))?;
         Ok((aero, mass))
     }
@@ -507,11 +481,11 @@ impl Rocket {
     pub fn load(&self, resources: Option<&Path>) -> Result<Tables, String> {
         let (aero, mass) = self.load_tables(resources)?;
         let p = &params::PATH_TABLE;
-        let path = if self.path_table.is_empty() {
+        let path = if self.table(p).is_empty() {
             None
         } else {
             Some(
-                tables::load_path(&resolve(resources, p.name, &self.path_table)?)
+                tables::load_path(&resolve(resources, p.name, self.table(p))?)
                     .map_err(|e| format!("{}: {e}", p.name))?,
             )
         };

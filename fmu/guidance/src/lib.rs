@@ -39,6 +39,7 @@ use rocket_guidance::guidance::{Guidance, Impulse, ImpulseMeter, State};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
+use variables::DECLARED;
 pub use variables::{INFO, vr};
 
 /// Where the measured x and V come from (the `stateSource` enumeration).
@@ -157,10 +158,10 @@ struct Run {
 #[derive(Debug)]
 pub struct Checkpoint(Option<Run>);
 
-/// One RocketGuidance instance. (The resources folder is the instance's,
-/// not part of this state: it comes with each initialization.)
-#[derive(Debug, Clone)]
-pub struct RocketGuidance {
+/// What the importer sets: the parameters and the inputs (the variables'
+/// values, [`variables`]; serialized as they are in a snapshot).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Settings {
     rocket: Rocket,
     state_source: StateSource,
     /// `holdStep`: the step `beta_hold` assumes (0: the last one's).
@@ -168,6 +169,13 @@ pub struct RocketGuidance {
     x_in: f64,
     v_in: f64,
     feedback: Feedback,
+}
+
+/// One RocketGuidance instance. (The resources folder is the instance's,
+/// not part of this state: it comes with each initialization.)
+#[derive(Debug, Clone)]
+pub struct RocketGuidance {
+    settings: Settings,
     run: Option<Run>,
 }
 
@@ -175,12 +183,7 @@ pub struct RocketGuidance {
 /// anywhere, even where the table files are not).
 #[derive(Serialize, Deserialize)]
 struct Saved {
-    rocket: Rocket,
-    state_source: StateSource,
-    hold_step: f64,
-    x_in: f64,
-    v_in: f64,
-    feedback: Feedback,
+    settings: Settings,
     run: Option<SavedRun>,
 }
 
@@ -201,13 +204,55 @@ impl RocketGuidance {
 
     /// The solver on the parameters and the given tables.
     fn new_solver(&self, tables: &Tables) -> Result<Guidance, String> {
-        let model = self.rocket.build(tables)?;
-        Guidance::new(Arc::new(model), self.rocket.params.solver)
+        let rocket = &self.settings.rocket;
+        let model = rocket.build(tables)?;
+        Guidance::new(Arc::new(model), rocket.params.solver)
             .map_err(|e| format!("initial incidence: {e}"))
     }
 
+    /// An output of the current point (`before`: its value before the end
+    /// of initialization, from the parameters).
+    fn sample_or(
+        &self,
+        now: fn(&rocket_guidance::guidance::Sample) -> f64,
+        before: fn(&rocket_guidance::params::Parameters) -> f64,
+    ) -> f64 {
+        match &self.run {
+            Some(r) => now(r.solver.current()),
+            None => before(&self.settings.rocket.params),
+        }
+    }
+
+    /// An output's first and second time derivatives at the current point
+    /// ([`Guidance::output_rates`]), once initialized.
+    fn rates(
+        &self,
+        pick: fn(&rocket_guidance::guidance::rates::OutputRates) -> [f64; 2],
+    ) -> Option<[f64; 2]> {
+        self.run.as_ref().map(|r| pick(&r.solver.output_rates()))
+    }
+
+    /// `beta_hold`'s derivatives: those of the mean of β over the coming
+    /// hold step of length H, `(β(t + H) − β(t))/H` and
+    /// `(β̇(t + H) − β̇(t))/H`, from the look-ahead's point (what earlier
+    /// holds owe is constant between communication points: no share);
+    /// where there is no look-ahead (the next step will be a discard), β's
+    /// own.
+    fn hold_rates(&self) -> Option<[f64; 2]> {
+        let run = self.run.as_ref()?;
+        let d = run.solver.output_rates().beta;
+        Some(match &run.ahead {
+            Some((end, _, ahead)) => {
+                let h = end - run.solver.current().t;
+                let (b0, b1) = (run.solver.current().beta, ahead.current().beta);
+                [(b1 - b0) / h, (ahead.output_rates().beta[0] - d[0]) / h]
+            }
+            None => d,
+        })
+    }
+
     fn build(&self, start_time: f64, resources: Option<&Path>) -> Result<Run, String> {
-        let tables = self.rocket.load(resources)?;
+        let tables = self.settings.rocket.load(resources)?;
         let mut run = Run {
             solver: self.new_solver(&tables)?,
             tables: Arc::new(tables),
@@ -218,8 +263,8 @@ impl RocketGuidance {
         };
         // Before the first step its size is unknown: holdStep, or the
         // default experiment's step.
-        let h = if self.hold_step > 0.0 {
-            self.hold_step
+        let h = if self.settings.hold_step > 0.0 {
+            self.settings.hold_step
         } else {
             INFO.default_experiment.2
         };
@@ -228,11 +273,11 @@ impl RocketGuidance {
     }
 
     fn measured(&self) -> bool {
-        self.state_source == StateSource::Measured
+        self.settings.state_source == StateSource::Measured
     }
 
     fn steering(&self) -> bool {
-        self.feedback.mode == LineFeedbackMode::On
+        self.settings.feedback.mode == LineFeedbackMode::On
     }
 }
 
@@ -310,26 +355,6 @@ fn look_ahead(run: &mut Run, h: f64) {
     }
 }
 
-/// The Real outputs in value-reference order, `alpha` (vr::ALPHA) to `mass`
-/// (vr::MASS).
-fn outputs(s: &rocket_guidance::guidance::Sample) -> [f64; 9] {
-    const {
-        assert!(
-            vr::BETA == vr::ALPHA + 1
-                && vr::V == vr::ALPHA + 2
-                && vr::X == vr::ALPHA + 3
-                && vr::H == vr::ALPHA + 4
-                && vr::MACH == vr::ALPHA + 5
-                && vr::Q == vr::ALPHA + 6
-                && vr::THRUST == vr::ALPHA + 7
-                && vr::MASS == vr::ALPHA + 8
-        )
-    };
-    [
-        s.alpha, s.beta, s.v, s.x, s.h, s.mach, s.q, s.thrust, s.mass,
-    ]
-}
-
 impl Model for RocketGuidance {
     fn info() -> &'static fmi_unit::ModelInfo {
         &INFO
@@ -339,138 +364,74 @@ impl Model for RocketGuidance {
         let rocket = Rocket::default();
         let p = rocket.params;
         RocketGuidance {
-            rocket,
-            state_source: StateSource::Internal,
-            hold_step: 0.0,
-            x_in: p.launch.x0,
-            v_in: p.launch.v0,
-            feedback: Feedback {
-                mode: LineFeedbackMode::Off,
-                design: LineFeedback::default(),
-                deviation_in: 0.0,
-                gamma_in: 0.0,
+            settings: Settings {
+                rocket,
+                state_source: StateSource::Internal,
+                hold_step: 0.0,
+                x_in: p.launch.x0,
+                v_in: p.launch.v0,
+                feedback: Feedback {
+                    mode: LineFeedbackMode::Off,
+                    design: LineFeedback::default(),
+                    deviation_in: 0.0,
+                    gamma_in: 0.0,
+                },
             },
             run: None,
         }
     }
 
+    // The unit's own variables ([`variables`]) first (the outputs are what
+    // an importer reads at every step), then the registry's.
+
     fn get_real(&self, r: u32) -> f64 {
-        // The outputs first (what an importer reads at every step): one
-        // indexed load, no jump table.
-        if let (Some(run), Some(i)) = (self.run.as_ref(), r.checked_sub(vr::ALPHA))
-            && let Some(v) = outputs(run.solver.current()).get(i as usize)
-        {
-            return *v;
-        }
-        if let Some(v) = self.rocket.get_real(SCOPE, r) {
-            return v;
-        }
-        let p = &self.rocket.params;
-        let s = self.run.as_ref().map(|r| r.solver.current());
-        let out =
-            |f: fn(&rocket_guidance::guidance::Sample) -> f64, before: f64| s.map_or(before, f);
-        match r {
-            vr::X_IN => self.x_in,
-            vr::V_IN => self.v_in,
-            vr::HOLD_STEP => self.hold_step,
-            vr::DEVIATION_IN => self.feedback.deviation_in,
-            vr::GAMMA_IN => self.feedback.gamma_in,
-            vr::LINE_BANDWIDTH => self.feedback.design.bandwidth,
-            vr::LINE_DAMPING => self.feedback.design.damping,
-            vr::LINE_INTEGRAL => self.feedback.design.integral,
-            vr::KAPPA_LOOP => self
-                .run
-                .as_ref()
-                .map_or(0.0, |r| r.solver.feedback_curvature()),
-            vr::BETA_HOLD => self.run.as_ref().map_or(0.0, |r| r.hold.value),
-            // Outputs: before fmi2ExitInitializationMode, the launch values
-            // where they are parameters and 0 where they are computed.
-            vr::ALPHA => out(|s| s.alpha, 0.0),
-            vr::BETA => out(|s| s.beta, 0.0),
-            vr::V => out(|s| s.v, p.launch.v0),
-            vr::X => out(|s| s.x, p.launch.x0),
-            vr::H => out(|s| s.h, p.launch.h0 + p.launch.x0 * p.launch.theta.sin()),
-            vr::MACH => out(|s| s.mach, 0.0),
-            vr::Q => out(|s| s.q, p.launch.q0),
-            vr::THRUST => out(|s| s.thrust, p.vehicle.thrust),
-            vr::MASS => out(|s| s.mass, p.vehicle.m0),
-            vr::GAMMA => out(|s| s.gamma, p.launch.theta),
-            vr::KAPPA => out(|s| s.kappa, 0.0),
-            vr::DOWNRANGE => out(|s| s.downrange, p.launch.x0 * p.launch.theta.cos()),
-            _ => f64::NAN,
-        }
+        DECLARED
+            .get_real(self, r)
+            .or_else(|| self.settings.rocket.get_real(SCOPE, r))
+            .unwrap_or(f64::NAN)
     }
 
     fn get_integer(&self, r: u32) -> i32 {
-        let s = self.run.as_ref().map(|r| *r.solver.current());
-        if let Some(v) = self.rocket.get_integer(r) {
-            return v;
-        }
-        match r {
-            vr::STATE_SOURCE => self.state_source.number(),
-            vr::LINE_FEEDBACK => self.feedback.mode.number(),
-            vr::ITERATIONS => s.map_or(0, |s| s.iterations as i32),
-            vr::STAGE => s.map_or(1, |s| s.stage as i32 + 1),
-            _ => 0,
-        }
+        DECLARED
+            .get_integer(self, r)
+            .or_else(|| self.settings.rocket.get_integer(r))
+            .unwrap_or(0)
     }
 
     fn get_string(&self, r: u32) -> &str {
-        self.rocket.get_string(r).unwrap_or("")
+        self.settings.rocket.get_string(r).unwrap_or("")
     }
 
     fn set_real(&mut self, r: u32, v: f64) {
-        if self.rocket.set_real(SCOPE, r, v) {
-            return;
-        }
-        match r {
-            vr::X_IN => self.x_in = v,
-            vr::V_IN => self.v_in = v,
-            vr::HOLD_STEP => self.hold_step = v,
-            vr::DEVIATION_IN => self.feedback.deviation_in = v,
-            vr::GAMMA_IN => self.feedback.gamma_in = v,
-            vr::LINE_BANDWIDTH => self.feedback.design.bandwidth = v,
-            vr::LINE_DAMPING => self.feedback.design.damping = v,
-            vr::LINE_INTEGRAL => self.feedback.design.integral = v,
-            _ => {}
+        if !DECLARED.set_real(self, r, v) {
+            self.settings.rocket.set_real(SCOPE, r, v);
         }
     }
 
     fn set_integer(&mut self, r: u32, v: i32) {
-        if self.rocket.set_integer(r, v) {
-            return;
-        }
-        // The layer has checked that v is an item of the enumeration.
-        if r == vr::STATE_SOURCE
-            && let Some(s) = StateSource::from_number(v)
-        {
-            self.state_source = s;
-        }
-        if r == vr::LINE_FEEDBACK
-            && let Some(m) = LineFeedbackMode::from_number(v)
-        {
-            self.feedback.mode = m;
+        if !DECLARED.set_integer(self, r, v) {
+            self.settings.rocket.set_integer(r, v);
         }
     }
 
     fn set_string(&mut self, r: u32, v: &str) {
-        self.rocket.set_string(r, v);
+        self.settings.rocket.set_string(r, v);
     }
 
     fn dimension(&self, r: u32) -> u64 {
-        self.rocket.dimension(r).unwrap_or(0)
+        self.settings.rocket.dimension(r).unwrap_or(0)
     }
 
     fn set_dimension(&mut self, r: u32, n: u64) {
-        self.rocket.set_dimension(r, n);
+        self.settings.rocket.set_dimension(r, n);
     }
 
     fn real_array(&self, r: u32) -> &[f64] {
-        self.rocket.real_array(r).unwrap_or(&[])
+        self.settings.rocket.real_array(r).unwrap_or(&[])
     }
 
     fn set_real_array(&mut self, r: u32, values: &[f64]) {
-        self.rocket.set_real_array(r, values);
+        self.settings.rocket.set_real_array(r, values);
     }
 
     fn exit_initialization(
@@ -479,13 +440,14 @@ impl Model for RocketGuidance {
         resources: Option<&Path>,
         log: &impl Log,
     ) -> Result<(), String> {
-        if !(self.hold_step.is_finite() && self.hold_step >= 0.0) {
+        let hold_step = self.settings.hold_step;
+        if !(hold_step.is_finite() && hold_step >= 0.0) {
             return Err(format!(
-                "parameter holdStep = {} is invalid: expected a finite step >= 0 s (0: the last communication step's size)",
-                self.hold_step
+                "parameter holdStep = {hold_step} is invalid: expected a finite step >= 0 s (0: the last communication step's size)",
             ));
         }
-        self.feedback
+        self.settings
+            .feedback
             .design
             .validate()
             .map_err(|e| format!("parameter {e}"))?;
@@ -511,7 +473,11 @@ impl Model for RocketGuidance {
     fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome {
         let measured = self.measured();
         let steering = self.steering();
-        let (x_in, v_in, fb) = (self.x_in, self.v_in, self.feedback);
+        let (x_in, v_in, fb) = (
+            self.settings.x_in,
+            self.settings.v_in,
+            self.settings.feedback,
+        );
         let Some(run) = self.run.as_mut() else {
             return StepOutcome::Error(
                 "no solver: the end of initialization mode did not succeed".into(),
@@ -570,8 +536,8 @@ impl Model for RocketGuidance {
             Ok(()) => {
                 // The master held the beta_hold given before this step.
                 run.hold.record(&impulse);
-                let next = if self.hold_step > 0.0 {
-                    self.hold_step
+                let next = if self.settings.hold_step > 0.0 {
+                    self.settings.hold_step
                 } else {
                     h
                 };
@@ -582,42 +548,8 @@ impl Model for RocketGuidance {
         }
     }
 
-    /// Every Real output's first and second derivative (the solver's
-    /// [`Guidance::output_rates`]); `beta_hold`'s are those of the mean of
-    /// β over the coming hold step of length H, `(β(t + H) − β(t))/H` and
-    /// `(β̇(t + H) − β̇(t))/H`, from the look-ahead's point (what earlier
-    /// holds owe is constant between communication points: no share); where
-    /// there is no look-ahead (the next step will be a discard), β's own.
     fn output_derivative(&self, r: u32, order: i32) -> Option<f64> {
-        let run = self.run.as_ref()?;
-        let d = run.solver.output_rates();
-        let pair = match r {
-            vr::ALPHA => d.alpha,
-            vr::BETA => d.beta,
-            vr::V => d.v,
-            vr::X => d.x,
-            vr::H => d.h,
-            vr::MACH => d.mach,
-            vr::Q => d.q,
-            vr::THRUST => d.thrust,
-            vr::MASS => d.mass,
-            vr::GAMMA => d.gamma,
-            vr::KAPPA => d.kappa,
-            vr::DOWNRANGE => d.downrange,
-            vr::KAPPA_LOOP => d.kappa_loop,
-            vr::BETA_HOLD => match &run.ahead {
-                Some((end, _, ahead)) => {
-                    let h = end - run.solver.current().t;
-                    let (b0, b1) = (run.solver.current().beta, ahead.current().beta);
-                    let r1 = ahead.output_rates().beta[0];
-                    [(b1 - b0) / h, (r1 - d.beta[0]) / h]
-                }
-                None => d.beta,
-            },
-            _ => return None,
-        };
-        pair.get(usize::try_from(order).ok()?.checked_sub(1)?)
-            .copied()
+        DECLARED.derivative(self, r, order)
     }
 
     /// The run: the solver, the hold and the look-ahead (`Arc`s to the
@@ -635,12 +567,7 @@ impl Model for RocketGuidance {
 
     fn to_bytes(&self) -> Vec<u8> {
         let saved = Saved {
-            rocket: self.rocket.clone(),
-            state_source: self.state_source,
-            hold_step: self.hold_step,
-            x_in: self.x_in,
-            v_in: self.v_in,
-            feedback: self.feedback,
+            settings: self.settings.clone(),
             run: self.run.as_ref().map(|r| SavedRun {
                 tables: r.tables.save(),
                 state: *r.solver.state(),
@@ -655,12 +582,7 @@ impl Model for RocketGuidance {
     fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
         let saved: Saved = decode(bytes)?;
         let mut m = RocketGuidance {
-            rocket: saved.rocket,
-            state_source: saved.state_source,
-            hold_step: saved.hold_step,
-            x_in: saved.x_in,
-            v_in: saved.v_in,
-            feedback: saved.feedback,
+            settings: saved.settings,
             run: None,
         };
         if let Some(r) = saved.run {

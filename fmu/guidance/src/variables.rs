@@ -1,233 +1,277 @@
-//! The variable table of RocketGuidance: the one place the unit's interface is
-//! written. `modelDescription.xml` is generated from it (`cargo xtask fmu`).
+//! The variables of RocketGuidance, each declared once ([`fmi_unit::declare!`]):
+//! its value reference, description, and how it is read, written and
+//! differentiated. The registry's parameters come from
+//! `rocket_guidance::params`. `modelDescription.xml` is generated from these
+//! (`cargo xtask fmu`).
 
-use fmi_unit::description::{
-    Causality::*, Enumeration, GuidCache, Kind, ModelInfo, Variability::*, Variable,
-};
+use crate::{LineFeedbackMode, RocketGuidance, StateSource};
+use fmi_unit::description::{Enumeration, GuidCache, Kind, ModelInfo, Variable};
 use rocket_fmu_common::{
     ATMOSPHERE_ENUM, UNITS, concat, input, of_unit, output, param, parameter_count, parameters,
     real,
 };
 use rocket_guidance::params::{Scope, Unit};
 
-/// Value references (unique per base type: Real, Integer, String); the
-/// registry parameters' come from `rocket_fmu_common::vr`.
-pub mod vr {
-    #![allow(missing_docs)]
-    pub use rocket_fmu_common::vr::*;
-    // Real inputs
-    pub const X_IN: u32 = 20;
-    pub const V_IN: u32 = 21;
-    pub const DEVIATION_IN: u32 = 22;
-    pub const GAMMA_IN: u32 = 23;
-    // Real parameters of the loop on the measured deviation
-    pub const LINE_BANDWIDTH: u32 = 24;
-    pub const LINE_DAMPING: u32 = 25;
-    pub const LINE_INTEGRAL: u32 = 26;
-    // Real parameter of the unit
-    pub const HOLD_STEP: u32 = 19;
-    // Real outputs
-    pub const ALPHA: u32 = 30;
-    pub const BETA: u32 = 31;
-    pub const V: u32 = 32;
-    pub const X: u32 = 33;
-    pub const H: u32 = 34;
-    pub const MACH: u32 = 35;
-    pub const Q: u32 = 36;
-    pub const THRUST: u32 = 37;
-    pub const MASS: u32 = 38;
-    pub const GAMMA: u32 = 50;
-    pub const KAPPA: u32 = 51;
-    pub const DOWNRANGE: u32 = 52;
-    pub const BETA_HOLD: u32 = 53;
-    pub const KAPPA_LOOP: u32 = 54;
-    // Integer and Enumeration: 100 + n, unique across all types (as FMI 3.0
-    // asks; the registry's atmosphere is 101).
-    pub const STATE_SOURCE: u32 = 102;
-    pub const LINE_FEEDBACK: u32 = 103;
-    pub const ITERATIONS: u32 = 130;
-    pub const STAGE: u32 = 131;
+fmi_unit::declare! {
+    RocketGuidance, reexport rocket_fmu_common::vr;
+    // Value references: unique across all types, as FMI 3.0 asks (Real
+    // 19-54 beside the registry's 1-47; Integer and Enumeration 100 + n, the
+    // registry's atmosphere is 101; the registry's Strings 201-203).
+    STATE_SOURCE = 102 => Declared::integer(
+        param(
+            "stateSource",
+            Kind::Enumeration {
+                declared_type: "StateSource",
+                start: Some(StateSource::Internal.number()),
+            },
+            "internal: the solver's own x and V; measured: x and V reset to x_in and V_in at the start of each step",
+        ),
+        |g| g.settings.state_source.number(),
+    )
+    .set_integer(|g, v| {
+        // The layer has checked that v is an item of the enumeration.
+        if let Some(s) = StateSource::from_number(v) {
+            g.settings.state_source = s;
+        }
+    });
+    X_IN = 20 => Declared::real(
+        input(
+            "x_in",
+            real(Some(0.0), "m"),
+            "Measured distance along the path (RocketPlant's x, the arc length of the foot of the normal): the solver's x when stateSource = measured, and where the line feedback reads the path's angle when lineFeedback = on",
+        ),
+        |g| g.settings.x_in,
+    )
+    .set_real(|g, v| g.settings.x_in = v);
+    V_IN = 21 => Declared::real(
+        input(
+            "V_in",
+            real(Some(900.0), "m/s"),
+            "Measured speed, used only when stateSource = measured (> 0)",
+        ),
+        |g| g.settings.v_in,
+    )
+    .set_real(|g, v| g.settings.v_in = v);
+    LINE_FEEDBACK = 103 => Declared::integer(
+        param(
+            "lineFeedback",
+            Kind::Enumeration {
+                declared_type: "LineFeedback",
+                start: Some(LineFeedbackMode::Off.number()),
+            },
+            "off: the paper's feed-forward law; on: the loop on the measured deviation (deviation_in, gamma_in, x_in) commands a curvature on top of the path's",
+        ),
+        |g| g.settings.feedback.mode.number(),
+    )
+    .set_integer(|g, v| {
+        if let Some(m) = LineFeedbackMode::from_number(v) {
+            g.settings.feedback.mode = m;
+        }
+    });
+    DEVIATION_IN = 22 => Declared::real(
+        input(
+            "deviation_in",
+            real(Some(0.0), "m"),
+            "Measured normal deviation from the path (RocketPlant's deviation, positive to the left of the direction of flight), used only when lineFeedback = on",
+        ),
+        |g| g.settings.feedback.deviation_in,
+    )
+    .set_real(|g, v| g.settings.feedback.deviation_in = v);
+    GAMMA_IN = 23 => Declared::real(
+        input(
+            "gamma_in",
+            of_unit(Some(0.0), Unit::Rad),
+            "Measured flight-path angle (RocketPlant's gamma), used only when lineFeedback = on",
+        ),
+        |g| g.settings.feedback.gamma_in,
+    )
+    .set_real(|g, v| g.settings.feedback.gamma_in = v);
+    LINE_BANDWIDTH = 24 => Declared::real(
+        loop_parameter(
+            "lineBandwidth",
+            2.0,
+            Some("rad/s"),
+            "The loop's natural frequency omega, rad/s (> 0); its command filter sits at 10 omega",
+        ),
+        |g| g.settings.feedback.design.bandwidth,
+    )
+    .set_real(|g, v| g.settings.feedback.design.bandwidth = v);
+    LINE_DAMPING = 25 => Declared::real(
+        loop_parameter("lineDamping", 0.7, None, "The loop's damping ratio zeta (> 0)"),
+        |g| g.settings.feedback.design.damping,
+    )
+    .set_real(|g, v| g.settings.feedback.design.damping = v);
+    LINE_INTEGRAL = 26 => Declared::real(
+        loop_parameter(
+            "lineIntegral",
+            2.0 / 3.0,
+            Some("rad/s"),
+            "The loop's integral pole a, rad/s (>= 0; 0: no integral action)",
+        ),
+        |g| g.settings.feedback.design.integral,
+    )
+    .set_real(|g, v| g.settings.feedback.design.integral = v);
+    KAPPA_LOOP = 54 => Declared::real(
+        output(
+            "kappa_loop",
+            of_unit(None, Unit::RadPerM),
+            "The loop's share of the curvature flown (kappa minus the path's), rad/m; 0 with lineFeedback = off",
+        ),
+        |g| g.run.as_ref().map_or(0.0, |r| r.solver.feedback_curvature()),
+    )
+    .rates(|g| g.rates(|d| d.kappa_loop));
+    // The outputs: before the end of initialization, the launch values where
+    // they are parameters and 0 where they are computed.
+    ALPHA = 30 => Declared::real(
+        output(
+            "alpha",
+            of_unit(None, Unit::Rad),
+            "Incidence: angle from the velocity to the body axis, nose-up positive",
+        ),
+        |g| g.sample_or(|s| s.alpha, |_| 0.0),
+    )
+    .rates(|g| g.rates(|d| d.alpha));
+    BETA = 31 => Declared::real(
+        output(
+            "beta",
+            of_unit(None, Unit::Rad),
+            "Canard deflection that keeps the rocket on the path: the command",
+        ),
+        |g| g.sample_or(|s| s.beta, |_| 0.0),
+    )
+    .rates(|g| g.rates(|d| d.beta));
+    V = 32 => Declared::real(
+        output("V", real(None, "m/s"), "Speed"),
+        |g| g.sample_or(|s| s.v, |p| p.launch.v0),
+    )
+    .rates(|g| g.rates(|d| d.v));
+    X = 33 => Declared::real(
+        output(
+            "x",
+            real(None, "m"),
+            "Distance along the path (arc length from its start)",
+        ),
+        |g| g.sample_or(|s| s.x, |p| p.launch.x0),
+    )
+    .rates(|g| g.rates(|d| d.x));
+    H = 34 => Declared::real(
+        output(
+            "h",
+            real(None, "m"),
+            "Altitude (h0 + x sin(theta) on the straight line)",
+        ),
+        |g| g.sample_or(|s| s.h, |p| p.launch.h0 + p.launch.x0 * p.launch.theta.sin()),
+    )
+    .rates(|g| g.rates(|d| d.h));
+    MACH = 35 => Declared::real(
+        output(
+            "mach",
+            Kind::Real {
+                start: None,
+                unit: None,
+                display_unit: None,
+            },
+            "Mach number",
+        ),
+        |g| g.sample_or(|s| s.mach, |_| 0.0),
+    )
+    .rates(|g| g.rates(|d| d.mach));
+    Q = 36 => Declared::real(
+        output(
+            "q",
+            of_unit(None, Unit::RadPerS),
+            "Pitch rate d(alpha)/dt + d(gamma)/dt (d(alpha)/dt on the straight line)",
+        ),
+        |g| g.sample_or(|s| s.q, |p| p.launch.q0),
+    )
+    .rates(|g| g.rates(|d| d.q));
+    THRUST = 37 => Declared::real(
+        output(
+            "thrust",
+            real(None, "N"),
+            "Thrust (at a breakpoint, the left limit)",
+        ),
+        |g| g.sample_or(|s| s.thrust, |p| p.vehicle.thrust),
+    )
+    .rates(|g| g.rates(|d| d.thrust));
+    MASS = 38 => Declared::real(
+        output("mass", real(None, "kg"), "Mass"),
+        |g| g.sample_or(|s| s.mass, |p| p.vehicle.m0),
+    )
+    .rates(|g| g.rates(|d| d.mass));
+    GAMMA = 50 => Declared::real(
+        output(
+            "gamma",
+            of_unit(None, Unit::Rad),
+            "Flight-path angle above the horizontal: the path's angle theta(x)",
+        ),
+        |g| g.sample_or(|s| s.gamma, |p| p.launch.theta),
+    )
+    .rates(|g| g.rates(|d| d.gamma));
+    KAPPA = 51 => Declared::real(
+        output(
+            "kappa",
+            of_unit(None, Unit::RadPerM),
+            "Curvature of the path at x, d(theta)/ds, positive turning upward (0 on the straight line)",
+        ),
+        |g| g.sample_or(|s| s.kappa, |_| 0.0),
+    )
+    .rates(|g| g.rates(|d| d.kappa));
+    BETA_HOLD = 53 => Declared::real(
+        output(
+            "beta_hold",
+            of_unit(None, Unit::Rad),
+            "For masters that hold inputs over a step: the mean of the command beta over the next communication step (of size holdStep, or the last step's), from the solver's own look-ahead; hold this at the plant",
+        ),
+        |g| g.run.as_ref().map_or(0.0, |r| r.hold.value),
+    )
+    .rates(RocketGuidance::hold_rates);
+    HOLD_STEP = 19 => Declared::real(
+        param(
+            "holdStep",
+            Kind::Real {
+                start: Some(0.0),
+                unit: Some("s"),
+                display_unit: None,
+            },
+            "The communication step beta_hold averages over, s (>= 0; 0: the size of the last communication step, and before the first one the default experiment's step)",
+        ),
+        |g| g.settings.hold_step,
+    )
+    .set_real(|g, v| g.settings.hold_step = v);
+    DOWNRANGE = 52 => Declared::real(
+        output(
+            "downrange",
+            real(None, "m"),
+            "Horizontal distance from the start of the path",
+        ),
+        |g| g.sample_or(|s| s.downrange, |p| p.launch.x0 * p.launch.theta.cos()),
+    )
+    .rates(|g| g.rates(|d| d.downrange));
+    ITERATIONS = 130 => Declared::integer(
+        output(
+            "iterations",
+            Kind::Integer { start: None },
+            "Fixed-point iterations of the last internal step",
+        ),
+        |g| g.run.as_ref().map_or(0, |r| r.solver.current().iterations as i32),
+    );
+    STAGE = 131 => Declared::integer(
+        output(
+            "stage",
+            Kind::Enumeration {
+                declared_type: "Stage",
+                start: None,
+            },
+            "Flight stage of the last internal step",
+        ),
+        |g| g.run.as_ref().map_or(1, |r| r.solver.current().stage as i32 + 1),
+    );
 }
-
-const OWN: [Variable; 26] = [
-    Variable {
-        name: "stateSource",
-        vr: vr::STATE_SOURCE,
-        description: "internal: the solver's own x and V; measured: x and V reset to x_in and V_in at the start of each step",
-        causality: Parameter,
-        variability: Fixed,
-        kind: Kind::Enumeration {
-            declared_type: "StateSource",
-            start: Some(crate::StateSource::Internal.number()),
-        },
-    },
-    input(
-        "x_in",
-        vr::X_IN,
-        real(Some(0.0), "m"),
-        "Measured distance along the path (RocketPlant's x, the arc length of the foot of the normal): the solver's x when stateSource = measured, and where the line feedback reads the path's angle when lineFeedback = on",
-    ),
-    input(
-        "V_in",
-        vr::V_IN,
-        real(Some(900.0), "m/s"),
-        "Measured speed, used only when stateSource = measured (> 0)",
-    ),
-    Variable {
-        name: "lineFeedback",
-        vr: vr::LINE_FEEDBACK,
-        description: "off: the paper's feed-forward law; on: the loop on the measured deviation (deviation_in, gamma_in, x_in) commands a curvature on top of the path's",
-        causality: Parameter,
-        variability: Fixed,
-        kind: Kind::Enumeration {
-            declared_type: "LineFeedback",
-            start: Some(crate::LineFeedbackMode::Off.number()),
-        },
-    },
-    input(
-        "deviation_in",
-        vr::DEVIATION_IN,
-        real(Some(0.0), "m"),
-        "Measured normal deviation from the path (RocketPlant's deviation, positive to the left of the direction of flight), used only when lineFeedback = on",
-    ),
-    input(
-        "gamma_in",
-        vr::GAMMA_IN,
-        of_unit(Some(0.0), Unit::Rad),
-        "Measured flight-path angle (RocketPlant's gamma), used only when lineFeedback = on",
-    ),
-    loop_parameter(
-        "lineBandwidth",
-        vr::LINE_BANDWIDTH,
-        2.0,
-        Some("rad/s"),
-        "The loop's natural frequency omega, rad/s (> 0); its command filter sits at 10 omega",
-    ),
-    loop_parameter(
-        "lineDamping",
-        vr::LINE_DAMPING,
-        0.7,
-        None,
-        "The loop's damping ratio zeta (> 0)",
-    ),
-    loop_parameter(
-        "lineIntegral",
-        vr::LINE_INTEGRAL,
-        2.0 / 3.0,
-        Some("rad/s"),
-        "The loop's integral pole a, rad/s (>= 0; 0: no integral action)",
-    ),
-    output(
-        "kappa_loop",
-        vr::KAPPA_LOOP,
-        of_unit(None, Unit::RadPerM),
-        "The loop's share of the curvature flown (kappa minus the path's), rad/m; 0 with lineFeedback = off",
-    ),
-    output(
-        "alpha",
-        vr::ALPHA,
-        of_unit(None, Unit::Rad),
-        "Incidence: angle from the velocity to the body axis, nose-up positive",
-    ),
-    output(
-        "beta",
-        vr::BETA,
-        of_unit(None, Unit::Rad),
-        "Canard deflection that keeps the rocket on the path: the command",
-    ),
-    output("V", vr::V, real(None, "m/s"), "Speed"),
-    output(
-        "x",
-        vr::X,
-        real(None, "m"),
-        "Distance along the path (arc length from its start)",
-    ),
-    output(
-        "h",
-        vr::H,
-        real(None, "m"),
-        "Altitude (h0 + x sin(theta) on the straight line)",
-    ),
-    output(
-        "mach",
-        vr::MACH,
-        Kind::Real {
-            start: None,
-            unit: None,
-            display_unit: None,
-        },
-        "Mach number",
-    ),
-    output(
-        "q",
-        vr::Q,
-        of_unit(None, Unit::RadPerS),
-        "Pitch rate d(alpha)/dt + d(gamma)/dt (d(alpha)/dt on the straight line)",
-    ),
-    output(
-        "thrust",
-        vr::THRUST,
-        real(None, "N"),
-        "Thrust (at a breakpoint, the left limit)",
-    ),
-    output("mass", vr::MASS, real(None, "kg"), "Mass"),
-    output(
-        "gamma",
-        vr::GAMMA,
-        of_unit(None, Unit::Rad),
-        "Flight-path angle above the horizontal: the path's angle theta(x)",
-    ),
-    output(
-        "kappa",
-        vr::KAPPA,
-        of_unit(None, Unit::RadPerM),
-        "Curvature of the path at x, d(theta)/ds, positive turning upward (0 on the straight line)",
-    ),
-    output(
-        "beta_hold",
-        vr::BETA_HOLD,
-        of_unit(None, Unit::Rad),
-        "For masters that hold inputs over a step: the mean of the command beta over the next communication step (of size holdStep, or the last step's), from the solver's own look-ahead; hold this at the plant",
-    ),
-    Variable {
-        name: "holdStep",
-        vr: vr::HOLD_STEP,
-        description: "The communication step beta_hold averages over, s (>= 0; 0: the size of the last communication step, and before the first one the default experiment's step)",
-        causality: Parameter,
-        variability: Fixed,
-        kind: Kind::Real {
-            start: Some(0.0),
-            unit: Some("s"),
-            display_unit: None,
-        },
-    },
-    output(
-        "downrange",
-        vr::DOWNRANGE,
-        real(None, "m"),
-        "Horizontal distance from the start of the path",
-    ),
-    output(
-        "iterations",
-        vr::ITERATIONS,
-        Kind::Integer { start: None },
-        "Fixed-point iterations of the last internal step",
-    ),
-    output(
-        "stage",
-        vr::STAGE,
-        Kind::Enumeration {
-            declared_type: "Stage",
-            start: None,
-        },
-        "Flight stage of the last internal step",
-    ),
-];
 
 /// A Real parameter of the loop (fixed, a unit, no display unit).
 const fn loop_parameter(
     name: &'static str,
-    vr: u32,
     start: f64,
     unit: Option<&'static str>,
     description: &'static str,
@@ -237,14 +281,14 @@ const fn loop_parameter(
         unit,
         display_unit: None,
     };
-    param(name, vr, kind, description)
+    param(name, kind, description)
 }
 
 const LINE_FEEDBACK_ITEMS: [(&str, i32, &str); 2] = {
     let mut out = [("", 0, ""); 2];
     let mut i = 0;
     while i < out.len() {
-        let s = crate::LineFeedbackMode::ALL[i];
+        let s = LineFeedbackMode::ALL[i];
         out[i] = (s.name(), s.number(), s.description());
         i += 1;
     }
@@ -255,7 +299,7 @@ const STATE_SOURCE_ITEMS: [(&str, i32, &str); 2] = {
     let mut out = [("", 0, ""); 2];
     let mut i = 0;
     while i < out.len() {
-        let s = crate::StateSource::ALL[i];
+        let s = StateSource::ALL[i];
         out[i] = (s.name(), s.number(), s.description());
         i += 1;
     }
@@ -263,7 +307,7 @@ const STATE_SOURCE_ITEMS: [(&str, i32, &str); 2] = {
 };
 
 const PARAMETERS: [Variable; parameter_count(Scope::Guidance)] = parameters(Scope::Guidance);
-const VARIABLES: [Variable; PARAMETERS.len() + OWN.len()] = concat(PARAMETERS, OWN);
+const ALL: [Variable; PARAMETERS.len() + VARIABLES.len()] = concat(PARAMETERS, VARIABLES);
 
 /// The unit's description.
 pub static INFO: ModelInfo = ModelInfo {
@@ -310,7 +354,7 @@ the canard deflection beta(t), incidence alpha(t) and speed V(t) through the pow
             ],
         },
     ],
-    variables: &VARIABLES,
+    variables: &ALL,
     about_html: ABOUT,
     max_output_derivative_order: 2,
     can_interpolate_inputs: false,

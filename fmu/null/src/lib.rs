@@ -8,32 +8,36 @@ use fmi_unit::description::{Causality, GuidCache, Kind, ModelInfo, Variability, 
 use fmi_unit::{Log, Model, StepOutcome};
 use std::path::Path;
 
-const VARIABLES: &[Variable] = &[
+/// A Real without a unit.
+const fn real(
+    name: &'static str,
+    causality: Causality,
+    start: Option<f64>,
+    description: &'static str,
+) -> Variable {
     Variable {
-        name: "u",
-        vr: 1,
-        description: "Input",
-        causality: Causality::Input,
+        name,
+        vr: 0,
+        description,
+        causality,
         variability: Variability::Continuous,
         kind: Kind::Real {
-            start: Some(0.0),
+            start,
             unit: None,
             display_unit: None,
         },
-    },
-    Variable {
-        name: "y",
-        vr: 2,
-        description: "Output: u at the last step",
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        kind: Kind::Real {
-            start: None,
-            unit: None,
-            display_unit: None,
-        },
-    },
-];
+    }
+}
+
+fmi_unit::declare! {
+    NullUnit;
+    U = 1 => Declared::real(real("u", Causality::Input, Some(0.0), "Input"), |n| n.u)
+        .set_real(|n, v| n.u = v);
+    Y = 2 => Declared::real(
+        real("y", Causality::Output, None, "Output: u at the last step"),
+        |n| n.y,
+    );
+}
 
 /// The description.
 pub static INFO: ModelInfo = ModelInfo {
@@ -51,7 +55,7 @@ pub static INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 25.0, 0.001),
     units: &[],
     enumerations: &[],
-    variables: VARIABLES,
+    variables: &VARIABLES,
     about_html: "<p>A unit that does no work, as the floor of benchmarks.</p>",
     max_output_derivative_order: 0,
     can_interpolate_inputs: false,
@@ -76,7 +80,7 @@ impl Model for NullUnit {
         NullUnit::default()
     }
     fn get_real(&self, vr: u32) -> f64 {
-        if vr == 1 { self.u } else { self.y }
+        DECLARED.get_real(self, vr).unwrap_or(f64::NAN)
     }
     fn get_integer(&self, _: u32) -> i32 {
         0
@@ -85,9 +89,7 @@ impl Model for NullUnit {
         ""
     }
     fn set_real(&mut self, vr: u32, v: f64) {
-        if vr == 1 {
-            self.u = v;
-        }
+        DECLARED.set_real(self, vr, v);
     }
     fn set_integer(&mut self, _: u32, _: i32) {}
     fn set_string(&mut self, _: u32, _: &str) {}

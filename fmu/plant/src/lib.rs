@@ -48,83 +48,95 @@ use std::sync::Arc;
 
 pub use rocket_fmu_common::bundled_tables;
 
-/// Value references.
-pub mod vr {
-    #![allow(missing_docs)]
-    pub use rocket_fmu_common::vr::*;
-    pub const THRUST_FACTOR: u32 = 16;
-    pub const BETA: u32 = 20;
-    pub const X: u32 = 30;
-    pub const V: u32 = 31;
-    pub const H: u32 = 32;
-    pub const GAMMA: u32 = 33;
-    pub const ALPHA: u32 = 34;
-    pub const Q: u32 = 35;
-    pub const DEVIATION: u32 = 36;
-    pub const PATH_DISTANCE: u32 = 37;
-    pub const DOWNRANGE: u32 = 38;
+fmi_unit::declare! {
+    RocketPlant, reexport rocket_fmu_common::vr;
+    THRUST_FACTOR = 16 => Declared::real(
+        param(
+            "thrustFactor",
+            Kind::Real {
+                start: Some(1.0),
+                unit: None,
+                display_unit: None,
+            },
+            "Multiplicative thrust error of the real rocket (>= 0; 1 = nominal)",
+        ),
+        |p| p.settings.thrust_factor,
+    )
+    .set_real(|p, v| p.settings.thrust_factor = v);
+    BETA = 20 => Declared::real(
+        input(
+            "beta",
+            of_unit(Some(0.0), Unit::Rad),
+            "Canard deflection: held constant over each communication step, or, with its first and second derivatives set (FMI 2.0's input derivatives), the polynomial they give over that step; with FMI 3.0's intermediate update, also set at each internal substep",
+        ),
+        |p| p.settings.beta,
+    )
+    .set_real(|p, v| p.settings.beta = v);
+    // The outputs: before the end of initialization, the launch values.
+    X = 30 => Declared::real(
+        output(
+            "x",
+            real(None, "m"),
+            "Distance along the commanded path of the foot of the normal from the rocket (= pathDistance; the guidance's x_in)",
+        ),
+        |p| p.output_or(|o| o.x, |l| l.x0),
+    );
+    V = 31 => Declared::real(
+        output("V", real(None, "m/s"), "Speed"),
+        |p| p.output_or(|o| o.v, |l| l.v0),
+    );
+    H = 32 => Declared::real(
+        output("h", real(None, "m"), "Altitude"),
+        |p| p.output_or(|o| o.h, |l| l.h0 + l.x0 * l.theta.sin()),
+    );
+    GAMMA = 33 => Declared::real(
+        output(
+            "gamma",
+            of_unit(None, Unit::Rad),
+            "Flight-path angle above the horizontal",
+        ),
+        |p| p.output_or(|o| o.gamma, |l| l.theta),
+    );
+    ALPHA = 34 => Declared::real(
+        output(
+            "alpha",
+            of_unit(None, Unit::Rad),
+            "Incidence: pitch attitude minus flight-path angle",
+        ),
+        |p| p.output_or(|o| o.alpha, |_| 0.0),
+    );
+    Q = 35 => Declared::real(
+        output("q", of_unit(None, Unit::RadPerS), "Pitch rate"),
+        |p| p.output_or(|o| o.q, |l| l.q0),
+    );
+    DEVIATION = 36 => Declared::real(
+        output(
+            "deviation",
+            real(None, "m"),
+            "Signed normal distance from the commanded path, positive to the left of the direction of flight (above a climbing path)",
+        ),
+        |p| p.output_or(|o| o.deviation, |_| 0.0),
+    );
+    PATH_DISTANCE = 37 => Declared::real(
+        output(
+            "pathDistance",
+            real(None, "m"),
+            "Arc length along the commanded path of the foot of the normal from the rocket",
+        ),
+        |p| p.output_or(|o| o.x, |l| l.x0),
+    );
+    DOWNRANGE = 38 => Declared::real(
+        output(
+            "downrange",
+            real(None, "m"),
+            "Horizontal distance from the start of the path",
+        ),
+        |p| p.output_or(|o| o.downrange, |l| l.x0 * l.theta.cos()),
+    );
 }
 
-const OWN: [Variable; 11] = [
-    param(
-        "thrustFactor",
-        vr::THRUST_FACTOR,
-        Kind::Real {
-            start: Some(1.0),
-            unit: None,
-            display_unit: None,
-        },
-        "Multiplicative thrust error of the real rocket (>= 0; 1 = nominal)",
-    ),
-    input(
-        "beta",
-        vr::BETA,
-        of_unit(Some(0.0), Unit::Rad),
-        "Canard deflection: held constant over each communication step, or, with its derivatives set (fmi2SetRealInputDerivatives, orders 1 and 2), the polynomial they give over that step; FMI 3.0: also set at each internal substep through intermediate update",
-    ),
-    output(
-        "x",
-        vr::X,
-        real(None, "m"),
-        "Distance along the commanded path of the foot of the normal from the rocket (= pathDistance; the guidance's x_in)",
-    ),
-    output("V", vr::V, real(None, "m/s"), "Speed"),
-    output("h", vr::H, real(None, "m"), "Altitude"),
-    output(
-        "gamma",
-        vr::GAMMA,
-        of_unit(None, Unit::Rad),
-        "Flight-path angle above the horizontal",
-    ),
-    output(
-        "alpha",
-        vr::ALPHA,
-        of_unit(None, Unit::Rad),
-        "Incidence: pitch attitude minus flight-path angle",
-    ),
-    output("q", vr::Q, of_unit(None, Unit::RadPerS), "Pitch rate"),
-    output(
-        "deviation",
-        vr::DEVIATION,
-        real(None, "m"),
-        "Signed normal distance from the commanded path, positive to the left of the direction of flight (above a climbing path)",
-    ),
-    output(
-        "pathDistance",
-        vr::PATH_DISTANCE,
-        real(None, "m"),
-        "Arc length along the commanded path of the foot of the normal from the rocket",
-    ),
-    output(
-        "downrange",
-        vr::DOWNRANGE,
-        real(None, "m"),
-        "Horizontal distance from the start of the path",
-    ),
-];
-
 const PARAMETERS: [Variable; parameter_count(Scope::Both)] = parameters(Scope::Both);
-const VARIABLES: [Variable; PARAMETERS.len() + OWN.len()] = concat(PARAMETERS, OWN);
+const ALL: [Variable; PARAMETERS.len() + VARIABLES.len()] = concat(PARAMETERS, VARIABLES);
 
 /// The unit's description.
 pub static INFO: ModelInfo = ModelInfo {
@@ -149,7 +161,7 @@ pub static INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 25.0, 0.001),
     units: &UNITS,
     enumerations: &[ATMOSPHERE_ENUM] as &[Enumeration],
-    variables: &VARIABLES,
+    variables: &ALL,
     about_html: r#"<p>A planar rigid body in the vertical plane (horizontal position X, altitude Z, speed V, flight-path angle
 gamma, pitch attitude theta_b, pitch rate q; alpha = theta_b - gamma) written from the force and moment balance, with thrust
 along the body axis and the same aerodynamic, mass, thrust and atmosphere models as RocketGuidance. The canard deflection
@@ -180,15 +192,22 @@ struct Run {
     start_time: f64,
 }
 
-/// One RocketPlant instance. (The resources folder is the instance's, not
-/// part of this state: it comes with each initialization.)
-#[derive(Debug, Clone)]
-pub struct RocketPlant {
+/// What the importer sets: the parameters and the input (serialized as
+/// they are in a snapshot).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Settings {
     rocket: Rocket,
     thrust_factor: f64,
     beta: f64,
     /// β' and β'' for the next step (fmi2SetRealInputDerivatives).
     beta_rates: [f64; 2],
+}
+
+/// One RocketPlant instance. (The resources folder is the instance's, not
+/// part of this state: it comes with each initialization.)
+#[derive(Debug, Clone)]
+pub struct RocketPlant {
+    settings: Settings,
     run: Option<Run>,
 }
 
@@ -202,10 +221,7 @@ pub struct Checkpoint {
 
 #[derive(Serialize, Deserialize)]
 struct Saved {
-    rocket: Rocket,
-    thrust_factor: f64,
-    beta: f64,
-    beta_rates: [f64; 2],
+    settings: Settings,
     run: Option<SavedRun>,
 }
 
@@ -218,15 +234,28 @@ struct SavedRun {
 }
 
 impl RocketPlant {
+    /// An output of the plant (`before`: its value before the end of
+    /// initialization, from the launch parameters).
+    fn output_or(
+        &self,
+        now: fn(&rocket_guidance::plant::Outputs) -> f64,
+        before: fn(&rocket_guidance::params::Launch) -> f64,
+    ) -> f64 {
+        match &self.run {
+            Some(r) => now(&r.plant.outputs()),
+            None => before(&self.settings.rocket.params.launch),
+        }
+    }
+
     fn build(&self, tables: Tables, start_time: f64) -> Result<Run, String> {
-        let params = self.rocket.params;
-        let model = Arc::new(self.rocket.build(&tables)?);
+        let params = self.settings.rocket.params;
+        let model = Arc::new(self.settings.rocket.build(&tables)?);
         // The nominal rocket's trimmed incidence at t = 0 (thrustFactor = 1).
         let alpha0 = Guidance::new(model.clone(), params.solver)
             .map_err(|e| format!("initial incidence: {e}"))?
             .current()
             .alpha;
-        let plant = Plant::new(model, self.thrust_factor, params.solver.dt, alpha0)
+        let plant = Plant::new(model, self.settings.thrust_factor, params.solver.dt, alpha0)
             .map_err(|e| e.to_string())?;
         Ok(Run {
             plant,
@@ -243,76 +272,59 @@ impl Model for RocketPlant {
 
     fn new() -> Self {
         RocketPlant {
-            rocket: Rocket::default(),
-            thrust_factor: 1.0,
-            beta: 0.0,
-            beta_rates: [0.0; 2],
+            settings: Settings {
+                rocket: Rocket::default(),
+                thrust_factor: 1.0,
+                beta: 0.0,
+                beta_rates: [0.0; 2],
+            },
             run: None,
         }
     }
 
     fn get_real(&self, r: u32) -> f64 {
-        if let Some(v) = self.rocket.get_real(SCOPE, r) {
-            return v;
-        }
-        let l = self.rocket.params.launch;
-        let o = self.run.as_ref().map(|r| r.plant.outputs());
-        match r {
-            vr::THRUST_FACTOR => self.thrust_factor,
-            vr::BETA => self.beta,
-            vr::X => o.map_or(l.x0, |o| o.x),
-            vr::V => o.map_or(l.v0, |o| o.v),
-            vr::H => o.map_or(l.h0 + l.x0 * l.theta.sin(), |o| o.h),
-            vr::GAMMA => o.map_or(l.theta, |o| o.gamma),
-            vr::ALPHA => o.map_or(0.0, |o| o.alpha),
-            vr::Q => o.map_or(l.q0, |o| o.q),
-            vr::DEVIATION => o.map_or(0.0, |o| o.deviation),
-            vr::PATH_DISTANCE => o.map_or(l.x0, |o| o.x),
-            vr::DOWNRANGE => o.map_or(l.x0 * l.theta.cos(), |o| o.downrange),
-            _ => f64::NAN,
-        }
+        DECLARED
+            .get_real(self, r)
+            .or_else(|| self.settings.rocket.get_real(SCOPE, r))
+            .unwrap_or(f64::NAN)
     }
 
     fn get_integer(&self, r: u32) -> i32 {
-        self.rocket.get_integer(r).unwrap_or(0)
+        self.settings.rocket.get_integer(r).unwrap_or(0)
     }
 
     fn get_string(&self, r: u32) -> &str {
-        self.rocket.get_string(r).unwrap_or("")
+        self.settings.rocket.get_string(r).unwrap_or("")
     }
 
     fn set_real(&mut self, r: u32, v: f64) {
-        if !self.rocket.set_real(SCOPE, r, v) {
-            match r {
-                vr::THRUST_FACTOR => self.thrust_factor = v,
-                vr::BETA => self.beta = v,
-                _ => {}
-            }
+        if !DECLARED.set_real(self, r, v) {
+            self.settings.rocket.set_real(SCOPE, r, v);
         }
     }
 
     fn set_integer(&mut self, r: u32, v: i32) {
-        self.rocket.set_integer(r, v);
+        self.settings.rocket.set_integer(r, v);
     }
 
     fn set_string(&mut self, r: u32, v: &str) {
-        self.rocket.set_string(r, v);
+        self.settings.rocket.set_string(r, v);
     }
 
     fn dimension(&self, r: u32) -> u64 {
-        self.rocket.dimension(r).unwrap_or(0)
+        self.settings.rocket.dimension(r).unwrap_or(0)
     }
 
     fn set_dimension(&mut self, r: u32, n: u64) {
-        self.rocket.set_dimension(r, n);
+        self.settings.rocket.set_dimension(r, n);
     }
 
     fn real_array(&self, r: u32) -> &[f64] {
-        self.rocket.real_array(r).unwrap_or(&[])
+        self.settings.rocket.real_array(r).unwrap_or(&[])
     }
 
     fn set_real_array(&mut self, r: u32, values: &[f64]) {
-        self.rocket.set_real_array(r, values);
+        self.settings.rocket.set_real_array(r, values);
     }
 
     fn exit_initialization(
@@ -321,7 +333,7 @@ impl Model for RocketPlant {
         resources: Option<&Path>,
         _log: &impl Log,
     ) -> Result<(), String> {
-        let tables = self.rocket.load(resources)?;
+        let tables = self.settings.rocket.load(resources)?;
         self.run = Some(self.build(tables, start_time)?);
         Ok(())
     }
@@ -331,7 +343,7 @@ impl Model for RocketPlant {
     }
 
     fn set_input_derivative(&mut self, _r: u32, order: i32, value: f64) {
-        self.beta_rates[order as usize - 1] = value;
+        self.settings.beta_rates[order as usize - 1] = value;
     }
 
     /// The plant's Runge-Kutta substep ends (at most `dt` apart, on the
@@ -350,9 +362,9 @@ impl Model for RocketPlant {
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome {
-        let beta = self.beta;
+        let beta = self.settings.beta;
         // The derivatives hold for this step only.
-        let [b1, b2] = std::mem::take(&mut self.beta_rates);
+        let [b1, b2] = std::mem::take(&mut self.settings.beta_rates);
         let Some(run) = self.run.as_mut() else {
             return StepOutcome::Error(
                 "no plant: the end of initialization mode did not succeed".into(),
@@ -403,15 +415,15 @@ impl Model for RocketPlant {
 
     fn checkpoint(&self) -> Checkpoint {
         Checkpoint {
-            beta: self.beta,
-            beta_rates: self.beta_rates,
+            beta: self.settings.beta,
+            beta_rates: self.settings.beta_rates,
             plant: self.run.as_ref().map(|r| r.plant.clone()),
         }
     }
 
     fn rollback(&mut self, c: Checkpoint) {
-        self.beta = c.beta;
-        self.beta_rates = c.beta_rates;
+        self.settings.beta = c.beta;
+        self.settings.beta_rates = c.beta_rates;
         if let (Some(run), Some(plant)) = (self.run.as_mut(), c.plant) {
             run.plant = plant;
         }
@@ -419,10 +431,7 @@ impl Model for RocketPlant {
 
     fn to_bytes(&self) -> Vec<u8> {
         let saved = Saved {
-            rocket: self.rocket.clone(),
-            thrust_factor: self.thrust_factor,
-            beta: self.beta,
-            beta_rates: self.beta_rates,
+            settings: self.settings.clone(),
             run: self.run.as_ref().map(|r| SavedRun {
                 tables: r.tables.save(),
                 t: r.plant.time(),
@@ -436,10 +445,7 @@ impl Model for RocketPlant {
     fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
         let s: Saved = decode(bytes)?;
         let mut m = RocketPlant {
-            rocket: s.rocket,
-            thrust_factor: s.thrust_factor,
-            beta: s.beta,
-            beta_rates: s.beta_rates,
+            settings: s.settings,
             run: None,
         };
         if let Some(r) = s.run {
