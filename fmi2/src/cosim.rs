@@ -91,13 +91,13 @@ impl<M: Model> Instance<M> {
         if !(h.is_finite() && h > 0.0) {
             return self.error(
                 F,
-                &format!("communicationStepSize = {h} must be finite and > 0"),
+                format!("communicationStepSize = {h} must be finite and > 0"),
             );
         }
         if !t.is_finite() || (t - now).abs() > slack {
             return self.error(
                 F,
-                &format!("expected currentCommunicationPoint = {now} but was {t}"),
+                format!("expected currentCommunicationPoint = {now} but was {t}"),
             );
         }
         let end = t + h;
@@ -106,9 +106,7 @@ impl<M: Model> Instance<M> {
         {
             return self.error(
                 F,
-                &format!(
-                    "the step to {end} passes the stop time {stop} set by fmi2SetupExperiment"
-                ),
+                format!("the step to {end} passes the stop time {stop} set by fmi2SetupExperiment"),
             );
         }
         match self.step(now, end - now) {
@@ -200,7 +198,7 @@ impl<M: Model> Instance<M> {
     /// A function the unit does not provide (its capability flag in the
     /// model description says so): `fmi2Error` with the reason.
     pub fn not_provided(&self, func: &str, why: &str) -> fmi2Status {
-        self.error(func, &format!("not provided ({why})"))
+        self.error(func, format!("not provided ({why})"))
     }
 
     /// fmi2GetFMUstate: a copy of everything but the importer's callbacks and
@@ -217,6 +215,38 @@ impl<M: Model> Instance<M> {
     }
 }
 
+/// Why fmi2Instantiate refuses.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum InstantiationError {
+    /// No instance name.
+    #[error("instanceName is NULL")]
+    NullName,
+    /// Model Exchange asked of a Co-Simulation unit.
+    #[error("fmuType = {fmu_type}: {unit} is a Co-Simulation unit only (fmi2CoSimulation = 1)")]
+    NotCoSimulation {
+        /// The type asked.
+        fmu_type: fmi2Type,
+        /// The unit.
+        unit: &'static str,
+    },
+    /// Another build's GUID.
+    #[error(
+        "GUID {given} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds"
+    )]
+    Guid {
+        /// The importer's.
+        given: String,
+        /// This binary's.
+        expected: &'static str,
+    },
+    /// No GUID.
+    #[error("fmuGUID is NULL")]
+    NullGuid,
+    /// A resource location that is no local folder's `file:` URI.
+    #[error(transparent)]
+    Resources(#[from] crate::uri::UriError),
+}
+
 /// fmi2Instantiate's checks: a Co-Simulation instance, the GUID of this
 /// binary, a resources location that is a local folder. Gives the resources
 /// folder and the warnings to log, or the reason to refuse.
@@ -225,26 +255,27 @@ pub fn check_instantiation<M: Model>(
     fmu_type: fmi2Type,
     guid: Option<&str>,
     resource_location: Option<&str>,
-) -> Result<(Option<PathBuf>, Vec<String>), String> {
+) -> Result<(Option<PathBuf>, Vec<String>), InstantiationError> {
     let info = M::info();
     if name_is_null {
-        return Err("instanceName is NULL".into());
+        return Err(InstantiationError::NullName);
     }
     if fmu_type != FMI2_COSIMULATION {
-        return Err(format!(
-            "fmuType = {fmu_type}: {} is a Co-Simulation unit only (fmi2CoSimulation = 1)",
-            info.model_identifier
-        ));
+        return Err(InstantiationError::NotCoSimulation {
+            fmu_type,
+            unit: info.model_identifier,
+        });
     }
     let expected = info.guid();
     match guid {
         Some(g) if g == expected => {}
         Some(g) => {
-            return Err(format!(
-                "GUID {g} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds"
-            ));
+            return Err(InstantiationError::Guid {
+                given: g.to_string(),
+                expected,
+            });
         }
-        None => return Err("fmuGUID is NULL".into()),
+        None => return Err(InstantiationError::NullGuid),
     }
     match resource_location.map(crate::uri::resource_dir) {
         None => Ok((
@@ -252,6 +283,6 @@ pub fn check_instantiation<M: Model>(
             vec!["fmuResourceLocation is NULL: table paths must be absolute".into()],
         )),
         Some(Ok(p)) => Ok((Some(p), Vec::new())),
-        Some(Err(e)) => Err(e),
+        Some(Err(e)) => Err(e.into()),
     }
 }

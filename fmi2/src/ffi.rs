@@ -113,7 +113,7 @@ fn guard<M: Model>(
         let states = state::allowed_states(func).join(", ");
         return inst.error(
             func,
-            &format!(
+            format!(
                 "not allowed in state {} (allowed in: {states}); the call was ignored",
                 s.name()
             ),
@@ -159,7 +159,7 @@ unsafe fn slice<'a, T>(
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(inst.error(func, &format!("{what} is NULL with nvr = {n}")));
+        return Err(inst.error(func, format!("{what} is NULL with nvr = {n}")));
     }
     // SAFETY: the importer passes an array of n elements (the standard's contract).
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -176,7 +176,7 @@ unsafe fn slice_mut<'a, T>(
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(inst.error(func, &format!("{what} is NULL with nvr = {n}")));
+        return Err(inst.error(func, format!("{what} is NULL with nvr = {n}")));
     }
     // SAFETY: as above, writable.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -192,7 +192,7 @@ unsafe fn strings<'a>(
     let mut out = Vec::with_capacity(ptrs.len());
     for (i, p) in ptrs.iter().enumerate() {
         if p.is_null() {
-            return Err(inst.error(func, &format!("{what}[{i}] is NULL")));
+            return Err(inst.error(func, format!("{what}[{i}] is NULL")));
         }
         // SAFETY: a non-null fmi2String is a NUL-terminated C string that
         // outlives the call.
@@ -676,7 +676,7 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(
             let n = bytes.len();
             return inst.error(
                 F,
-                &format!(
+                format!(
                     "size = {size}, but the state takes {n} bytes (see fmi2SerializedFMUstateSize)"
                 ),
             );
@@ -706,7 +706,7 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
         let b = unsafe { std::slice::from_raw_parts(bytes as *const u8, size) };
         let data = match deserialize::<M>(b) {
             Ok(d) => d,
-            Err(e) => return inst.error(F, &format!("refused: {e}")),
+            Err(e) => return inst.error(F, format!("refused: {e}")),
         };
         // SAFETY: the importer's slot, checked inside.
         unsafe { store(inst, F, s, data, Some(b.to_vec())) }

@@ -8,10 +8,10 @@ use crate::description::{
 };
 use crate::state::MachineState;
 use crate::types::*;
-use fmi_unit::StartValue;
 pub use fmi_unit::model::{Log, Model, START_VALUES_FILE, Status, StepOutcome};
 use fmi_unit::snapshot::Envelope;
 pub use fmi_unit::snapshot::SNAPSHOT_VERSION;
+use fmi_unit::{Refusal, SnapshotError, StartValue};
 use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
 
@@ -169,19 +169,19 @@ impl<M: Model> Instance<M> {
         };
         for (n, line) in fmi_unit::start_values(M::info(), &text) {
             let problem = match line {
-                Err(e) => Some(e),
-                Ok((v, value)) => self.set_start(v, value).err(),
+                Err(e) => Some(e.to_string()),
+                Ok((v, value)) => self.set_start(v, value).err().map(|e| e.to_string()),
             };
             if let Some(p) = problem {
                 self.warning(
                     "fmi2Instantiate",
-                    &format!("{}, line {n}: {p}; ignored", path.display()),
+                    format!("{}, line {n}: {p}; ignored", path.display()),
                 );
             }
         }
     }
 
-    fn set_start(&mut self, v: &Variable, value: StartValue<'_>) -> Result<(), String> {
+    fn set_start(&mut self, v: &'static Variable, value: StartValue<'_>) -> Result<(), Refusal> {
         const F: &str = "start values";
         let status = match value {
             StartValue::Real(x) => self.set(F, BaseType::Real, &[v.vr], Values::Real(&[x])),
@@ -193,7 +193,10 @@ impl<M: Model> Instance<M> {
         if status == fmi2Status::fmi2OK {
             Ok(())
         } else {
-            Err(format!("{} = {value:?} was refused", v.name))
+            Err(Refusal::StartValue {
+                name: v.name,
+                value: format!("{value:?}"),
+            })
         }
     }
 
@@ -205,14 +208,14 @@ impl<M: Model> Instance<M> {
     }
 
     /// Logs an error of function `func` (category `logStatusError`).
-    pub fn error(&self, func: &str, message: &str) -> fmi2Status {
+    pub fn error(&self, func: &str, message: impl std::fmt::Display) -> fmi2Status {
         self.log()
             .log(Status::Error, LOG_ERROR, &format!("{func}: {message}"));
         fmi2Status::fmi2Error
     }
 
     /// Logs a warning of function `func` (category `logStatusWarning`).
-    pub fn warning(&self, func: &str, message: &str) {
+    pub fn warning(&self, func: &str, message: impl std::fmt::Display) {
         self.log()
             .log(Status::Warning, LOG_WARNING, &format!("{func}: {message}"));
     }
@@ -234,7 +237,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// The variable for `vr` accessed as `ty`, or a message saying what is wrong.
-    fn lookup(&self, ty: BaseType, vr: u32) -> Result<&'static Variable, String> {
+    fn lookup(&self, ty: BaseType, vr: u32) -> Result<&'static Variable, Refusal> {
         let info = M::info();
         let found = self.index[type_slot(ty)]
             .get(vr as usize)
@@ -243,17 +246,17 @@ impl<M: Model> Instance<M> {
         found
             .map(|i| &info.variables[i as usize])
             .ok_or_else(|| match info.any_variable(vr) {
-                Some(v) => format!(
-                    "value reference {vr} is '{}', a {}, not a {}",
-                    v.name,
-                    v.base_type().name(),
-                    ty.name()
-                ),
-                None => format!(
-                    "value reference {vr} is not a {} variable of {}",
-                    ty.name(),
-                    info.model_identifier
-                ),
+                Some(v) => Refusal::WrongType {
+                    vr,
+                    name: v.name,
+                    is: v.base_type().name(),
+                    asked: ty.name(),
+                },
+                None => Refusal::NotOfType {
+                    vr,
+                    ty: ty.name(),
+                    unit: info.model_identifier,
+                },
             })
     }
 
@@ -300,18 +303,18 @@ impl<M: Model> Instance<M> {
 
     /// Whether `v` may be set in the current state (FMI 2.0 section 4.2.4):
     /// parameters before fmi2ExitInitializationMode; inputs from instantiation on.
-    fn settable(&self, v: &Variable) -> Result<(), String> {
+    fn settable(&self, v: &'static Variable) -> Result<(), Refusal> {
         let s = self.data.state;
         match v.causality {
-            Causality::Output => Err(format!("'{}' is an output and cannot be set", v.name)),
+            Causality::Output => Err(Refusal::Output(v.name)),
             Causality::Input => Ok(()),
             Causality::Parameter if v.variability == Variability::Fixed => match s {
                 MachineState::Instantiated | MachineState::InitializationMode => Ok(()),
-                _ => Err(format!(
-                    "'{}' is a fixed parameter: it can be set only before fmi2ExitInitializationMode (the instance is in state {})",
-                    v.name,
-                    s.name()
-                )),
+                _ => Err(Refusal::Fixed {
+                    name: v.name,
+                    until: "fmi2ExitInitializationMode",
+                    state: s.name(),
+                }),
             },
             Causality::Parameter => Ok(()),
         }
@@ -358,7 +361,7 @@ impl<M: Model> Instance<M> {
         for (vr, order) in vrs.iter().zip(orders) {
             let checked = self
                 .lookup(BaseType::Real, *vr)
-                .and_then(|v| fmi_unit::output_derivative(&self.data.model, v, *order));
+                .and_then(|v| Ok(fmi_unit::output_derivative(&self.data.model, v, *order)?));
             if let Err(e) = checked {
                 return self.error(func, &e);
             }
@@ -397,13 +400,13 @@ impl<M: Model> Instance<M> {
             if v.causality != Causality::Input || !M::interpolates(*vr, *order) {
                 return self.error(
                     func,
-                    &format!("'{}' takes no derivative of order {order}", v.name),
+                    format!("'{}' takes no derivative of order {order}", v.name),
                 );
             }
             if !value.is_finite() {
                 return self.error(
                     func,
-                    &format!("the derivative of order {order} of '{}' is {value}", v.name),
+                    format!("the derivative of order {order} of '{}' is {value}", v.name),
                 );
             }
         }
@@ -463,10 +466,10 @@ pub fn serialize<M: Model>(data: &Data<M>) -> Vec<u8> {
 
 /// Reads what [`serialize`] wrote; refuses truncated, corrupted, other-version
 /// and other-unit byte strings with a message that says which.
-pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Data<M>, String> {
+pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Data<M>, SnapshotError> {
     let (e, model) = fmi_unit::snapshot::deserialize::<M>(MAGIC, bytes)?;
     Ok(Data {
-        state: MachineState::from_u8(e.state).ok_or("unknown machine state")?,
+        state: MachineState::from_u8(e.state).ok_or(SnapshotError::UnknownState(e.state))?,
         model,
         time: e.time,
         start_time: e.start_time,
@@ -476,6 +479,6 @@ pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Data<M>, String> {
 }
 
 /// A C string argument as UTF-8, or why not.
-pub fn c_str<'a>(p: &'a CStr, what: &str) -> Result<&'a str, String> {
-    p.to_str().map_err(|_| format!("{what} is not UTF-8"))
+pub fn c_str<'a>(p: &'a CStr, what: &str) -> Result<&'a str, Refusal> {
+    p.to_str().map_err(|_| Refusal::NotUtf8(what.to_string()))
 }

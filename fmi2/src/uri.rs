@@ -35,59 +35,96 @@ impl Flavour {
     };
 }
 
+/// A resource location that is no usable `file:` URI: the URI, and why.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("resource location '{uri}' {why}")]
+pub struct UriError {
+    /// The URI as given.
+    pub uri: String,
+    /// What is wrong with it.
+    pub why: Why,
+}
+
+/// What is wrong with a resource location.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Why {
+    /// Another scheme.
+    #[error("is not a file: URI")]
+    NotFile,
+    /// A `%` not followed by two hex digits.
+    #[error("has a bad percent escape at byte {0}")]
+    PercentEscape(usize),
+    /// Percent escapes that decode to bytes that are not UTF-8.
+    #[error("decodes to a path that is not UTF-8")]
+    NotUtf8,
+    /// A host other than localhost (Unix).
+    #[error("names the remote host '{0}'")]
+    RemoteHost(String),
+    /// A relative path (Unix).
+    #[error("is not an absolute path")]
+    NotAbsolute,
+    /// A UNC share without a server or share name (Windows).
+    #[error("names the share '{0}' without a server and a share name")]
+    BadShare(String),
+    /// Neither a drive path nor a share (Windows).
+    #[error("is not a drive path (C:/...) or a share (//server/share/...)")]
+    NotDrive,
+}
+
 /// Parses a resource-location URI into a directory path of this platform.
-pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
+pub fn resource_dir(uri: &str) -> Result<PathBuf, UriError> {
     resource_path(uri, Flavour::NATIVE).map(PathBuf::from)
 }
 
 /// Parses a resource-location URI into a directory path spelt in `flavour`.
-pub fn resource_path(uri: &str, flavour: Flavour) -> Result<String, String> {
+pub fn resource_path(uri: &str, flavour: Flavour) -> Result<String, UriError> {
+    let error = |why| UriError {
+        uri: uri.to_string(),
+        why,
+    };
     let rest = uri
         .get(..5)
         .filter(|scheme| scheme.eq_ignore_ascii_case("file:"))
         .map(|_| &uri[5..])
-        .ok_or_else(|| format!("resource location '{uri}' is not a file: URI"))?;
-    let decoded = percent_decode(rest).map_err(|e| format!("resource location '{uri}': {e}"))?;
-    let path = match flavour {
+        .ok_or(error(Why::NotFile))?;
+    let decoded = percent_decode(rest).map_err(error)?;
+    match flavour {
         Flavour::Unix => unix_path(&decoded),
         Flavour::Windows => windows_path(&decoded),
     }
-    .map_err(|why| format!("resource location '{uri}' {why}"))?;
-    Ok(path)
+    .map_err(error)
 }
 
 /// The part after `file:`, decoded, as a Unix path.
-fn unix_path(rest: &str) -> Result<String, String> {
+fn unix_path(rest: &str) -> Result<String, Why> {
     let path = match rest.strip_prefix("//") {
         // An authority: empty or localhost, then the absolute path.
         Some(after) => {
             let slash = after.find('/').unwrap_or(after.len());
             let host = &after[..slash];
             if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
-                return Err(format!("names the remote host '{host}'"));
+                return Err(Why::RemoteHost(host.to_string()));
             }
             &after[slash..]
         }
         None => rest,
     };
     if !path.starts_with('/') {
-        return Err("is not an absolute path".into());
+        return Err(Why::NotAbsolute);
     }
     Ok(trim_separators(path, '/').to_string())
 }
 
 /// The part after `file:`, decoded, as a Windows drive or UNC path.
-fn windows_path(rest: &str) -> Result<String, String> {
-    let unc = |share: &str| -> Result<String, String> {
+fn windows_path(rest: &str) -> Result<String, Why> {
+    let unc = |share: &str| -> Result<String, Why> {
         let share = share.trim_start_matches('/');
         match share.split_once('/') {
             Some((server, path)) if !server.is_empty() && !path.is_empty() => Ok(format!(
                 "\\\\{server}\\{}",
                 trim_separators(&path.replace('/', "\\"), '\\')
             )),
-            _ => Err(format!(
-                "names the share '{share}' without a server and a share name"
-            )),
+            _ => Err(Why::BadShare(share.to_string())),
         }
     };
     let local = match rest.strip_prefix("//") {
@@ -114,7 +151,7 @@ fn windows_path(rest: &str) -> Result<String, String> {
         None => rest.strip_prefix('/').unwrap_or(rest),
     };
     let Some(letter) = drive(local) else {
-        return Err("is not a drive path (C:/...) or a share (//server/share/...)".into());
+        return Err(Why::NotDrive);
     };
     let tail = trim_separators(&local[2..].replace('/', "\\"), '\\').to_string();
     Ok(if tail.is_empty() {
@@ -144,7 +181,7 @@ fn trim_separators(path: &str, sep: char) -> &str {
     }
 }
 
-fn percent_decode(s: &str) -> Result<String, String> {
+fn percent_decode(s: &str) -> Result<String, Why> {
     let b = s.as_bytes();
     let mut out = Vec::with_capacity(b.len());
     let mut i = 0;
@@ -154,7 +191,7 @@ fn percent_decode(s: &str) -> Result<String, String> {
                 .get(i + 1..i + 3)
                 .and_then(|h| std::str::from_utf8(h).ok())
                 .and_then(|h| u8::from_str_radix(h, 16).ok())
-                .ok_or_else(|| format!("bad percent escape at byte {i}"))?;
+                .ok_or(Why::PercentEscape(i))?;
             out.push(hex);
             i += 3;
         } else {
@@ -162,7 +199,7 @@ fn percent_decode(s: &str) -> Result<String, String> {
             i += 1;
         }
     }
-    String::from_utf8(out).map_err(|_| "the decoded path is not UTF-8".to_string())
+    String::from_utf8(out).map_err(|_| Why::NotUtf8)
 }
 
 #[cfg(test)]
@@ -193,23 +230,36 @@ mod tests {
         assert!(
             resource_dir("http://x/y")
                 .unwrap_err()
+                .to_string()
                 .contains("not a file: URI")
         );
         assert!(
             resource_dir("file://server/share")
                 .unwrap_err()
+                .to_string()
                 .contains("remote host")
         );
         assert!(
             resource_dir("file:relative/x")
                 .unwrap_err()
+                .to_string()
                 .contains("absolute")
         );
-        assert!(resource_dir("file:///a%2").unwrap_err().contains("percent"));
-        assert!(resource_dir("file:///a%ff").unwrap_err().contains("UTF-8"));
+        assert!(
+            resource_dir("file:///a%2")
+                .unwrap_err()
+                .to_string()
+                .contains("percent")
+        );
+        assert!(
+            resource_dir("file:///a%ff")
+                .unwrap_err()
+                .to_string()
+                .contains("UTF-8")
+        );
     }
 
-    fn windows(uri: &str) -> Result<String, String> {
+    fn windows(uri: &str) -> Result<String, UriError> {
         resource_path(uri, Flavour::Windows)
     }
 
@@ -250,8 +300,18 @@ mod tests {
             );
         }
         assert_eq!(windows("file://srv/s").unwrap(), r"\\srv\s");
-        assert!(windows("file://server").unwrap_err().contains("share"));
-        assert!(windows("file://server/").unwrap_err().contains("share"));
+        assert!(
+            windows("file://server")
+                .unwrap_err()
+                .to_string()
+                .contains("share")
+        );
+        assert!(
+            windows("file://server/")
+                .unwrap_err()
+                .to_string()
+                .contains("share")
+        );
     }
 
     #[test]
@@ -263,15 +323,21 @@ mod tests {
             "file:///CC:/x",
             "file:///1:/x",
         ] {
-            let e = windows(uri).unwrap_err();
+            let e = windows(uri).unwrap_err().to_string();
             assert!(e.contains("drive path") && e.contains(uri), "{uri}: {e}");
         }
         assert!(
             windows("http://x/C:/y")
                 .unwrap_err()
+                .to_string()
                 .contains("not a file: URI")
         );
-        assert!(windows("file:///C:/a%2").unwrap_err().contains("percent"));
+        assert!(
+            windows("file:///C:/a%2")
+                .unwrap_err()
+                .to_string()
+                .contains("percent")
+        );
         // A Unix path keeps its meaning where it belongs.
         assert_eq!(
             resource_path("file:///C:/x", Flavour::Unix).unwrap(),

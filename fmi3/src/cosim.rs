@@ -102,7 +102,7 @@ impl<M: Model> Instance<M> {
             }
             s => self.error(
                 "fmi3EnterConfigurationMode",
-                &format!(
+                format!(
                     "not provided in state {}: the unit has no tunable structural parameter to reconfigure",
                     s.name()
                 ),
@@ -289,25 +289,24 @@ pub fn check_instantiation<M: Model>(
     token: Option<&str>,
     resource_path: Option<&str>,
     event_mode_used: bool,
-) -> Result<(Option<PathBuf>, Vec<String>), String> {
+) -> Result<(Option<PathBuf>, Vec<String>), InstantiationError> {
     let info = M::info();
     if name_is_null {
-        return Err("instanceName is NULL".into());
+        return Err(InstantiationError::NullName);
     }
     if event_mode_used {
-        return Err(
-            "eventModeUsed = fmi3True, but this unit has no Event Mode (hasEventMode = false): instantiate it with eventModeUsed = fmi3False".into(),
-        );
+        return Err(InstantiationError::EventMode);
     }
     let expected = info.guid();
     match token {
         Some(g) if g == expected => {}
         Some(g) => {
-            return Err(format!(
-                "instantiationToken {g} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds"
-            ));
+            return Err(InstantiationError::Token {
+                given: g.to_string(),
+                expected,
+            });
         }
-        None => return Err("instantiationToken is NULL".into()),
+        None => return Err(InstantiationError::NullToken),
     }
     match resource_path {
         None => Ok((
@@ -319,8 +318,37 @@ pub fn check_instantiation<M: Model>(
             if dir.is_dir() {
                 Ok((Some(dir), Vec::new()))
             } else {
-                Err(format!("resourcePath '{p}' is not a folder"))
+                Err(InstantiationError::NotAFolder(p.to_string()))
             }
         }
     }
+}
+
+/// Why fmi3InstantiateCoSimulation refuses.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum InstantiationError {
+    /// No instance name.
+    #[error("instanceName is NULL")]
+    NullName,
+    /// Event Mode asked of a unit that has none.
+    #[error(
+        "eventModeUsed = fmi3True, but this unit has no Event Mode (hasEventMode = false): instantiate it with eventModeUsed = fmi3False"
+    )]
+    EventMode,
+    /// Another build's token.
+    #[error(
+        "instantiationToken {given} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds"
+    )]
+    Token {
+        /// The importer's.
+        given: String,
+        /// This binary's.
+        expected: &'static str,
+    },
+    /// No token.
+    #[error("instantiationToken is NULL")]
+    NullToken,
+    /// A resource path that is no folder.
+    #[error("resourcePath '{0}' is not a folder")]
+    NotAFolder(String),
 }

@@ -111,14 +111,14 @@ fn guard<M: Model>(
     if mask == 0 {
         return inst.error(
             func,
-            &format!("not provided ({})", state::not_provided(func)),
+            format!("not provided ({})", state::not_provided(func)),
         );
     }
     if mask & s as u16 == 0 {
         let states = state::allowed_states(func).join(", ");
         return inst.error(
             func,
-            &format!(
+            format!(
                 "not allowed in state {} (allowed in: {states}); the call was ignored",
                 s.name()
             ),
@@ -164,7 +164,7 @@ unsafe fn slice<'a, T>(
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(inst.error(func, &format!("{what} is NULL with n = {n}")));
+        return Err(inst.error(func, format!("{what} is NULL with n = {n}")));
     }
     // SAFETY: the importer passes an array of n elements (the standard's contract).
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -181,7 +181,7 @@ unsafe fn slice_mut<'a, T>(
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(inst.error(func, &format!("{what} is NULL with n = {n}")));
+        return Err(inst.error(func, format!("{what} is NULL with n = {n}")));
     }
     // SAFETY: as above, writable.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -197,13 +197,13 @@ unsafe fn strings<'a>(
     let mut out = Vec::with_capacity(ptrs.len());
     for (i, p) in ptrs.iter().enumerate() {
         if p.is_null() {
-            return Err(inst.error(func, &format!("{what}[{i}] is NULL")));
+            return Err(inst.error(func, format!("{what}[{i}] is NULL")));
         }
         // SAFETY: a non-null fmi3String is a NUL-terminated C string that
         // outlives the call.
         match unsafe { CStr::from_ptr(*p) }.to_str() {
             Ok(s) => out.push(s),
-            Err(_) => return Err(inst.error(func, &format!("{what}[{i}] is not UTF-8"))),
+            Err(_) => return Err(inst.error(func, format!("{what}[{i}] is not UTF-8"))),
         }
     }
     Ok(out)
@@ -218,7 +218,7 @@ unsafe fn write<T>(
     v: T,
 ) -> fmi3Status {
     if p.is_null() {
-        return inst.error(func, &format!("{what} is NULL"));
+        return inst.error(func, format!("{what} is NULL"));
     }
     // SAFETY: p points to the importer's variable of type T.
     unsafe { *p = v };
@@ -271,7 +271,7 @@ fn refuse<M: Model>(
     environment: fmi3InstanceEnvironment,
     log: fmi3LogMessageCallback,
     func: &str,
-    message: &str,
+    message: impl std::fmt::Display,
 ) -> fmi3Instance {
     Instance::<M>::new(Logger::new(environment, log, false, M::info()), None).error(func, message);
     std::ptr::null_mut()
@@ -858,7 +858,7 @@ pub unsafe fn fmi3SerializeFMUState<M: Model>(
             let n = bytes.len();
             return inst.error(
                 F,
-                &format!(
+                format!(
                     "size = {size}, but the state takes {n} bytes (see fmi3SerializedFMUStateSize)"
                 ),
             );
@@ -885,7 +885,7 @@ pub unsafe fn fmi3DeserializeFMUState<M: Model>(
         let b = tri!(unsafe { slice(inst, F, "serializedState[]", bytes, size) });
         let data = match deserialize::<M>(b) {
             Ok(d) => d,
-            Err(e) => return inst.error(F, &format!("refused: {e}")),
+            Err(e) => return inst.error(F, format!("refused: {e}")),
         };
         // SAFETY: the importer's slot, checked inside.
         unsafe { store(inst, F, s, data, Some(b.to_vec())) }
@@ -936,7 +936,7 @@ pub unsafe fn fmi3DoStep<M: Model>(
             ("lastSuccessfulTime", last_successful_time.is_null()),
         ];
         if let Some((what, _)) = outs.iter().find(|(_, null)| *null) {
-            return inst.error(F, &format!("{what} is NULL"));
+            return inst.error(F, format!("{what} is NULL"));
         }
         let end = match inst.begin_step(t, h) {
             Ok(end) => end,

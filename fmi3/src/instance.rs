@@ -19,6 +19,7 @@ use crate::state::MachineState;
 use crate::types::*;
 pub use fmi_unit::model::{Log, Model, START_VALUES_FILE, StartValue, Status, StepOutcome};
 use fmi_unit::snapshot::Envelope;
+use fmi_unit::{Refusal, SnapshotError};
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
 
@@ -257,7 +258,7 @@ impl<M: Model> Instance<M> {
         };
         for (n, line) in fmi_unit::start_values(M::info(), &text) {
             let problem = match line {
-                Err(e) => Some(e),
+                Err(e) => Some(e.to_string()),
                 Ok((v, value)) => {
                     let ok = match value {
                         StartValue::Real(x) => self.set_float64("start values", &[v.vr], &[x]),
@@ -266,14 +267,19 @@ impl<M: Model> Instance<M> {
                         }
                         StartValue::String(x) => self.set_strings("start values", &[v.vr], &[x]),
                     };
-                    (ok != fmi3Status::fmi3OK)
-                        .then(|| format!("{} = {value:?} was refused", v.name))
+                    (ok != fmi3Status::fmi3OK).then(|| {
+                        Refusal::StartValue {
+                            name: v.name,
+                            value: format!("{value:?}"),
+                        }
+                        .to_string()
+                    })
                 }
             };
             if let Some(p) = problem {
                 self.warning(
                     "fmi3InstantiateCoSimulation",
-                    &format!("{}, line {n}: {p}; ignored", path.display()),
+                    format!("{}, line {n}: {p}; ignored", path.display()),
                 );
             }
         }
@@ -287,14 +293,14 @@ impl<M: Model> Instance<M> {
     }
 
     /// Logs an error of function `func` (category `logStatusError`).
-    pub fn error(&self, func: &str, message: &str) -> fmi3Status {
+    pub fn error(&self, func: &str, message: impl std::fmt::Display) -> fmi3Status {
         self.log()
             .log(Status::Error, LOG_ERROR, &format!("{func}: {message}"));
         fmi3Status::fmi3Error
     }
 
     /// Logs a warning of function `func` (category `logStatusWarning`).
-    pub fn warning(&self, func: &str, message: &str) {
+    pub fn warning(&self, func: &str, message: impl std::fmt::Display) {
         self.log()
             .log(Status::Warning, LOG_WARNING, &format!("{func}: {message}"));
     }
@@ -316,40 +322,38 @@ impl<M: Model> Instance<M> {
     }
 
     /// What `vr` names, accessed as `ty`, or a message saying what is wrong.
-    fn lookup(&self, ty: Type3, vr: u32) -> Result<Entry, String> {
+    fn lookup(&self, ty: Type3, vr: u32) -> Result<Entry, Refusal> {
         let info = M::info();
         let e = self
             .index
             .get(vr as usize)
             .copied()
             .flatten()
-            .ok_or_else(|| {
-                format!(
-                    "value reference {vr} is no variable of {}",
-                    info.model_identifier
-                )
+            .ok_or(Refusal::NoVariable {
+                vr,
+                unit: info.model_identifier,
             })?;
         if e.type3() == ty {
             Ok(e)
         } else {
-            Err(format!(
-                "value reference {vr} is '{}', a {}, not a {}",
-                e.name(),
-                e.type3().name(),
-                ty.name()
-            ))
+            Err(Refusal::WrongType {
+                vr,
+                name: e.name(),
+                is: e.type3().name(),
+                asked: ty.name(),
+            })
         }
     }
 
     /// The scalar variable for `vr` (`None` for `time`) accessed as `ty`.
-    fn scalar(&self, ty: Type3, vr: u32) -> Result<Option<&'static Variable>, String> {
+    fn scalar(&self, ty: Type3, vr: u32) -> Result<Option<&'static Variable>, Refusal> {
         match self.lookup(ty, vr)? {
             Entry::Scalar(v) => Ok(Some(v)),
             Entry::Time => Ok(None),
-            e => Err(format!(
-                "'{}' is an array: read it with fmi3GetFloat64",
-                e.name()
-            )),
+            e => Err(Refusal::Array {
+                name: e.name(),
+                getter: "fmi3GetFloat64",
+            }),
         }
     }
 
@@ -369,7 +373,7 @@ impl<M: Model> Instance<M> {
         } else {
             Err(self.error(
                 func,
-                &format!(
+                format!(
                     "nValues = {n_values}, but the {} value references take {} values (all are scalars)",
                     vrs.len(),
                     vrs.len()
@@ -423,7 +427,7 @@ impl<M: Model> Instance<M> {
             };
             return Err(self.error(
                 func,
-                &format!(
+                format!(
                     "nValues = {n_values}, but the {} value references take {total} values ({detail})",
                     vrs.len()
                 ),
@@ -488,7 +492,7 @@ impl<M: Model> Instance<M> {
             if s != MachineState::ConfigurationMode {
                 return self.error(
                     func,
-                    &format!(
+                    format!(
                         "'{}' is a structural parameter: it can be set only in configuration mode (fmi3EnterConfigurationMode after instantiation; the instance is in state {})",
                         d.name,
                         s.name()
@@ -498,7 +502,7 @@ impl<M: Model> Instance<M> {
             if !(d.min..=d.max).contains(x) {
                 return self.error(
                     func,
-                    &format!("{} = {x} is outside [{}, {}]", d.name, d.min, d.max),
+                    format!("{} = {x} is outside [{}, {}]", d.name, d.min, d.max),
                 );
             }
             dims.push(d.vr);
@@ -539,12 +543,12 @@ impl<M: Model> Instance<M> {
             None => fmi3Status::fmi3OK,
             Some(vr) => {
                 let what = match self.lookup(Type3::Other(ty), *vr) {
-                    Err(e) => e,
+                    Err(e) => e.to_string(),
                     Ok(_) => format!("value reference {vr} is not a {ty}"),
                 };
                 self.error(
                     func,
-                    &format!(
+                    format!(
                         "{what}: {} has no {ty} variable",
                         M::info().model_identifier
                     ),
@@ -580,12 +584,10 @@ impl<M: Model> Instance<M> {
     /// parameters in `instantiated` and `initializationMode`; inputs in every
     /// state that allows a set but `configurationMode` (only structural
     /// parameters are set there, and the unit has none yet); `time` never.
-    fn settable(&self, e: Entry) -> Result<(), String> {
+    fn settable(&self, e: Entry) -> Result<(), Refusal> {
         let s = self.data.state;
         let v = match e {
-            Entry::Time => {
-                return Err("'time' is the independent variable and cannot be set".into());
-            }
+            Entry::Time => return Err(Refusal::Time),
             Entry::Dimension(d) => unreachable!("{} is set by set_uint64", d.name),
             // Arrays are fixed parameters.
             Entry::Array(a) => &Variable {
@@ -605,37 +607,35 @@ impl<M: Model> Instance<M> {
         if s == MachineState::IntermediateUpdateMode
             && !M::info().intermediate_update.contains(&v.vr)
         {
-            return Err(format!(
-                "'{}' cannot be set during an intermediate update (only {:?} can)",
-                v.name,
-                M::info()
+            return Err(Refusal::NotIntermediate {
+                name: v.name,
+                allowed: M::info()
                     .intermediate_update
                     .iter()
                     .filter_map(|vr| M::info().variables.iter().find(|x| x.vr == *vr))
                     .map(|x| x.name)
-                    .collect::<Vec<_>>()
-            ));
+                    .collect(),
+            });
         }
         if matches!(
             s,
             MachineState::ConfigurationMode | MachineState::ReconfigurationMode
         ) {
-            return Err(format!(
-                "'{}' is not a structural parameter: in state {} only those can be set",
-                v.name,
-                s.name()
-            ));
+            return Err(Refusal::NotStructural {
+                name: v.name,
+                state: s.name(),
+            });
         }
         match v.causality {
-            Causality::Output => Err(format!("'{}' is an output and cannot be set", v.name)),
+            Causality::Output => Err(Refusal::Output(v.name)),
             Causality::Input => Ok(()),
             Causality::Parameter if v.variability == Variability::Fixed => match s {
                 MachineState::Instantiated | MachineState::InitializationMode => Ok(()),
-                _ => Err(format!(
-                    "'{}' is a fixed parameter: it can be set only before fmi3ExitInitializationMode (the instance is in state {})",
-                    v.name,
-                    s.name()
-                )),
+                _ => Err(Refusal::Fixed {
+                    name: v.name,
+                    until: "fmi3ExitInitializationMode",
+                    state: s.name(),
+                }),
             },
             Causality::Parameter => Ok(()),
         }
@@ -645,7 +645,7 @@ impl<M: Model> Instance<M> {
         for vr in vrs {
             let e = self.lookup(ty, *vr).map_err(|e| self.error(func, &e))?;
             if ty != Type3::Float64 && !matches!(e, Entry::Scalar(_)) {
-                return Err(self.error(func, &format!("'{}' is not a scalar", e.name())));
+                return Err(self.error(func, format!("'{}' is not a scalar", e.name())));
             }
             self.settable(e).map_err(|e| self.error(func, &e))?;
         }
@@ -746,8 +746,10 @@ impl<M: Model> Instance<M> {
         }
         for (vr, order) in vrs.iter().zip(orders) {
             let checked = match self.scalar(Type3::Float64, *vr) {
-                Ok(Some(v)) => fmi_unit::output_derivative(&self.data.model, v, *order),
-                Ok(None) => Err("'time' is not an output".to_string()),
+                Ok(Some(v)) => {
+                    fmi_unit::output_derivative(&self.data.model, v, *order).map_err(Refusal::from)
+                }
+                Ok(None) => Err(fmi_unit::DerivativeError::NotAnOutput("time").into()),
                 Err(e) => Err(e),
             };
             if let Err(e) = checked {
@@ -803,10 +805,10 @@ pub fn serialize<M: Model>(data: &Data<M>) -> Vec<u8> {
 
 /// Reads what [`serialize`] wrote; refuses truncated, corrupted, other-version,
 /// other-layer and other-unit byte strings with a message that says which.
-pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Data<M>, String> {
+pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Data<M>, SnapshotError> {
     let (e, model) = fmi_unit::snapshot::deserialize::<M>(MAGIC, bytes)?;
     Ok(Data {
-        state: MachineState::from_u8(e.state).ok_or("unknown machine state")?,
+        state: MachineState::from_u8(e.state).ok_or(SnapshotError::UnknownState(e.state))?,
         model,
         time: e.time,
         start_time: e.start_time,

@@ -5,6 +5,7 @@
 //! `fmi3_slave::description`), check value references and the set rules
 //! against it, and take the GUID (FMI 3.0's instantiation token) from it, so
 //! the binaries and the two XML files cannot disagree.
+use crate::error::DescriptionError;
 use sha2::{Digest, Sha256};
 use std::sync::OnceLock;
 
@@ -344,8 +345,9 @@ impl ModelInfo {
     /// not 0 (FMI 3.0's rules, stricter than 2.0's), every
     /// unit and enumeration a variable uses declared, and every start value
     /// of an enumeration one of its items. Each unit's tests call it.
-    pub fn check(&self) -> Result<(), String> {
-        let id = self.model_identifier;
+    pub fn check(&self) -> Result<(), DescriptionError> {
+        use DescriptionError as E;
+        let unit = self.model_identifier;
         let mut names: Vec<(&str, u32)> = self.variables.iter().map(|v| (v.name, v.vr)).collect();
         names.extend(self.dimensions.iter().map(|d| (d.name, d.vr)));
         names.extend(self.arrays.iter().map(|a| (a.name, a.vr)));
@@ -355,13 +357,15 @@ impl ModelInfo {
         for (i, a) in names.iter().enumerate() {
             for b in &names[i + 1..] {
                 if a.0 == b.0 {
-                    return Err(format!("{id}: two variables are called {}", a.0));
+                    return Err(E::DuplicateName { unit, name: a.0 });
                 }
                 if a.1 == b.1 {
-                    return Err(format!(
-                        "{id}: {} and {} share the value reference {}",
-                        a.0, b.0, a.1
-                    ));
+                    return Err(E::SharedValueReference {
+                        unit,
+                        a: a.0,
+                        b: b.0,
+                        vr: a.1,
+                    });
                 }
             }
         }
@@ -371,66 +375,83 @@ impl ModelInfo {
                 .iter()
                 .any(|v| v.vr == *vr && v.causality == Causality::Input)
             {
-                return Err(format!(
-                    "{id}: value reference {vr} is set in intermediate updates but is no input"
-                ));
+                return Err(E::IntermediateNotInput { unit, vr: *vr });
             }
         }
         for a in self.arrays {
             let Some(d) = self.dimensions.iter().find(|d| d.vr == a.dimension) else {
-                return Err(format!("{id}: {} has no dimension {}", a.name, a.dimension));
+                return Err(E::NoDimension {
+                    unit,
+                    array: a.name,
+                    dimension: a.dimension,
+                });
             };
             if !(d.min..=d.max).contains(&d.start) {
-                return Err(format!(
-                    "{id}: {} starts outside [{}, {}]",
-                    d.name, d.min, d.max
-                ));
+                return Err(E::DimensionStart {
+                    unit,
+                    name: d.name,
+                    min: d.min,
+                    max: d.max,
+                });
             }
             if a.start.len() as u64 != d.start {
-                return Err(format!(
-                    "{id}: {} starts with {} values, {} = {}",
-                    a.name,
-                    a.start.len(),
-                    d.name,
-                    d.start
-                ));
+                return Err(E::ArrayStart {
+                    unit,
+                    array: a.name,
+                    len: a.start.len(),
+                    dimension: d.name,
+                    start: d.start,
+                });
             }
             if let Some(u) = a.unit
                 && !self.units.iter().any(|x| x.name == u)
             {
-                return Err(format!("{id}: {} has the undeclared unit {u}", a.name));
+                return Err(E::UndeclaredUnit {
+                    unit,
+                    variable: a.name,
+                    si: u,
+                });
             }
         }
         for c in [LOG_ERROR, LOG_WARNING, LOG_DISCARD] {
             if !self.log_categories.iter().any(|(n, _)| *n == c) {
-                return Err(format!("{id}: the log category {c} is not declared"));
+                return Err(E::MissingCategory { unit, category: c });
             }
         }
         for a in self.variables {
             if a.vr == 0 {
-                return Err(format!(
-                    "{id}: {} has the value reference 0, kept for FMI 3.0's independent variable (time)",
-                    a.name
-                ));
+                return Err(E::ValueReferenceZero {
+                    unit,
+                    variable: a.name,
+                });
             }
             match a.kind {
                 Kind::Real { unit: Some(u), .. } if !self.units.iter().any(|x| x.name == u) => {
-                    return Err(format!("{id}: {} has the undeclared unit {u}", a.name));
+                    return Err(E::UndeclaredUnit {
+                        unit,
+                        variable: a.name,
+                        si: u,
+                    });
                 }
                 Kind::Enumeration {
                     declared_type,
                     start,
                 } => {
                     let Some(e) = self.enumerations.iter().find(|e| e.name == declared_type) else {
-                        return Err(format!(
-                            "{id}: {} has the undeclared type {declared_type}",
-                            a.name
-                        ));
+                        return Err(E::UndeclaredType {
+                            unit,
+                            variable: a.name,
+                            declared_type,
+                        });
                     };
                     if let Some(s) = start
                         && !e.items.iter().any(|(_, v, _)| *v == s)
                     {
-                        return Err(format!("{id}: {} starts at {s}, not an item", a.name));
+                        return Err(E::StartNotAnItem {
+                            unit,
+                            variable: a.name,
+                            start: s,
+                        });
                     }
                 }
                 _ => {}

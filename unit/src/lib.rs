@@ -13,12 +13,16 @@
 
 pub mod access;
 pub mod description;
+pub mod error;
 pub mod machine;
 pub mod model;
 pub mod snapshot;
 pub mod xml;
 
 pub use description::ModelInfo;
+pub use error::{
+    DerivativeError, DescriptionError, ExperimentError, Refusal, SnapshotError, StartValueError,
+};
 pub use model::{
     Categories, Log, Model, START_VALUES_FILE, StartValue, Status, StepOutcome, check_experiment,
     output_derivative, start_values,

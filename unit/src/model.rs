@@ -4,6 +4,7 @@
 //! references, types, the state machine and the set rules, then call these.
 
 use crate::description::{Causality, Kind, ModelInfo, Variable};
+use crate::error::{DerivativeError, ExperimentError, StartValueError};
 use std::path::Path;
 
 /// A file in the resources folder whose `name = value` lines replace start values.
@@ -84,7 +85,10 @@ pub trait Model: Clone + Send + 'static {
         start_time: f64,
         resources: Option<&Path>,
         log: &impl Log,
-    ) -> Result<(), String>;
+    ) -> Result<(), Self::Error>;
+    /// Why the model refuses its parameters, its files or a saved state:
+    /// the message names the variable or file at fault (the layers log it).
+    type Error: std::error::Error + Send + Sync + 'static;
     /// Advances from `t` (the instance's current time) by `h`.
     fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome;
     /// What a step changes (the solver's state and the inputs a step may
@@ -143,7 +147,7 @@ pub trait Model: Clone + Send + 'static {
     /// The model's part of a serialized snapshot.
     fn to_bytes(&self) -> Vec<u8>;
     /// The inverse of [`Model::to_bytes`]; refuses what it did not write.
-    fn from_bytes(bytes: &[u8]) -> Result<Self, String>;
+    fn from_bytes(bytes: &[u8]) -> Result<Self, Self::Error>;
 }
 
 /// A start value of [`START_VALUES_FILE`], typed by its parameter.
@@ -158,7 +162,7 @@ pub enum StartValue<'a> {
 }
 
 /// One line of a [`START_VALUES_FILE`]: the parameter and its value, or why not.
-pub type StartLine<'a> = Result<(&'static Variable, StartValue<'a>), String>;
+pub type StartLine<'a> = Result<(&'static Variable, StartValue<'a>), StartValueError>;
 
 /// The `name = value` lines of a [`START_VALUES_FILE`] (blank lines and
 /// `#` comments skipped): for each, its line number (from 1) and the
@@ -166,16 +170,17 @@ pub type StartLine<'a> = Result<(&'static Variable, StartValue<'a>), String>;
 /// then sets each value through its own set rules.
 pub fn start_values<'a>(info: &'static ModelInfo, text: &'a str) -> Vec<(usize, StartLine<'a>)> {
     let one = |line: &'a str| -> StartLine<'a> {
-        let (name, value) = line
-            .split_once('=')
-            .ok_or_else(|| "expected 'name = value'".to_string())?;
+        let (name, value) = line.split_once('=').ok_or(StartValueError::Syntax)?;
         let (name, value) = (name.trim(), value.trim());
         let v = info
             .variables
             .iter()
             .find(|v| v.name == name && v.causality == Causality::Parameter)
-            .ok_or_else(|| format!("'{name}' is not a parameter"))?;
-        let bad = || format!("'{value}' is not a valid value of {name}");
+            .ok_or_else(|| StartValueError::NotAParameter(name.to_string()))?;
+        let bad = || StartValueError::Value {
+            name: v.name,
+            value: value.to_string(),
+        };
         let typed = match v.kind {
             Kind::Real { .. } => StartValue::Real(value.parse().map_err(|_| bad())?),
             Kind::Integer { .. } | Kind::Enumeration { .. } => {
@@ -256,14 +261,12 @@ impl Categories {
 
 /// The experiment's times, as both versions check them: a finite start, a
 /// stop (if any) not before it. Gives the reason to refuse.
-pub fn check_experiment(start: f64, stop: Option<f64>) -> Result<(), String> {
+pub fn check_experiment(start: f64, stop: Option<f64>) -> Result<(), ExperimentError> {
     if !start.is_finite() {
-        return Err(format!("startTime = {start} is not finite"));
+        return Err(ExperimentError::Start(start));
     }
     match stop {
-        Some(s) if s.is_nan() || s < start => {
-            Err(format!("stopTime = {s} is before startTime = {start}"))
-        }
+        Some(stop) if stop.is_nan() || stop < start => Err(ExperimentError::Stop { start, stop }),
         _ => Ok(()),
     }
 }
@@ -272,21 +275,23 @@ pub fn check_experiment(start: f64, stop: Option<f64>) -> Result<(), String> {
 /// importer cannot have it: `v` is no output, the order is outside 1 ..=
 /// the unit's `maxOutputDerivativeOrder`, or the model gives none for `v`.
 /// Both layers' output-derivative functions check each request with it.
-pub fn output_derivative<M: Model>(model: &M, v: &Variable, order: i32) -> Result<f64, String> {
+pub fn output_derivative<M: Model>(
+    model: &M,
+    v: &Variable,
+    order: i32,
+) -> Result<f64, DerivativeError> {
     let max = M::info().max_output_derivative_order;
     if v.causality != Causality::Output {
-        return Err(format!("'{}' is not an output", v.name));
+        return Err(DerivativeError::NotAnOutput(v.name));
     }
     if !(1..=max as i32).contains(&order) {
-        return Err(format!(
-            "order = {order} for '{}': this unit provides orders 1 to {max} (maxOutputDerivativeOrder)",
-            v.name
-        ));
+        return Err(DerivativeError::Order {
+            name: v.name,
+            order,
+            max,
+        });
     }
-    model.output_derivative(v.vr, order).ok_or_else(|| {
-        format!(
-            "no derivative of '{}' is available (this unit gives derivatives of the outputs its documentation lists, once initialized)",
-            v.name
-        )
-    })
+    model
+        .output_derivative(v.vr, order)
+        .ok_or(DerivativeError::Unavailable(v.name))
 }

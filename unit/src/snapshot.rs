@@ -3,6 +3,7 @@
 //! machine state (as the layer's byte), the times. Each layer passes its own
 //! magic bytes, so a state of one FMI version is refused by the other.
 
+use crate::error::SnapshotError;
 use crate::model::Model;
 
 /// The layer's part of a state.
@@ -66,47 +67,47 @@ struct Reader<'a> {
 }
 
 impl<'a> Reader<'a> {
-    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], SnapshotError> {
         let end = self
             .at
             .checked_add(n)
             .filter(|e| *e <= self.b.len())
-            .ok_or_else(|| {
-                format!(
-                    "truncated: {} bytes where at least {} are needed",
-                    self.b.len(),
-                    self.at.saturating_add(n)
-                )
+            .ok_or_else(|| SnapshotError::Truncated {
+                len: self.b.len(),
+                needed: self.at.saturating_add(n),
             })?;
         let s = &self.b[self.at..end];
         self.at = end;
         Ok(s)
     }
-    fn u16(&mut self) -> Result<u16, String> {
+    fn u16(&mut self) -> Result<u16, SnapshotError> {
         Ok(u16::from_le_bytes(
             self.take(2)?.try_into().expect("2 bytes"),
         ))
     }
-    fn u32(&mut self) -> Result<u32, String> {
+    fn u32(&mut self) -> Result<u32, SnapshotError> {
         Ok(u32::from_le_bytes(
             self.take(4)?.try_into().expect("4 bytes"),
         ))
     }
-    fn f64(&mut self) -> Result<f64, String> {
+    fn f64(&mut self) -> Result<f64, SnapshotError> {
         Ok(f64::from_le_bytes(
             self.take(8)?.try_into().expect("8 bytes"),
         ))
     }
-    fn str(&mut self) -> Result<&'a str, String> {
+    fn str(&mut self) -> Result<&'a str, SnapshotError> {
         let n = self.u16()? as usize;
-        std::str::from_utf8(self.take(n)?).map_err(|_| "a name is not UTF-8".to_string())
+        std::str::from_utf8(self.take(n)?).map_err(|_| SnapshotError::NotUtf8)
     }
 }
 
 /// Reads what [`serialize`] wrote with the same `magic`; refuses truncated,
 /// corrupted, other-version, other-layer and other-unit byte strings with a
 /// message that says which.
-pub fn deserialize<M: Model>(magic: &[u8; 8], bytes: &[u8]) -> Result<(Envelope, M), String> {
+pub fn deserialize<M: Model>(
+    magic: &[u8; 8],
+    bytes: &[u8],
+) -> Result<(Envelope, M), SnapshotError> {
     let info = M::info();
     if bytes.len() < magic.len() || &bytes[..magic.len()] != magic {
         let other =
@@ -118,9 +119,7 @@ pub fn deserialize<M: Model>(magic: &[u8; 8], bytes: &[u8]) -> Result<(Envelope,
             } else {
                 String::new()
             };
-        return Err(format!(
-            "not a serialized FMU state of this layer (bad magic bytes){other}"
-        ));
+        return Err(SnapshotError::Magic { other });
     }
     let mut r = Reader {
         b: bytes,
@@ -128,9 +127,7 @@ pub fn deserialize<M: Model>(magic: &[u8; 8], bytes: &[u8]) -> Result<(Envelope,
     };
     let version = r.u32()?;
     if version != SNAPSHOT_VERSION {
-        return Err(format!(
-            "serialized with format version {version}; this unit reads version {SNAPSHOT_VERSION}"
-        ));
+        return Err(SnapshotError::Version(version));
     }
     let total = r.u32()? as usize;
     if bytes.len() != total {
@@ -139,14 +136,15 @@ pub fn deserialize<M: Model>(magic: &[u8; 8], bytes: &[u8]) -> Result<(Envelope,
         } else {
             "too long"
         };
-        return Err(format!(
-            "{what}: {} bytes where the header says {total}",
-            bytes.len()
-        ));
+        return Err(SnapshotError::Length {
+            what,
+            len: bytes.len(),
+            total,
+        });
     }
     let (body, crc) = bytes.split_at(bytes.len() - 4);
     if crc32fast::hash(body).to_le_bytes() != crc {
-        return Err("corrupted: the CRC-32 checksum does not match".into());
+        return Err(SnapshotError::Checksum);
     }
     let mut r = Reader {
         b: body,
@@ -154,17 +152,17 @@ pub fn deserialize<M: Model>(magic: &[u8; 8], bytes: &[u8]) -> Result<(Envelope,
     };
     let id = r.str()?;
     if id != info.model_identifier {
-        return Err(format!(
-            "the state belongs to '{id}', not to '{}'",
-            info.model_identifier
-        ));
+        return Err(SnapshotError::OtherUnit {
+            found: id.to_string(),
+            expected: info.model_identifier,
+        });
     }
     let guid = r.str()?;
     if guid != info.guid() {
-        return Err(format!(
-            "the state was written by a unit with GUID {guid}; this one is {}",
-            info.guid()
-        ));
+        return Err(SnapshotError::OtherBuild {
+            found: guid.to_string(),
+            expected: info.guid(),
+        });
     }
     let state = r.take(1)?[0];
     let (time, start_time, stop, last) = (r.f64()?, r.f64()?, r.f64()?, r.f64()?);
@@ -172,10 +170,7 @@ pub fn deserialize<M: Model>(magic: &[u8; 8], bytes: &[u8]) -> Result<(Envelope,
     let n = r.u32()? as usize;
     let model_bytes = r.take(n)?;
     if r.at != body.len() {
-        return Err(format!(
-            "{} unexpected bytes after the state",
-            body.len() - r.at
-        ));
+        return Err(SnapshotError::Trailing(body.len() - r.at));
     }
     Ok((
         Envelope {
@@ -185,6 +180,6 @@ pub fn deserialize<M: Model>(magic: &[u8; 8], bytes: &[u8]) -> Result<(Envelope,
             stop_time: has_stop.then_some(stop),
             last_successful_time: last,
         },
-        M::from_bytes(model_bytes)?,
+        M::from_bytes(model_bytes).map_err(|e| SnapshotError::Model(Box::new(e)))?,
     ))
 }

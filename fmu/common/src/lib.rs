@@ -6,6 +6,10 @@
 //! serialized state.
 #![forbid(unsafe_code)]
 
+mod error;
+
+pub use error::RocketError;
+
 use fmi_unit::description::{
     ArrayVariable, Causality::*, Dimension, Enumeration, Kind, Unit, Variability::*, Variable,
 };
@@ -13,7 +17,7 @@ use rocket_guidance::atmosphere::Atmosphere;
 use rocket_guidance::params::{
     self, ATMOSPHERE, Param, Parameters, REAL, Scope, TABLES, TableParam,
 };
-use rocket_guidance::tables::{self, AeroTable, MassTable, PathTable, Table};
+use rocket_guidance::tables::{self, AeroTable, MassTable, PathTable, Table, TableError};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -311,13 +315,14 @@ impl Default for AeroArrays {
 impl AeroArrays {
     /// The table they make, checked as a file would be; errors name the
     /// array variable.
-    pub fn table(&self) -> Result<AeroTable, String> {
+    pub fn table(&self) -> Result<AeroTable, RocketError> {
         for (c, a) in self.columns.iter().zip(&AERO_ARRAYS) {
-            if let Some(i) = c.iter().position(|x| x.is_nan()) {
-                return Err(format!(
-                    "{}[{i}] is not set: after aero.n = {} each aero.* array needs all its values",
-                    a.name, self.n
-                ));
+            if let Some(index) = c.iter().position(|x| x.is_nan()) {
+                return Err(RocketError::ArrayValueUnset {
+                    array: a.name,
+                    index,
+                    n: self.n,
+                });
             }
         }
         let rows = (0..self.n as usize)
@@ -327,7 +332,7 @@ impl AeroArrays {
             source: "the aero.* arrays".to_string(),
             rows,
         };
-        tables::check_aero(&t).map_err(|e| e.to_string())?;
+        tables::check_aero(&t).map_err(RocketError::Arrays)?;
         Ok(t)
     }
 }
@@ -463,22 +468,25 @@ impl Rocket {
     /// Loads both tables (relative paths against `resources`; the
     /// aerodynamic table from the `aero.*` arrays once they are set);
     /// errors name the parameter, the file and the problem.
-    pub fn load_tables(&self, resources: Option<&Path>) -> Result<(AeroTable, MassTable), String> {
+    pub fn load_tables(
+        &self,
+        resources: Option<&Path>,
+    ) -> Result<(AeroTable, MassTable), RocketError> {
         let (a, m) = (&params::AERO_TABLE, &params::MASS_TABLE);
         let aero = if self.aero.used {
             self.aero.table()?
         } else {
             tables::load_aero(&resolve(resources, a.name, self.table(a))?)
-                .map_err(|e| format!("{}: {e}", a.name))?
+                .map_err(table_error(a))?
         };
         let mass = tables::load_mass(&resolve(resources, m.name, self.table(m))?)
-            .map_err(|e| format!("{}: {e}", m.name))?;
+            .map_err(table_error(m))?;
         Ok((aero, mass))
     }
 
     /// Loads the three tables (the path only if one is given: empty is the
     /// straight line).
-    pub fn load(&self, resources: Option<&Path>) -> Result<Tables, String> {
+    pub fn load(&self, resources: Option<&Path>) -> Result<Tables, RocketError> {
         let (aero, mass) = self.load_tables(resources)?;
         let p = &params::PATH_TABLE;
         let path = if self.table(p).is_empty() {
@@ -486,7 +494,7 @@ impl Rocket {
         } else {
             Some(
                 tables::load_path(&resolve(resources, p.name, self.table(p))?)
-                    .map_err(|e| format!("{}: {e}", p.name))?,
+                    .map_err(table_error(p))?,
             )
         };
         Ok(Tables { aero, mass, path })
@@ -494,15 +502,22 @@ impl Rocket {
 
     /// The model of these parameters on the given tables; errors name the
     /// parameter or the table.
-    pub fn build(&self, t: &Tables) -> Result<rocket_guidance::model::Model, String> {
+    pub fn build(&self, t: &Tables) -> Result<rocket_guidance::model::Model, RocketError> {
         let path = match &t.path {
             None => rocket_guidance::path::Path::line(self.params.launch.theta),
             Some(t) => rocket_guidance::path::Path::from_table(t)
-                .map_err(|e| format!("{}: {e}", params::PATH_TABLE.name))?,
+                .map_err(table_error(&params::PATH_TABLE))?,
         };
-        self.params
-            .build_on(&t.aero, &t.mass, path)
-            .map_err(|e| e.to_string())
+        Ok(self.params.build_on(&t.aero, &t.mass, path)?)
+    }
+}
+
+/// The error of a table file that does not load: the parameter's name
+/// before the table's own message.
+fn table_error(t: &'static TableParam) -> impl Fn(TableError) -> RocketError {
+    |source| RocketError::Table {
+        name: t.name,
+        source,
     }
 }
 
@@ -537,7 +552,7 @@ impl Tables {
 
     /// From plain data, each table checked as a file would be (a state from
     /// outside is untrusted input).
-    pub fn restore(t: SavedTables) -> Result<Self, String> {
+    pub fn restore(t: SavedTables) -> Result<Self, RocketError> {
         Ok(Tables {
             aero: aero_in(t.aero)?,
             mass: mass_in(t.mass)?,
@@ -556,19 +571,24 @@ impl Tables {
 }
 
 /// A table path: absolute as given, relative to the resources directory otherwise.
-pub fn resolve(resources: Option<&Path>, name: &str, path: &str) -> Result<PathBuf, String> {
+pub fn resolve(
+    resources: Option<&Path>,
+    name: &'static str,
+    path: &str,
+) -> Result<PathBuf, RocketError> {
     let p = Path::new(path);
     if path.is_empty() {
-        return Err(format!("{name} is empty: give a table file path"));
+        return Err(RocketError::EmptyTable { name });
     }
     if p.is_absolute() {
         return Ok(p.to_path_buf());
     }
     match resources {
         Some(r) => Ok(r.join(p)),
-        None => Err(format!(
-            "{name} = '{path}' is relative, but the importer gave no resource location to resolve it against"
-        )),
+        None => Err(RocketError::RelativeTable {
+            name,
+            path: path.to_string(),
+        }),
     }
 }
 
@@ -582,32 +602,37 @@ pub fn table_out<const N: usize>(t: &Table<N>) -> (String, Vec<Vec<f64>>) {
 
 /// The inverse of [`table_out`] for an aerodynamic table, checked as a file
 /// would be (a state from outside is untrusted input).
-pub fn aero_in(t: (String, Vec<Vec<f64>>)) -> Result<AeroTable, String> {
+pub fn aero_in(t: (String, Vec<Vec<f64>>)) -> Result<AeroTable, RocketError> {
     let t = table_in(t)?;
-    tables::check_aero(&t).map_err(|e| format!("the saved aerodynamic table is invalid: {e}"))?;
+    tables::check_aero(&t).map_err(saved("aerodynamic"))?;
     Ok(t)
 }
 
+/// The error of a saved table the rules refuse.
+fn saved(kind: &'static str) -> impl Fn(TableError) -> RocketError {
+    move |source| RocketError::SavedTable { kind, source }
+}
+
 /// The inverse of [`table_out`] for a path table, checked as a file would be.
-pub fn path_in(t: (String, Vec<Vec<f64>>)) -> Result<PathTable, String> {
+pub fn path_in(t: (String, Vec<Vec<f64>>)) -> Result<PathTable, RocketError> {
     let t = table_in(t)?;
-    tables::check_path(&t).map_err(|e| format!("the saved path table is invalid: {e}"))?;
+    tables::check_path(&t).map_err(saved("path"))?;
     Ok(t)
 }
 
 /// The inverse of [`table_out`] for a mass table, checked as a file would be.
-pub fn mass_in(t: (String, Vec<Vec<f64>>)) -> Result<MassTable, String> {
+pub fn mass_in(t: (String, Vec<Vec<f64>>)) -> Result<MassTable, RocketError> {
     let t = table_in(t)?;
-    tables::check_mass(&t).map_err(|e| format!("the saved mass table is invalid: {e}"))?;
+    tables::check_mass(&t).map_err(saved("mass"))?;
     Ok(t)
 }
 
-fn table_in<const N: usize>((source, rows): (String, Vec<Vec<f64>>)) -> Result<Table<N>, String> {
+fn table_in<const N: usize>(
+    (source, rows): (String, Vec<Vec<f64>>),
+) -> Result<Table<N>, RocketError> {
     let rows = rows
         .into_iter()
-        .map(|r| {
-            <[f64; N]>::try_from(r).map_err(|_| format!("a row of {source} has the wrong width"))
-        })
+        .map(|r| <[f64; N]>::try_from(r).map_err(|_| RocketError::SavedRowWidth(source.clone())))
         .collect::<Result<Vec<_>, _>>()?;
     Ok(Table { source, rows })
 }
@@ -626,14 +651,10 @@ pub fn encode<T: Serialize>(value: &T) -> Vec<u8> {
 
 /// The inverse of [`encode`]; refuses bytes that do not decode, or that
 /// decode with bytes left over.
-pub fn decode<'a, T: Deserialize<'a>>(bytes: &'a [u8]) -> Result<T, String> {
-    let (value, rest) = postcard::take_from_bytes(bytes)
-        .map_err(|e| format!("the model state does not decode: {e}"))?;
+pub fn decode<'a, T: Deserialize<'a>>(bytes: &'a [u8]) -> Result<T, RocketError> {
+    let (value, rest) = postcard::take_from_bytes(bytes)?;
     if !rest.is_empty() {
-        return Err(format!(
-            "the model state has {} unexpected bytes at its end",
-            rest.len()
-        ));
+        return Err(RocketError::TrailingBytes(rest.len()));
     }
     Ok(value)
 }
@@ -668,7 +689,7 @@ mod tests {
         let mut r = Rocket::default();
         assert!(r.set_dimension(AERO_N_VR, 5));
         assert!(r.aero.used);
-        let e = r.aero.table().unwrap_err();
+        let e = r.aero.table().unwrap_err().to_string();
         assert!(
             e.contains("aero.mach[0] is not set") && e.contains("aero.n = 5"),
             "{e}"
@@ -678,7 +699,7 @@ mod tests {
         }
         assert!(r.aero.table().is_ok());
         assert!(r.set_real_array(AERO_ARRAY_VR, &[0.0, 2.0, 1.0, 3.0, 4.0]));
-        let e = r.aero.table().unwrap_err();
+        let e = r.aero.table().unwrap_err().to_string();
         assert!(e.contains("the aero.* arrays") && e.contains("mach"), "{e}");
         assert!(!r.set_real_array(AERO_ARRAY_VR + 9, &[]));
         assert!(!r.set_dimension(AERO_N_VR + 1, 5));
@@ -771,6 +792,7 @@ mod tests {
         assert!(
             decode::<Rocket>(&longer)
                 .unwrap_err()
+                .to_string()
                 .contains("1 unexpected bytes")
         );
         assert!(decode::<Rocket>(&b[..b.len() - 3]).is_err());

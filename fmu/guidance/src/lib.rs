@@ -32,7 +32,8 @@ mod variables;
 
 use fmi_unit::{Log, Model, Status, StepOutcome};
 pub use rocket_fmu_common::bundled_tables;
-use rocket_fmu_common::{Rocket, SavedTables, Tables, decode, encode};
+use rocket_fmu_common::{Rocket, RocketError, SavedTables, Tables, decode, encode};
+use rocket_guidance::error::{InvalidParameter, ParameterValue};
 use rocket_guidance::guidance::hold::Hold;
 use rocket_guidance::guidance::steer::{LineFeedback, Measurement};
 use rocket_guidance::guidance::{Guidance, Impulse, ImpulseMeter, State};
@@ -203,11 +204,10 @@ impl RocketGuidance {
     }
 
     /// The solver on the parameters and the given tables.
-    fn new_solver(&self, tables: &Tables) -> Result<Guidance, String> {
+    fn new_solver(&self, tables: &Tables) -> Result<Guidance, RocketError> {
         let rocket = &self.settings.rocket;
         let model = rocket.build(tables)?;
-        Guidance::new(Arc::new(model), rocket.params.solver)
-            .map_err(|e| format!("initial incidence: {e}"))
+        Guidance::new(Arc::new(model), rocket.params.solver).map_err(RocketError::InitialIncidence)
     }
 
     /// An output of the current point (`before`: its value before the end
@@ -251,7 +251,7 @@ impl RocketGuidance {
         })
     }
 
-    fn build(&self, start_time: f64, resources: Option<&Path>) -> Result<Run, String> {
+    fn build(&self, start_time: f64, resources: Option<&Path>) -> Result<Run, RocketError> {
         let tables = self.settings.rocket.load(resources)?;
         let mut run = Run {
             solver: self.new_solver(&tables)?,
@@ -439,18 +439,17 @@ impl Model for RocketGuidance {
         start_time: f64,
         resources: Option<&Path>,
         log: &impl Log,
-    ) -> Result<(), String> {
+    ) -> Result<(), RocketError> {
         let hold_step = self.settings.hold_step;
         if !(hold_step.is_finite() && hold_step >= 0.0) {
-            return Err(format!(
-                "parameter holdStep = {hold_step} is invalid: expected a finite step >= 0 s (0: the last communication step's size)",
-            ));
+            return Err(InvalidParameter {
+                name: "holdStep",
+                value: ParameterValue::Real(hold_step),
+                expected: "a finite step >= 0 s (0: the last communication step's size)".into(),
+            }
+            .into());
         }
-        self.settings
-            .feedback
-            .design
-            .validate()
-            .map_err(|e| format!("parameter {e}"))?;
+        self.settings.feedback.design.validate()?;
         let run = self.build(start_time, resources)?;
         if log.enabled("logSolver") {
             let s = run.solver.current();
@@ -579,7 +578,9 @@ impl Model for RocketGuidance {
         encode(&saved)
     }
 
-    fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
+    type Error = RocketError;
+
+    fn from_bytes(bytes: &[u8]) -> Result<Self, RocketError> {
         let saved: Saved = decode(bytes)?;
         let mut m = RocketGuidance {
             settings: saved.settings,
@@ -589,8 +590,8 @@ impl Model for RocketGuidance {
             let tables = Tables::restore(r.tables)?;
             let mut solver = m
                 .new_solver(&tables)
-                .map_err(|e| format!("the saved parameters are invalid: {e}"))?;
-            solver.restore(r.state).map_err(|e| e.to_string())?;
+                .map_err(|e| RocketError::SavedParameters(Box::new(e)))?;
+            solver.restore(r.state).map_err(RocketError::SavedState)?;
             m.run = Some(Run {
                 solver,
                 tables: Arc::new(tables),

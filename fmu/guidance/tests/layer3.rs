@@ -100,7 +100,7 @@ impl Model for Fake {
         _: f64,
         _: Option<&Path>,
         _: &impl Log,
-    ) -> Result<(), String> {
+    ) -> Result<(), Self::Error> {
         Ok(())
     }
     fn intermediate_points(&self, t: f64, h: f64) -> Vec<f64> {
@@ -127,7 +127,8 @@ impl Model for Fake {
     fn to_bytes(&self) -> Vec<u8> {
         Vec::new()
     }
-    fn from_bytes(_: &[u8]) -> Result<Self, String> {
+    type Error = std::convert::Infallible;
+    fn from_bytes(_: &[u8]) -> Result<Self, Self::Error> {
         Ok(Fake::default())
     }
 }

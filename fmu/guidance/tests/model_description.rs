@@ -108,13 +108,19 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
     INFO.check().unwrap();
     let mut no_discard = INFO.clone();
     no_discard.log_categories = &[("logStatusError", ""), ("logStatusWarning", "")];
-    assert!(no_discard.check().unwrap_err().contains("logStatusDiscard"));
+    assert!(
+        no_discard
+            .check()
+            .unwrap_err()
+            .to_string()
+            .contains("logStatusDiscard")
+    );
     let vars: &'static mut [fmi2_slave::description::Variable] =
         Box::leak(INFO.variables.to_vec().into_boxed_slice());
     vars[1].vr = vars[0].vr;
     let mut shared = INFO.clone();
     shared.variables = vars;
-    let e = shared.check().unwrap_err();
+    let e = shared.check().unwrap_err().to_string();
     assert!(e.contains("share the value reference 1"), "{e}");
     // Across types too (FMI 3.0's rule): a String on a Real's number.
     let vars: &'static mut [fmi2_slave::description::Variable] =
@@ -123,7 +129,7 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
     vars[string].vr = 1;
     let mut across = INFO.clone();
     across.variables = vars;
-    let e = across.check().unwrap_err();
+    let e = across.check().unwrap_err().to_string();
     assert!(
         e.contains("aeroTable") && e.contains("share the value reference 1"),
         "{e}"
@@ -133,13 +139,30 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
     vars[0].vr = 0;
     let mut zero = INFO.clone();
     zero.variables = vars;
-    assert!(zero.check().unwrap_err().contains("kept for FMI 3.0"));
+    assert!(
+        zero.check()
+            .unwrap_err()
+            .to_string()
+            .contains("kept for FMI 3.0")
+    );
     let mut no_units = INFO.clone();
     no_units.units = &[];
-    assert!(no_units.check().unwrap_err().contains("undeclared unit"));
+    assert!(
+        no_units
+            .check()
+            .unwrap_err()
+            .to_string()
+            .contains("undeclared unit")
+    );
     let mut no_enums = INFO.clone();
     no_enums.enumerations = &[];
-    assert!(no_enums.check().unwrap_err().contains("undeclared type"));
+    assert!(
+        no_enums
+            .check()
+            .unwrap_err()
+            .to_string()
+            .contains("undeclared type")
+    );
     // One variable wrong among the declared units and types.
     use fmi2_slave::description::Kind;
     let wrong = |name: &str, kind: Kind| {
@@ -148,7 +171,7 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
         vars.iter_mut().find(|v| v.name == name).unwrap().kind = kind;
         let mut info = INFO.clone();
         info.variables = vars;
-        info.check().unwrap_err()
+        info.check().unwrap_err().to_string()
     };
     let e = wrong(
         "T0",
@@ -313,13 +336,14 @@ fn the_check_covers_the_arrays() {
     assert!(
         info.check()
             .unwrap_err()
+            .to_string()
             .contains("aero.kD has no dimension 999")
     );
     info.arrays = arrays(&|a| a.start = &[1.0, 2.0]);
-    let e = info.check().unwrap_err();
+    let e = info.check().unwrap_err().to_string();
     assert!(e.contains("aero.kD starts with 2 values, aero.n = "), "{e}");
     info.arrays = arrays(&|a| a.vr = 1);
-    let e = info.check().unwrap_err();
+    let e = info.check().unwrap_err().to_string();
     assert!(
         e.contains("theta and aero.kD share the value reference 1"),
         "{e}"
@@ -328,6 +352,7 @@ fn the_check_covers_the_arrays() {
     assert!(
         info.check()
             .unwrap_err()
+            .to_string()
             .contains("aero.kD has the undeclared unit furlong")
     );
     info.arrays = arrays(&|a| a.unit = Some("rad"));
@@ -337,7 +362,7 @@ fn the_check_covers_the_arrays() {
     info.intermediate_update = &[rocket_guidance_fmu::vr::X_IN];
     assert!(info.check().is_ok());
     info.intermediate_update = &[rocket_guidance_fmu::vr::BETA];
-    let e = info.check().unwrap_err();
+    let e = info.check().unwrap_err().to_string();
     assert!(
         e.contains("value reference 31 is set in intermediate updates but is no input"),
         "{e}"
@@ -348,5 +373,10 @@ fn the_check_covers_the_arrays() {
     let d: &'static mut [Dimension] = Box::leak(INFO.dimensions.to_vec().into_boxed_slice());
     d[0].min = d[0].start + 1;
     info.dimensions = d;
-    assert!(info.check().unwrap_err().contains("aero.n starts outside"));
+    assert!(
+        info.check()
+            .unwrap_err()
+            .to_string()
+            .contains("aero.n starts outside")
+    );
 }

@@ -106,12 +106,16 @@ fn each_layer_reads_its_own_states_only() {
     let d = fmi3_slave::instance::deserialize::<RocketGuidance>(three).unwrap();
     assert_eq!(d.state, fmi3_slave::state::MachineState::StepMode);
     assert_eq!(d.time, 0.5);
-    let e = fmi3_slave::instance::deserialize::<RocketGuidance>(whole).unwrap_err();
+    let e = fmi3_slave::instance::deserialize::<RocketGuidance>(whole)
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("bad magic bytes") && e.contains("FMI2 layer"),
         "{e}"
     );
-    let e = deserialize::<RocketGuidance>(three).unwrap_err();
+    let e = deserialize::<RocketGuidance>(three)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("FMI3 layer"), "{e}");
 }
 

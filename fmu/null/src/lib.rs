@@ -65,6 +65,12 @@ pub static INFO: ModelInfo = ModelInfo {
     guid_cache: GuidCache::new(),
 };
 
+/// A saved state of another length than the unit's 16 bytes (the only
+/// thing NullUnit refuses).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("{0} bytes where 16 are expected")]
+pub struct StateLength(pub usize);
+
 /// The state: the input and the output.
 #[derive(Debug, Clone, Default)]
 pub struct NullUnit {
@@ -98,7 +104,7 @@ impl Model for NullUnit {
         _: f64,
         _: Option<&Path>,
         _: &impl Log,
-    ) -> Result<(), String> {
+    ) -> Result<(), StateLength> {
         Ok(())
     }
     fn do_step(&mut self, _: f64, _: f64, _: &impl Log) -> StepOutcome {
@@ -115,9 +121,11 @@ impl Model for NullUnit {
     fn to_bytes(&self) -> Vec<u8> {
         [self.u.to_le_bytes(), self.y.to_le_bytes()].concat()
     }
-    fn from_bytes(b: &[u8]) -> Result<Self, String> {
+    type Error = StateLength;
+
+    fn from_bytes(b: &[u8]) -> Result<Self, StateLength> {
         if b.len() != 16 {
-            return Err(format!("{} bytes where 16 are expected", b.len()));
+            return Err(StateLength(b.len()));
         }
         let f = |i: usize| f64::from_le_bytes(b[i..i + 8].try_into().expect("8 bytes"));
         Ok(NullUnit { u: f(0), y: f(8) })

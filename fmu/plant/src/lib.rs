@@ -36,8 +36,8 @@ const SCOPE: rocket_guidance::params::Scope = rocket_guidance::params::Scope::Bo
 use fmi_unit::description::{Enumeration, GuidCache, Kind, ModelInfo, Variable};
 use fmi_unit::{Log, Model, Status, StepOutcome};
 use rocket_fmu_common::{
-    ATMOSPHERE_ENUM, Rocket, SavedTables, Tables, UNITS, concat, decode, encode, input, of_unit,
-    output, param, parameter_count, parameters, real,
+    ATMOSPHERE_ENUM, Rocket, RocketError, SavedTables, Tables, UNITS, concat, decode, encode,
+    input, of_unit, output, param, parameter_count, parameters, real,
 };
 use rocket_guidance::guidance::Guidance;
 use rocket_guidance::params::{Scope, Unit};
@@ -247,16 +247,16 @@ impl RocketPlant {
         }
     }
 
-    fn build(&self, tables: Tables, start_time: f64) -> Result<Run, String> {
+    fn build(&self, tables: Tables, start_time: f64) -> Result<Run, RocketError> {
         let params = self.settings.rocket.params;
         let model = Arc::new(self.settings.rocket.build(&tables)?);
         // The nominal rocket's trimmed incidence at t = 0 (thrustFactor = 1).
         let alpha0 = Guidance::new(model.clone(), params.solver)
-            .map_err(|e| format!("initial incidence: {e}"))?
+            .map_err(RocketError::InitialIncidence)?
             .current()
             .alpha;
         let plant = Plant::new(model, self.settings.thrust_factor, params.solver.dt, alpha0)
-            .map_err(|e| e.to_string())?;
+            .map_err(RocketError::Model)?;
         Ok(Run {
             plant,
             tables: Arc::new(tables),
@@ -332,7 +332,7 @@ impl Model for RocketPlant {
         start_time: f64,
         resources: Option<&Path>,
         _log: &impl Log,
-    ) -> Result<(), String> {
+    ) -> Result<(), RocketError> {
         let tables = self.settings.rocket.load(resources)?;
         self.run = Some(self.build(tables, start_time)?);
         Ok(())
@@ -442,7 +442,9 @@ impl Model for RocketPlant {
         encode(&saved)
     }
 
-    fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
+    type Error = RocketError;
+
+    fn from_bytes(bytes: &[u8]) -> Result<Self, RocketError> {
         let s: Saved = decode(bytes)?;
         let mut m = RocketPlant {
             settings: s.settings,
@@ -450,7 +452,9 @@ impl Model for RocketPlant {
         };
         if let Some(r) = s.run {
             let mut run = m.build(Tables::restore(r.tables)?, r.start_time)?;
-            run.plant.restore(r.t, r.y).map_err(|e| e.to_string())?;
+            run.plant
+                .restore(r.t, r.y)
+                .map_err(RocketError::SavedState)?;
             m.run = Some(run);
         }
         Ok(m)
