@@ -328,7 +328,9 @@ def test_a_discarded_step_leaves_the_unit_as_before_the_call():
 
 def test_event_mode_is_refused_at_instantiation():
     """FMI 3.0 2.3: eventModeUsed may be fmi3True only if hasEventMode; the
-    units have none, so the instantiation fails with the reason logged."""
+    units have none, so the instantiation fails with the reason logged:
+    through ctypes (the status and the log) and through fmpy's FMU3Slave
+    (its instantiate raises, the message reaches its logger)."""
     for unit in UNITS:
         r = Raw(unit, event_mode_used=True)
         assert r.c is None
@@ -336,6 +338,18 @@ def test_event_mode_is_refused_at_instantiation():
         r = Raw(unit, early_return_allowed=True)
         assert r.c is not None
         r.free()
+    u = rocketsim.Unit(FMI3["RocketGuidance"], "e")  # loaded and instantiated as the harness does
+    log = []
+    here = os.getcwd()
+    slave = type(u.fmu)(guid=u.md.guid, unzipDirectory=u.dir, modelIdentifier="RocketGuidance", instanceName="e2")
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        slave.instantiate(eventModeUsed=True, logMessage=lambda env, s, c, m: log.append(m.decode()))
+    os.chdir(here)
+    assert any("eventModeUsed = fmi3True, but this unit has no Event Mode" in m for m in log), log
+    slave.freeLibrary()
+    u.initialize(1.0)  # the first instance is unharmed
+    u.step(0.0, 0.5)
+    u.close()
 
 
 # ------------------------------------------------------------------ misuse

@@ -574,9 +574,10 @@ mod tests {
     }
 
     /// The sound speed's derivatives with altitude are those of central
-    /// differences of [`Atmosphere::at`] (a step of 1 m: error of order
-    /// a''' h²/6), in every layer of both models, away from the layers'
-    /// boundaries.
+    /// differences of [`Atmosphere::at`] (a step of 10 m: truncation of order
+    /// a''' d²/6, rounding of order ε a/d²), in every layer of both models,
+    /// away from the layers' boundaries; the second derivative to 1e-3 of
+    /// itself (the geopotential's share of it is 2.5 % in the troposphere).
     #[test]
     fn sound_speed_rates_are_the_laws_derivatives() {
         let cases: [(Atmosphere, &[f64]); 2] = [
@@ -592,12 +593,15 @@ mod tests {
             for &h in hs {
                 let a = |z: f64| m.at(z).unwrap().a;
                 let [a0, a1, a2] = m.sound_speed_rates(h).unwrap();
-                let d = 1.0;
+                let d = 10.0;
                 assert_eq!(a0, a(h));
                 let fd1 = (a(h + d) - a(h - d)) / (2.0 * d);
                 let fd2 = (a(h + d) - 2.0 * a(h) + a(h - d)) / (d * d);
                 assert!((a1 - fd1).abs() < 1e-9, "{m} at {h}: {a1} vs {fd1}");
-                assert!((a2 - fd2).abs() < 1e-9, "{m} at {h}: {a2} vs {fd2}");
+                assert!(
+                    (a2 - fd2).abs() < 1e-3 * a2.abs() + 1e-13,
+                    "{m} at {h}: {a2} vs {fd2}"
+                );
             }
         }
         // The 1976 troposphere: a' = γR L / (2a) = -0.0041 1/s; a'' is the
