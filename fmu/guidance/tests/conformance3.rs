@@ -274,6 +274,16 @@ fn everything(c: *mut c_void) -> Vec<f64> {
     let outs = real_outputs();
     let mut all = get::<G>(c, &[0]);
     all.extend(get::<G>(c, &outs));
+    let (stage, it) = stage_and_iterations(c);
+    all.extend([stage as f64, it as f64]);
+    for order in [1, 2] {
+        all.extend(derivatives(c, &outs, order));
+    }
+    all
+}
+
+/// The guidance's `stage` (Int64) and `iterations` (Int32).
+fn stage_and_iterations(c: *mut c_void) -> (i64, i32) {
     let (mut stage, mut it) = (0i64, 0i32);
     unsafe {
         assert_eq!(
@@ -285,11 +295,7 @@ fn everything(c: *mut c_void) -> Vec<f64> {
             fmi3OK
         );
     }
-    all.extend([stage as f64, it as f64]);
-    for order in [1, 2] {
-        all.extend(derivatives(c, &outs, order));
-    }
-    all
+    (stage, it)
 }
 
 /// fmi3GetOutputDerivatives of `vrs`, all of one order.
@@ -689,16 +695,8 @@ fn output_derivatives_and_integers() {
         assert_eq!(s, fmi3Error);
         assert!(last_error().contains(why), "{}", last_error());
     }
-    let (mut stage, mut it) = (0i64, 0i32);
+    let (stage, mut it) = stage_and_iterations(c);
     unsafe {
-        assert_eq!(
-            f3::fmi3GetInt64::<G>(c, &vr::STAGE, 1, &mut stage, 1),
-            fmi3OK
-        );
-        assert_eq!(
-            f3::fmi3GetInt32::<G>(c, &vr::ITERATIONS, 1, &mut it, 1),
-            fmi3OK
-        );
         assert_eq!(
             f3::fmi3GetInt32::<G>(c, &vr::STAGE, 1, &mut it, 1),
             fmi3Error
