@@ -2,11 +2,17 @@
 //!
 //! * `rocket-guidance example [--out DIR]`: the paper's example for its three
 //!   thrusts, CSVs, the figures 6-10 and a summary.
-//! * `rocket-guidance simulate [flags]`: one run with every parameter as a flag.
+//! * `rocket-guidance simulate [flags]`: one run with every parameter as a flag
+//!   (the straight line, or a curved path with `--path`).
+//! * `rocket-guidance sweep`: a dispersion study of the law on all cores.
+//! * `rocket-guidance loop-design`: the loop on the measured deviation,
+//!   linearised (the poles).
+//! * `rocket-guidance loop-sweep`: a closed-loop dispersion study.
 //!
-//! Exit codes: 0 success; 1 the solver stopped early (the CSV holds the points
-//! up to the last good one, and the reason is printed); 2 bad input (flags or
-//! tables).
+//! Exit codes of `simulate`: 0 success; 1 the solver stopped early (the CSV
+//! holds the points up to the last good one, and the reason is printed); 2
+//! bad input (flags or tables). `rocket-guidance COMMAND --help` lists each
+//! command's flags.
 
 #![forbid(unsafe_code)]
 
@@ -28,10 +34,10 @@ use std::sync::Arc;
 #[command(
     name = "rocket-guidance",
     version,
-    about = "Command law of a canard rocket on a straight line through the atmosphere (after A. Codoban)",
+    about = "Command law of a canard rocket on a straight line or a curved path through the atmosphere (after A. Codoban)",
     long_about = "Computes the canard deflection beta(t), with the incidence alpha(t) and the speed V(t), \
-that keeps a canard rocket on a straight line tilted by theta, through the powered stage, the thrust \
-tail-off and the coast, by the paper's method: Runge-Kutta-Gill for (x, V), backward differences and a \
+that keeps a canard rocket on a straight line tilted by theta (or on the curved path of --path), through \
+the powered stage, the thrust tail-off and the coast, by the paper's method: Runge-Kutta-Gill for (x, V), backward differences and a \
 contracting fixed-point iteration for alpha, beta from the moment equation.\n\n\
 Units: SI; angles in radians in the CSV output (degrees only where a flag says -deg, and in the figures).\n\
 The bundled tables describe a notional rocket, not the paper's (its aero figures are lost): see data/README.md."
