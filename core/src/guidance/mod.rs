@@ -1263,6 +1263,93 @@ mod tests {
         assert!(imp.mean(0.0) > 0.0);
     }
 
+    /// [`Guidance::output_rates`] against central differences of the
+    /// solver's own points at 1 ms on the example's curved path, with the
+    /// loop closed on a measured deviation of 0.2 m (its share of γ, κ and
+    /// kappa_loop), through the tail-off and into the coast (points within
+    /// 4 ms of a breakpoint or a knot of the path left out): the analytic
+    /// derivatives (h, downrange, γ, κ, Mach, thrust, mass, the loop's
+    /// curvature) within 1e-3 of their range, plus the differences'
+    /// rounding. (RocketGuidance's conformance3.rs checks the same through
+    /// the FMU, with β's and beta_hold's.)
+    #[test]
+    fn the_output_rates_are_the_outputs_derivatives() {
+        use crate::guidance::steer::{LineFeedback, Measurement};
+        let (aero, mass) = crate::model::example_tables();
+        let table = crate::tables::parse_path(crate::params::EXAMPLE_PATH_CSV, "path.csv").unwrap();
+        let knots: Vec<f64> = table.rows.iter().map(|r| r[0]).collect();
+        let path = crate::path::Path::from_table(&table).unwrap();
+        let params = crate::params::Parameters::default();
+        let model = Arc::new(params.build_on(&aero, &mass, path).unwrap());
+        let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
+        let design = LineFeedback::default();
+        let h = 1e-3;
+        type Pick = fn(&Sample) -> f64;
+        type PickRate = fn(&rates::OutputRates) -> [f64; 2];
+        let outputs: [(&str, Pick, PickRate); 8] = [
+            ("h", |s| s.h, |r| r.h),
+            ("downrange", |s| s.downrange, |r| r.downrange),
+            ("gamma", |s| s.gamma, |r| r.gamma),
+            ("kappa", |s| s.kappa, |r| r.kappa),
+            ("mach", |s| s.mach, |r| r.mach),
+            ("thrust", |s| s.thrust, |r| r.thrust),
+            ("mass", |s| s.mass, |r| r.mass),
+            ("x", |s| s.x, |r| r.x),
+        ];
+        let (mut y, mut d, mut loop_k, mut stages) = (vec![], vec![], vec![], vec![]);
+        for k in 0..4000 {
+            let s = *g.current();
+            y.push(s);
+            d.push(g.output_rates());
+            loop_k.push(g.feedback_curvature());
+            stages.push(s.stage);
+            let m = Measurement {
+                deviation: 0.2,
+                gamma: s.gamma,
+                x: s.x,
+            };
+            g.steer(&design, m, h).unwrap();
+            g.step_to((k + 1) as f64 * h, |_| {}).unwrap();
+        }
+        let n = y.len();
+        let quiet = |k: usize| {
+            k >= 4
+                && k + 4 < n
+                && stages[k - 4..=k + 4].iter().all(|s| *s == stages[k])
+                && !knots.iter().any(|s| (y[k - 4].x..=y[k + 4].x).contains(s))
+        };
+        let ks: Vec<usize> = (0..n).filter(|k| quiet(*k)).collect();
+        assert!(ks.len() > 3500);
+        let check = |name: &str, v: &dyn Fn(usize) -> f64, r: &dyn Fn(usize) -> [f64; 2]| {
+            let size = (0..n).map(|k| v(k).abs()).fold(0.0, f64::max);
+            for order in 0..2 {
+                let fd = |k: usize| match order {
+                    0 => (v(k + 1) - v(k - 1)) / (2.0 * h),
+                    _ => (v(k + 1) - 2.0 * v(k) + v(k - 1)) / (h * h),
+                };
+                let range = ks.iter().map(|&k| fd(k).abs()).fold(0.0, f64::max);
+                let noise = 64.0 * f64::EPSILON * size / h.powi(order + 1);
+                let err = ks
+                    .iter()
+                    .map(|&k| (r(k)[order as usize] - fd(k)).abs())
+                    .fold(0.0, f64::max);
+                assert!(
+                    err <= 1e-3 * range + noise,
+                    "{name} order {}: error {err:e} of the range {range:e}",
+                    order + 1
+                );
+            }
+        };
+        for (name, v, r) in outputs {
+            check(name, &|k| v(&y[k]), &|k| r(&d[k]));
+        }
+        check("kappa_loop", &|k| loop_k[k], &|k| d[k].kappa_loop);
+        // The loop did act, the path turns, the thrust fell: nothing checked
+        // above is constant.
+        assert!(loop_k.iter().any(|k| k.abs() > 1e-7));
+        assert!(d.iter().any(|r| r.kappa[0] != 0.0) && d.iter().any(|r| r.thrust[0] != 0.0));
+    }
+
     /// The performance shortcuts engage on the example's path: the inner
     /// Runge-Kutta stages take the density by the series from the step's
     /// start (three per step; the direct form only where a stage crosses a
