@@ -1350,6 +1350,61 @@ mod tests {
         assert!(d.iter().any(|r| r.kappa[0] != 0.0) && d.iter().any(|r| r.thrust[0] != 0.0));
     }
 
+    /// With the loop's command held and its filter settled (u_f constant),
+    /// the loop's curvature is u_f/V(t)² alone: its rates are the speed's
+    /// terms of [`Guidance::output_rates`] (−2u_f V̇/V³, and −2u_f V̈/V³ +
+    /// 6u_f V̇²/V⁴), against central differences of the solver's points at
+    /// 1 ms over the second after the filter settled, to 1 % of their range:
+    /// the V̇ the rates use is the steered trajectory's, whose gravity has
+    /// the flight-path angle θ + δγ, while the Runge-Kutta stages of V keep
+    /// θ's (the approximation [`steer`] names: an error g δγ in V̇, and
+    /// g u_f/V in V̈; with a 1 m deviation, u_f = 5 m/s², they make 0.7 %
+    /// and 2 % of the rates' range, with the 0.1 m here a tenth of that).
+    #[test]
+    fn the_loop_curvature_rates_follow_the_speed_once_settled() {
+        use crate::guidance::steer::{LineFeedback, Measurement};
+        let model = Arc::new(Model::paper_example(23_000.0).unwrap());
+        let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
+        let design = LineFeedback {
+            integral: 0.0,
+            ..LineFeedback::default()
+        };
+        let m = Measurement {
+            deviation: 0.1,
+            gamma: g.current().gamma,
+            x: g.current().x,
+        };
+        g.steer(&design, m, 0.0).unwrap();
+        g.step_to(1.0, |_| {}).unwrap();
+        let h = 1e-3;
+        let (mut k, mut d) = (vec![], vec![]);
+        for i in 0..1000 {
+            k.push(g.feedback_curvature());
+            d.push(g.output_rates().kappa_loop);
+            g.step_to(1.0 + (i + 1) as f64 * h, |_| {}).unwrap();
+        }
+        let size = k.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        assert!(size > 1e-7, "{size}");
+        for order in 0..2 {
+            let fd = |i: usize| match order {
+                0 => (k[i + 1] - k[i - 1]) / (2.0 * h),
+                _ => (k[i + 1] - 2.0 * k[i] + k[i - 1]) / (h * h),
+            };
+            let inner = 1..k.len() - 1;
+            let range = inner.clone().map(|i| fd(i).abs()).fold(0.0, f64::max);
+            let noise = 64.0 * f64::EPSILON * size / h.powi(order + 1);
+            let err = inner
+                .map(|i| (d[i][order as usize] - fd(i)).abs())
+                .fold(0.0, f64::max);
+            assert!(range > 10.0 * noise, "order {}: {range:e}", order + 1);
+            assert!(
+                err <= 1e-2 * range + noise,
+                "order {}: error {err:e} of the range {range:e}",
+                order + 1
+            );
+        }
+    }
+
     /// The performance shortcuts engage on the example's path: the inner
     /// Runge-Kutta stages take the density by the series from the step's
     /// start (three per step; the direct form only where a stage crosses a
