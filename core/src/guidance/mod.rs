@@ -1377,31 +1377,40 @@ mod tests {
         g.steer(&design, m, 0.0).unwrap();
         g.step_to(1.0, |_| {}).unwrap();
         let h = 1e-3;
-        let (mut k, mut d) = (vec![], vec![]);
+        let (mut k, mut dk, mut gamma, mut dg) = (vec![], vec![], vec![], vec![]);
         for i in 0..1000 {
             k.push(g.feedback_curvature());
-            d.push(g.output_rates().kappa_loop);
+            dk.push(g.output_rates().kappa_loop);
+            gamma.push(g.current().gamma);
+            dg.push(g.output_rates().gamma);
             g.step_to(1.0 + (i + 1) as f64 * h, |_| {}).unwrap();
         }
-        let size = k.iter().map(|v| v.abs()).fold(0.0, f64::max);
-        assert!(size > 1e-7, "{size}");
-        for order in 0..2 {
-            let fd = |i: usize| match order {
-                0 => (k[i + 1] - k[i - 1]) / (2.0 * h),
-                _ => (k[i + 1] - 2.0 * k[i] + k[i - 1]) / (h * h),
-            };
-            let inner = 1..k.len() - 1;
-            let range = inner.clone().map(|i| fd(i).abs()).fold(0.0, f64::max);
-            let noise = 64.0 * f64::EPSILON * size / h.powi(order + 1);
-            let err = inner
-                .map(|i| (d[i][order as usize] - fd(i)).abs())
-                .fold(0.0, f64::max);
-            assert!(range > 10.0 * noise, "order {}: {range:e}", order + 1);
-            assert!(
-                err <= 1e-2 * range + noise,
-                "order {}: error {err:e} of the range {range:e}",
-                order + 1
-            );
+        // The flown angle θ + δγ on the line: γ̇ = kV, γ̈ = k̇V + kV̇.
+        for (name, y, d) in [("kappa_loop", &k, &dk), ("gamma", &gamma, &dg)] {
+            let size = y.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            assert!(size > 1e-7, "{name}: {size}");
+            for order in 0..2 {
+                let fd = |i: usize| match order {
+                    0 => (y[i + 1] - y[i - 1]) / (2.0 * h),
+                    _ => (y[i + 1] - 2.0 * y[i] + y[i - 1]) / (h * h),
+                };
+                let inner = 1..y.len() - 1;
+                let range = inner.clone().map(|i| fd(i).abs()).fold(0.0, f64::max);
+                let noise = 64.0 * f64::EPSILON * size / h.powi(order + 1);
+                let err = inner
+                    .map(|i| (d[i][order as usize] - fd(i)).abs())
+                    .fold(0.0, f64::max);
+                assert!(
+                    range > 10.0 * noise,
+                    "{name} order {}: {range:e}",
+                    order + 1
+                );
+                assert!(
+                    err <= 1e-2 * range + noise,
+                    "{name} order {}: error {err:e} of the range {range:e}",
+                    order + 1
+                );
+            }
         }
     }
 
