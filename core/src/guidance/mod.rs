@@ -484,6 +484,23 @@ pub fn rk_gill_step(
     ))
 }
 
+/// The first two time derivatives of `f(x(t))` from `[f', f'']` (in x) and
+/// `[ẋ, ẍ]`: `[f' ẋ, f'' ẋ² + f' ẍ]`.
+#[inline]
+fn chain_rates([f1, f2]: [f64; 2], [x1, x2]: [f64; 2]) -> [f64; 2] {
+    [f1 * x1, f2 * x1 * x1 + f1 * x2]
+}
+
+/// The first two time derivatives of `f/g` from `[f, ḟ, f̈]` and
+/// `[g, ġ, g̈]`: `ḟ/g − f ġ/g²` and `f̈/g − 2ḟġ/g² − f g̈/g² + 2f ġ²/g³`.
+#[inline]
+fn quotient_rates([f, f1, f2]: [f64; 3], [g, g1, g2]: [f64; 3]) -> [f64; 2] {
+    [
+        f1 / g - f * g1 / (g * g),
+        f2 / g - 2.0 * f1 * g1 / (g * g) - f * g2 / (g * g) + 2.0 * f * g1 * g1 / (g * g * g),
+    ]
+}
+
 /// The path's share of the body's pitch rate and acceleration at a point,
 /// `(γ̇, γ̈) = (κ V, κ' V² + κ V̇)`, with V̇ at incidence `alpha`; `None`
 /// where the path is straight (κ = κ' = 0: the line, and a curve beyond its
@@ -796,11 +813,8 @@ impl Guidance {
             .atmosphere
             .sound_speed_rates(s.h)
             .unwrap_or([s.a, 0.0, 0.0]);
-        let (a1, a2) = (a_h * r.h[0], a_hh * r.h[0] * r.h[0] + a_h * r.h[1]);
-        r.mach = [
-            v1 / a - v * a1 / (a * a),
-            v2 / a - 2.0 * v1 * a1 / (a * a) - v * a2 / (a * a) + 2.0 * v * a1 * a1 / (a * a * a),
-        ];
+        let [a1, a2] = chain_rates([a_h, a_hh], r.h);
+        r.mach = quotient_rates([v, v1, v2], [a, a1, a2]);
         (r.mass, r.thrust) = m.vehicle.mass_thrust_rates(s.stage);
         r
     }
@@ -1348,6 +1362,37 @@ mod tests {
         // above is constant.
         assert!(loop_k.iter().any(|k| k.abs() > 1e-7));
         assert!(d.iter().any(|r| r.kappa[0] != 0.0) && d.iter().any(|r| r.thrust[0] != 0.0));
+    }
+
+    /// The chain and quotient rules of the Mach number's rates, exactly: on
+    /// f(x) = x³ with x(t) = t² + t, and on (t² + 1)/(t + 2), at t = 0.7,
+    /// against their derivatives worked by hand.
+    #[test]
+    fn the_chain_and_quotient_rules_are_exact() {
+        let t: f64 = 0.7;
+        let (x, x1, x2) = (t * t + t, 2.0 * t + 1.0, 2.0);
+        let got = chain_rates([3.0 * x * x, 6.0 * x], [x1, x2]);
+        // d/dt (t² + t)³ = 3(t² + t)²(2t + 1); d²/dt² = 6(t² + t)(2t + 1)² + 6(t² + t)².
+        let want = [3.0 * x * x * x1, 6.0 * x * x1 * x1 + 6.0 * x * x];
+        assert!(
+            (got[0] - want[0]).abs() < 1e-12 && (got[1] - want[1]).abs() < 1e-12,
+            "{got:?} {want:?}"
+        );
+        let got = quotient_rates([t * t + 1.0, 2.0 * t, 2.0], [t + 2.0, 1.0, 0.0]);
+        // (t² + 1)/(t + 2) = t − 2 + 5/(t + 2).
+        let g = t + 2.0;
+        let want = [1.0 - 5.0 / (g * g), 10.0 / (g * g * g)];
+        assert!(
+            (got[0] - want[0]).abs() < 1e-12 && (got[1] - want[1]).abs() < 1e-12,
+            "{got:?} {want:?}"
+        );
+        // A g̈ too: f = 1, g = e^t: (e^{-t})' = -e^{-t}, '' = e^{-t}.
+        let e = t.exp();
+        let got = quotient_rates([1.0, 0.0, 0.0], [e, e, e]);
+        assert!(
+            (got[0] + 1.0 / e).abs() < 1e-12 && (got[1] - 1.0 / e).abs() < 1e-12,
+            "{got:?}"
+        );
     }
 
     /// With the loop's command held and its filter settled (u_f constant),
