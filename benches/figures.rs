@@ -3,7 +3,7 @@
 //! 1. one internal solver step, ns, in each stage (powered, transition, coast);
 //! 2. the whole example (25 s at Δt = 1 ms, T0 = 23 000 N) in-process, ms, and
 //!    through the CLI as a whole process, ms;
-//! 3. the FMU through a native importer (dlopen, `fmi2-host`): ns per
+//! 3. the FMU through a native importer (dlopen, `fmi2-import`): ns per
 //!    `fmi2DoStep` + `fmi2GetReal` of α, β, V at H = Δt = 1 ms, beside NullUnit
 //!    (a unit that does no work, on the same layer);
 //! 4. the FMU through fmpy: µs per step of a raw `FMU2Slave` loop, beside
@@ -99,7 +99,7 @@ fn native_fmu_ns(so: &Path, guid: &str, outputs: &[u32]) -> Option<f64> {
     if !so.exists() {
         return None;
     }
-    let unit = fmi2_host::Fmu::load(so).unwrap();
+    let unit = fmi2_import::Fmu::load(so).unwrap();
     let res = std::env::temp_dir().join(format!("rg-bench-res-{}", std::process::id()));
     std::fs::create_dir_all(&res).unwrap();
     std::fs::write(
@@ -116,11 +116,11 @@ fn native_fmu_ns(so: &Path, guid: &str, outputs: &[u32]) -> Option<f64> {
     let samples = (0..7)
         .map(|_| {
             let i = unit
-                .instantiate("bench", guid, Some(&fmi2_host::file_uri(&res)), false)
+                .instantiate("bench", guid, Some(&fmi2_import::file_uri(&res)), false)
                 .unwrap();
             assert_eq!(
                 i.initialize(0.0, None),
-                fmi2_slave::types::fmi2Status::fmi2OK
+                fmi_export::fmi2::types::fmi2Status::fmi2OK
             );
             let a = i.api();
             let n = 25_000;

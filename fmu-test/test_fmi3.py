@@ -24,7 +24,7 @@ FMU_DIR = rocketsim.FMU_DIR
 UNITS = ["RocketGuidance", "RocketPlant", "NullUnit"]
 FMI3 = {u: FMU_DIR / "fmi3" / f"{u}.fmu" for u in UNITS}
 FMI2 = {u: FMU_DIR / f"{u}.fmu" for u in UNITS}
-HEADER = rocketsim.ROOT / "fmi3" / "c" / "fmi3FunctionTypes.h"
+HEADER = rocketsim.ROOT / "third_party" / "fmi3-headers" / "fmi3FunctionTypes.h"
 
 
 def header_functions():

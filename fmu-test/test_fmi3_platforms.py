@@ -30,7 +30,7 @@ from test_fmi3 import header_functions
 ROOT = Path(__file__).resolve().parent.parent
 FMI3 = ROOT / "target" / "fmu" / "fmi3"
 UNITS = [FMI3 / "RocketGuidance.fmu", FMI3 / "RocketPlant.fmu"]
-HEADERS = ROOT / "fmi3" / "c"
+HEADERS = ROOT / "third_party" / "fmi3-headers"
 CASES3 = ROOT / "fmu" / "guidance" / "tests" / "c" / "cases3.c"
 ARM_GLIBC = Path("/usr/aarch64-linux-gnu")
 SUFFIX = {"x86_64-linux": ".so", "aarch64-linux": ".so", "x86_64-windows": ".dll"}

@@ -14,8 +14,8 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/resources"
 cp data/aero.csv data/mass.csv "$work/resources/"
-cc -std=c11 -O1 -g -Wall -Werror -I fmi2/c scripts/valgrind/cycles.c -ldl -o "$work/cycles"
-cc -std=c11 -O1 -g -Wall -Werror -I fmi3/c fmu/guidance/tests/c/cases3.c -ldl -o "$work/cases3"
+cc -std=c11 -O1 -g -Wall -Werror -I third_party/fmi2-headers scripts/valgrind/cycles.c -ldl -o "$work/cycles"
+cc -std=c11 -O1 -g -Wall -Werror -I third_party/fmi3-headers fmu/guidance/tests/c/cases3.c -ldl -o "$work/cases3"
 memcheck() {
     valgrind --tool=memcheck --leak-check=full --show-leak-kinds=definite,indirect \
         --errors-for-leak-kinds=definite,indirect --error-exitcode=3 --log-file="$1" "${@:2}"

@@ -1,8 +1,8 @@
 //! The unit's description as data, independent of the FMI version.
 //!
 //! A unit declares its variables once ([`ModelInfo`]); both layers write their
-//! `modelDescription.xml` from it (`fmi2_slave::description` and
-//! `fmi3_slave::description`), check value references and the set rules
+//! `modelDescription.xml` from it (`fmi_export::fmi2::description` and
+//! `fmi_export::fmi3::description`), check value references and the set rules
 //! against it, and take the GUID (FMI 3.0's instantiation token) from it, so
 //! the binaries and the two XML files cannot disagree.
 use crate::error::DescriptionError;
@@ -29,6 +29,17 @@ pub enum Causality {
     Output,
 }
 
+impl Causality {
+    /// The attribute's value in both versions' XML.
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
 /// Variability (the same in FMI 2.0 and 3.0).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {
@@ -38,6 +49,17 @@ pub enum Variability {
     Discrete,
     /// Changes continuously (Real).
     Continuous,
+}
+
+impl Variability {
+    /// The attribute's value in both versions' XML.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
 }
 
 /// The type, start value and attributes of a variable.

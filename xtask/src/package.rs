@@ -268,7 +268,7 @@ pub fn example(fmu: &Path) -> Result<(), String> {
         "results",
     ])?;
     let dir = unpack(fmu)?;
-    let unit = fmi2_host::Fmu::load(&dir.join("binaries/linux64/RocketGuidance.so"))?;
+    let unit = fmi2_import::Fmu::load(&dir.join("binaries/linux64/RocketGuidance.so"))?;
     let xml =
         std::fs::read_to_string(dir.join("modelDescription.xml")).map_err(|e| e.to_string())?;
     let guid = attribute(&xml, "guid")?;
@@ -285,13 +285,13 @@ pub fn example(fmu: &Path) -> Result<(), String> {
         "the paper's example through {} (H = 1 ms), against the CLI's results/:",
         fmu.display()
     );
-    let ok = fmi2_slave::types::fmi2Status::fmi2OK;
+    let ok = fmi_export::fmi2::types::fmi2Status::fmi2OK;
     for thrust in [23_000.0, 50_000.0, 100_000.0] {
         let inst = unit
             .instantiate(
                 "example",
                 &guid,
-                Some(&fmi2_host::file_uri(&dir.join("resources"))),
+                Some(&fmi2_import::file_uri(&dir.join("resources"))),
                 false,
             )
             .map_err(|m| format!("fmi2Instantiate failed: {m:?}"))?;

@@ -1,7 +1,7 @@
 //! # RocketGuidance: the command law as an FMI 2.0 and 3.0 Co-Simulation unit
 //!
 //! Wraps [`rocket_guidance::guidance::Guidance`] behind the safe
-//! [`fmi_unit::Model`] contract; the FMI layers (`fmi2-slave`, `fmi3-slave`,
+//! [`fmi_unit::Model`] contract; the FMI layers (`fmi-export`'s `fmi2` and `fmi3`,
 //! both exported by this one cdylib) do the C ABI, the state machine, logging
 //! and snapshots. This crate knows the variables and
 //! maps them onto the library's public API; it computes no physics itself.
@@ -607,5 +607,5 @@ impl Model for RocketGuidance {
     }
 }
 
-fmi2_slave::export_fmi2!(crate::RocketGuidance);
-fmi3_slave::export_fmi3!(crate::RocketGuidance);
+fmi_export::export_fmi2!(crate::RocketGuidance);
+fmi_export::export_fmi3!(crate::RocketGuidance);

@@ -18,7 +18,7 @@ fn a_c_importer_built_on_the_official_headers_runs_the_unit() {
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
     let out = Command::new(&cc)
         .args(["-std=c11", "-Wall", "-Wextra", "-Werror", "-O1", "-I"])
-        .arg(here.join("../../fmi2/c"))
+        .arg(here.join("../../third_party/fmi2-headers"))
         .arg(here.join("tests/c/importer.c"))
         .args(["-ldl", "-o"])
         .arg(&exe)
@@ -32,7 +32,7 @@ fn a_c_importer_built_on_the_official_headers_runs_the_unit() {
     let run = Command::new(&exe)
         .arg(common::so_path())
         .arg(common::guid())
-        .arg(fmi2_host::file_uri(&common::resources()))
+        .arg(fmi2_import::file_uri(&common::resources()))
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&run.stdout);

@@ -12,8 +12,8 @@
 mod common;
 
 use common::*;
-use fmi2_slave::types::fmi2Status::*;
-use fmi2_slave::types::*;
+use fmi_export::fmi2::types::fmi2Status::*;
+use fmi_export::fmi2::types::*;
 use rocket_guidance::params::{self, REAL, Range};
 use rocket_guidance_fmu::vr;
 use std::path::PathBuf;
@@ -30,9 +30,9 @@ fn own_resources(name: &str) -> PathBuf {
     d
 }
 
-fn instance_at(name: &str, resources: &std::path::Path) -> fmi2_host::Instance {
+fn instance_at(name: &str, resources: &std::path::Path) -> fmi2_import::Instance {
     fmu()
-        .instantiate(name, &guid(), Some(&fmi2_host::file_uri(resources)), true)
+        .instantiate(name, &guid(), Some(&fmi2_import::file_uri(resources)), true)
         .unwrap()
 }
 
@@ -197,7 +197,7 @@ fn every_refusal_names_the_variable_and_the_value() {
 /// Point 4: The model description says that the mass table must cover [0, t_a].
 #[test]
 fn the_descriptions_state_the_mass_tables_coverage() {
-    let xml = fmi2_slave::description::model_description(&rocket_guidance_fmu::INFO);
+    let xml = fmi_export::fmi2::description::model_description(&rocket_guidance_fmu::INFO);
     for name in ["t_a", "massTable"] {
         let at = xml.find(&format!("name=\"{name}\"")).unwrap();
         let line = &xml[at..at + xml[at..].find('\n').unwrap()];

@@ -7,8 +7,8 @@
 //! cargo-mutants sees them.
 #![allow(clippy::undocumented_unsafe_blocks)]
 
-use fmi3_slave::ffi as f3;
-use fmi3_slave::types::fmi3Status::{self, *};
+use fmi_export::ffi::fmi3 as f3;
+use fmi_export::fmi3::types::fmi3Status::{self, *};
 use rocket_guidance_fmu::{RocketGuidance as G, vr};
 use rocket_plant_fmu::RocketPlant as P;
 use std::ffi::{CStr, CString, c_void};
@@ -59,7 +59,7 @@ fn resources() -> CString {
     .clone()
 }
 
-type Update = fmi3_slave::types::fmi3IntermediateUpdateCallback;
+type Update = fmi_export::fmi3::types::fmi3IntermediateUpdateCallback;
 
 macro_rules! new {
     ($m:ty, $token:expr, $update:expr) => {{
@@ -90,7 +90,7 @@ fn guidance() -> *mut c_void {
     c
 }
 
-fn init<M: fmi3_slave::Model>(c: *mut c_void, stop: Option<f64>) {
+fn init<M: fmi_export::Model>(c: *mut c_void, stop: Option<f64>) {
     unsafe {
         let s = f3::fmi3EnterInitializationMode::<M>(
             c,
@@ -111,13 +111,13 @@ fn init<M: fmi3_slave::Model>(c: *mut c_void, stop: Option<f64>) {
 }
 
 /// One fmi3DoStep: status and the four out-arguments.
-fn step<M: fmi3_slave::Model>(c: *mut c_void, t: f64, h: f64) -> (fmi3Status, [bool; 3], f64) {
+fn step<M: fmi_export::Model>(c: *mut c_void, t: f64, h: f64) -> (fmi3Status, [bool; 3], f64) {
     let (mut e, mut term, mut r, mut last) = (true, true, true, -1.0);
     let s = unsafe { f3::fmi3DoStep::<M>(c, t, h, 1, &mut e, &mut term, &mut r, &mut last) };
     (s, [e, term, r], last)
 }
 
-fn get<M: fmi3_slave::Model>(c: *mut c_void, vrs: &[u32]) -> Vec<f64> {
+fn get<M: fmi_export::Model>(c: *mut c_void, vrs: &[u32]) -> Vec<f64> {
     let mut out = vec![f64::NAN; vrs.len()];
     let s =
         unsafe { f3::fmi3GetFloat64::<M>(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len()) };
@@ -125,7 +125,7 @@ fn get<M: fmi3_slave::Model>(c: *mut c_void, vrs: &[u32]) -> Vec<f64> {
     out
 }
 
-fn set<M: fmi3_slave::Model>(c: *mut c_void, vrs: &[u32], values: &[f64]) -> fmi3Status {
+fn set<M: fmi_export::Model>(c: *mut c_void, vrs: &[u32], values: &[f64]) -> fmi3Status {
     unsafe { f3::fmi3SetFloat64::<M>(c, vrs.as_ptr(), vrs.len(), values.as_ptr(), values.len()) }
 }
 
@@ -823,7 +823,7 @@ fn states_roll_back_and_travel_between_instances() {
 #[test]
 fn the_description_says_what_the_functions_do() {
     let _serial = serial();
-    let xml = fmi3_slave::description::model_description(&rocket_guidance_fmu::INFO);
+    let xml = fmi_export::fmi3::description::model_description(&rocket_guidance_fmu::INFO);
     for needle in [
         r#"fmiVersion="3.0""#,
         &format!(
@@ -847,12 +847,12 @@ fn the_description_says_what_the_functions_do() {
     ] {
         assert!(xml.contains(needle), "{needle}");
     }
-    let plant = fmi3_slave::description::model_description(&rocket_plant_fmu::INFO);
+    let plant = fmi_export::fmi3::description::model_description(&rocket_plant_fmu::INFO);
     assert!(plant.contains(r#"providesIntermediateUpdate="true""#));
     assert!(
         plant.contains(r#"causality="input" variability="continuous" intermediateUpdate="true""#)
     );
-    let null = fmi3_slave::description::model_description(&null_fmu::INFO);
+    let null = fmi_export::fmi3::description::model_description(&null_fmu::INFO);
     assert!(!null.contains("intermediateUpdate=\"true\"") && !null.contains("UInt64"));
 }
 

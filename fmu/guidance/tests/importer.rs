@@ -8,7 +8,7 @@
 mod common;
 
 use common::*;
-use fmi2_slave::types::fmi2Status::{self, *};
+use fmi_export::fmi2::types::fmi2Status::{self, *};
 use rocket_guidance::guidance::{Guidance, SolverOptions};
 use rocket_guidance::model::Parameters;
 use rocket_guidance_fmu::vr;
@@ -23,7 +23,7 @@ fn library(thrust: f64) -> Guidance {
     Guidance::new(Arc::new(model), SolverOptions::default()).unwrap()
 }
 
-fn run(inst: &fmi2_host::Instance, t_end: f64, h: f64) -> Vec<Vec<f64>> {
+fn run(inst: &fmi2_import::Instance, t_end: f64, h: f64) -> Vec<Vec<f64>> {
     let mut rows = vec![inst.get_real(&OUT).unwrap()];
     let n = (t_end / h).round() as u32;
     for k in 0..n {
@@ -40,7 +40,7 @@ fn run(inst: &fmi2_host::Instance, t_end: f64, h: f64) -> Vec<Vec<f64>> {
 
 #[test]
 fn exports_all_34_functions() {
-    assert_eq!(fmi2_host::FUNCTIONS.len(), 34);
+    assert_eq!(fmi2_import::FUNCTIONS.len(), 34);
     let _ = fmu(); // Fmu::load resolves every one of them, or fails
 }
 
@@ -206,8 +206,8 @@ fn resource_locations_in_every_form_find_the_tables() {
     let dir = resources();
     let plain = format!("file://{}", dir.display());
     let forms = [
-        fmi2_host::file_uri(&dir),
-        format!("{}/", fmi2_host::file_uri(&dir)),
+        fmi2_import::file_uri(&dir),
+        format!("{}/", fmi2_import::file_uri(&dir)),
         plain.replacen("file://", "file:", 1),
         plain,
     ];
@@ -497,7 +497,7 @@ fn start_values_file_in_resources_replaces_defaults() {
     )
     .unwrap();
     let i = fmu()
-        .instantiate("variant", &guid(), Some(&fmi2_host::file_uri(&d)), true)
+        .instantiate("variant", &guid(), Some(&fmi2_import::file_uri(&d)), true)
         .unwrap();
     let m = i.messages();
     assert!(
@@ -962,7 +962,7 @@ fn the_loops_bad_inputs_are_refused_by_name() {
 /// derivatives' history and the inputs travel with it).
 #[test]
 fn a_steered_state_travels() {
-    let drive = |i: &fmi2_host::Instance, from: u32, to: u32| -> Vec<Vec<f64>> {
+    let drive = |i: &fmi2_import::Instance, from: u32, to: u32| -> Vec<Vec<f64>> {
         (from..to)
             .map(|k| {
                 let t = k as f64 * 0.01;

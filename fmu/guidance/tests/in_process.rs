@@ -4,8 +4,8 @@
 
 mod common;
 
-use fmi2_host::{Fmu, Instance, in_process};
-use fmi2_slave::types::fmi2Status::*;
+use fmi_export::fmi2::types::fmi2Status::*;
+use fmi2_import::{Fmu, Instance, in_process};
 use rocket_guidance_fmu::vr;
 use std::sync::Arc;
 
@@ -17,7 +17,7 @@ fn new_instance(u: &Arc<Fmu>) -> Instance {
     u.instantiate(
         "matrix",
         &common::guid(),
-        Some(&fmi2_host::file_uri(&common::resources())),
+        Some(&fmi2_import::file_uri(&common::resources())),
         true,
     )
     .unwrap()

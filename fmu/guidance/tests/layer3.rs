@@ -6,10 +6,10 @@
 //! structural parameters refuses configuration mode.
 #![allow(clippy::undocumented_unsafe_blocks)]
 
+use fmi_export::ffi::fmi3 as f3;
+use fmi_export::fmi3::types::fmi3Status::{self, *};
 use fmi_unit::description::{Causality, GuidCache, Kind, ModelInfo, Unit, Variability, Variable};
 use fmi_unit::{Log, Model, StepOutcome};
-use fmi3_slave::ffi as f3;
-use fmi3_slave::types::fmi3Status::{self, *};
 use std::ffi::{CStr, CString, c_void};
 use std::path::Path;
 use std::sync::Mutex;
@@ -293,34 +293,34 @@ fn no_structural_parameter_no_configuration_mode() {
 #[test]
 fn the_description_gives_time_a_unit_only_if_s_is_declared() {
     let _serial = serial();
-    let xml = fmi3_slave::description::model_description(&INFO);
+    let xml = fmi_export::fmi3::description::model_description(&INFO);
     assert!(
         xml.contains(r#"causality="independent" variability="continuous"/>"#),
         "{xml}"
     );
     assert!(!xml.contains(r#"unit="s""#));
-    let ours = fmi3_slave::description::model_description(&rocket_guidance_fmu::INFO);
+    let ours = fmi_export::fmi3::description::model_description(&rocket_guidance_fmu::INFO);
     assert!(ours.contains(r#"causality="independent" variability="continuous" unit="s"/>"#));
 }
 
 #[test]
 fn the_packager_reads_the_description_the_writer_writes() {
     let _serial = serial();
-    let p = fmi3_slave::ffi::text::<rocket_guidance_fmu::RocketGuidance>();
+    let p = fmi_export::ffi::fmi3::text::<rocket_guidance_fmu::RocketGuidance>();
     let text = unsafe { CStr::from_ptr(p) }.to_str().unwrap();
     assert_eq!(
         text,
-        fmi3_slave::description::model_description(&rocket_guidance_fmu::INFO)
+        fmi_export::fmi3::description::model_description(&rocket_guidance_fmu::INFO)
     );
     // And the FMI 2.0 layer's two texts.
     let text2 = |doc| {
-        let p = fmi2_slave::ffi::text::<rocket_guidance_fmu::RocketGuidance>(doc);
+        let p = fmi_export::ffi::fmi2::text::<rocket_guidance_fmu::RocketGuidance>(doc);
         unsafe { CStr::from_ptr(p) }.to_str().unwrap().to_string()
     };
     let info = &rocket_guidance_fmu::INFO;
     assert_eq!(
         text2(false),
-        fmi2_slave::description::model_description(info)
+        fmi_export::fmi2::description::model_description(info)
     );
     assert_eq!(text2(true), info.documentation());
 }

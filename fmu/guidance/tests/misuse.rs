@@ -15,9 +15,9 @@
 
 mod common;
 
-use fmi2_host::{Fmu, Instance, in_process};
-use fmi2_slave::state::{MachineState, allowed};
-use fmi2_slave::types::{fmi2FMUstate, fmi2Status, fmi2Status::*};
+use fmi_export::fmi2::state::{MachineState, allowed};
+use fmi_export::fmi2::types::{fmi2FMUstate, fmi2Status, fmi2Status::*};
+use fmi2_import::{Fmu, Instance, in_process};
 use rocket_guidance_fmu::vr;
 use std::ptr::{null, null_mut};
 use std::sync::Arc;

@@ -14,8 +14,8 @@
 // The raw calls of an importer, with the arguments each case names.
 #![allow(clippy::undocumented_unsafe_blocks)]
 
-use fmi3_slave::state::{MachineState, allowed};
-use fmi3_slave::types::*;
+use fmi_export::fmi3::state::{MachineState, allowed};
+use fmi_export::fmi3::types::*;
 use rocket_guidance_fmu::RocketGuidance;
 use std::ffi::{CStr, c_char, c_void};
 use std::sync::Mutex;
@@ -139,7 +139,7 @@ macro_rules! cases {
                             return None;
                         }
                         let r: $ret = unsafe {
-                            fmi3_slave::ffi::$name::<RocketGuidance>(
+                            fmi_export::ffi::fmi3::$name::<RocketGuidance>(
                                 $(<$ty as Make>::make(stringify!($arg), _inst, _fault)),*
                             )
                         };
@@ -150,7 +150,7 @@ macro_rules! cases {
         }
     };
 }
-fmi3_slave::fmi3_functions!(cases);
+fmi_export::fmi3_functions!(cases);
 
 fn token() -> std::ffi::CString {
     std::ffi::CString::new(rocket_guidance_fmu::INFO.guid()).unwrap()
@@ -168,7 +168,7 @@ fn resources() -> std::ffi::CString {
 fn instantiate() -> fmi3Instance {
     let (t, r) = (token(), resources());
     let c = unsafe {
-        fmi3_slave::ffi::fmi3InstantiateCoSimulation::<RocketGuidance>(
+        fmi_export::ffi::fmi3::fmi3InstantiateCoSimulation::<RocketGuidance>(
             c"misuse".as_ptr(),
             t.as_ptr(),
             r.as_ptr(),
@@ -189,19 +189,21 @@ fn instantiate() -> fmi3Instance {
 
 fn enter_init(c: fmi3Instance) -> fmi3Status {
     unsafe {
-        fmi3_slave::ffi::fmi3EnterInitializationMode::<RocketGuidance>(c, 0, 0.0, 0.0, 1, 10.0)
+        fmi_export::ffi::fmi3::fmi3EnterInitializationMode::<RocketGuidance>(
+            c, 0, 0.0, 0.0, 1, 10.0,
+        )
     }
 }
 
 fn exit_init(c: fmi3Instance) -> fmi3Status {
-    unsafe { fmi3_slave::ffi::fmi3ExitInitializationMode::<RocketGuidance>(c) }
+    unsafe { fmi_export::ffi::fmi3::fmi3ExitInitializationMode::<RocketGuidance>(c) }
 }
 
 /// A fresh instance brought to `state`.
 fn in_state(state: MachineState) -> fmi3Instance {
     use fmi3Status::fmi3OK as OK;
     let c = instantiate();
-    let f = fmi3_slave::ffi::fmi3EnterConfigurationMode::<RocketGuidance>;
+    let f = fmi_export::ffi::fmi3::fmi3EnterConfigurationMode::<RocketGuidance>;
     match state {
         MachineState::Instantiated => {}
         MachineState::ConfigurationMode => assert_eq!(unsafe { f(c) }, OK),
@@ -214,7 +216,7 @@ fn in_state(state: MachineState) -> fmi3Instance {
             assert_eq!(enter_init(c), OK);
             assert_eq!(exit_init(c), OK);
             assert_eq!(
-                unsafe { fmi3_slave::ffi::fmi3Terminate::<RocketGuidance>(c) },
+                unsafe { fmi_export::ffi::fmi3::fmi3Terminate::<RocketGuidance>(c) },
                 OK
             );
         }
@@ -222,7 +224,9 @@ fn in_state(state: MachineState) -> fmi3Instance {
             let vr = rocket_guidance_fmu::vr::AERO_TABLE;
             let bad = c"no-such-table.csv".as_ptr();
             assert_eq!(
-                unsafe { fmi3_slave::ffi::fmi3SetString::<RocketGuidance>(c, &vr, 1, &bad, 1) },
+                unsafe {
+                    fmi_export::ffi::fmi3::fmi3SetString::<RocketGuidance>(c, &vr, 1, &bad, 1)
+                },
                 OK
             );
             assert_eq!(enter_init(c), OK);
@@ -237,12 +241,12 @@ fn in_state(state: MachineState) -> fmi3Instance {
 fn fly(c: fmi3Instance) -> f64 {
     use fmi3Status::fmi3OK as OK;
     unsafe {
-        assert_eq!(fmi3_slave::ffi::fmi3Reset::<RocketGuidance>(c), OK);
+        assert_eq!(fmi_export::ffi::fmi3::fmi3Reset::<RocketGuidance>(c), OK);
         assert_eq!(enter_init(c), OK);
         assert_eq!(exit_init(c), OK);
         let (mut e, mut t, mut r, mut last) = (false, false, false, 0.0);
         for k in 0..20 {
-            let s = fmi3_slave::ffi::fmi3DoStep::<RocketGuidance>(
+            let s = fmi_export::ffi::fmi3::fmi3DoStep::<RocketGuidance>(
                 c,
                 k as f64 * 1e-3,
                 1e-3,
@@ -257,7 +261,7 @@ fn fly(c: fmi3Instance) -> f64 {
         let vr = rocket_guidance_fmu::vr::BETA;
         let mut beta = f64::NAN;
         assert_eq!(
-            fmi3_slave::ffi::fmi3GetFloat64::<RocketGuidance>(c, &vr, 1, &mut beta, 1),
+            fmi_export::ffi::fmi3::fmi3GetFloat64::<RocketGuidance>(c, &vr, 1, &mut beta, 1),
             OK
         );
         beta
@@ -277,7 +281,7 @@ fn every_function_in_every_state_with_every_fault() {
     let clean = {
         let c = instantiate();
         let b = fly(c);
-        unsafe { fmi3_slave::ffi::fmi3FreeInstance::<RocketGuidance>(c) };
+        unsafe { fmi_export::ffi::fmi3::fmi3FreeInstance::<RocketGuidance>(c) };
         b
     };
     let functions = functions();
@@ -305,13 +309,15 @@ fn every_function_in_every_state_with_every_fault() {
                 if !allowed(name, state) {
                     assert_eq!(status, fmi3Status::fmi3Error, "{what}");
                     let m = &log.last().unwrap().1;
-                    let states = fmi3_slave::state::allowed_states(name).join(", ");
+                    let states = fmi_export::fmi3::state::allowed_states(name).join(", ");
                     let refused = format!(
                         "not allowed in state {} (allowed in: {states})",
                         state.name()
                     );
-                    let reason =
-                        format!("not provided ({})", fmi3_slave::state::not_provided(name));
+                    let reason = format!(
+                        "not provided ({})",
+                        fmi_export::fmi3::state::not_provided(name)
+                    );
                     assert!(
                         m.contains(&refused) || (states.is_empty() && m.contains(&reason)),
                         "{what}: {m}"
@@ -334,7 +340,7 @@ fn every_function_in_every_state_with_every_fault() {
                     clean,
                     "{what}: the instance left the clean trajectory"
                 );
-                unsafe { fmi3_slave::ffi::fmi3FreeInstance::<RocketGuidance>(c) };
+                unsafe { fmi_export::ffi::fmi3::fmi3FreeInstance::<RocketGuidance>(c) };
             }
         }
     }

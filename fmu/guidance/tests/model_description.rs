@@ -10,7 +10,7 @@ fn committed_model_description_is_up_to_date() {
     let committed =
         std::fs::read_to_string(&path).expect("modelDescription/RocketGuidance.xml exists");
     assert!(
-        committed == fmi2_slave::description::model_description(&INFO),
+        committed == fmi_export::fmi2::description::model_description(&INFO),
         "modelDescription/RocketGuidance.xml is out of date: run `cargo xtask model-description` and commit it"
     );
 }
@@ -22,7 +22,7 @@ fn committed_fmi3_model_description_is_up_to_date() {
     let committed =
         std::fs::read_to_string(&path).expect("modelDescription/fmi3/RocketGuidance.xml exists");
     assert!(
-        committed == fmi3_slave::description::model_description(&INFO),
+        committed == fmi_export::fmi3::description::model_description(&INFO),
         "modelDescription/fmi3/RocketGuidance.xml is out of date: run `cargo xtask model-description` and commit it"
     );
 }
@@ -31,9 +31,11 @@ fn committed_fmi3_model_description_is_up_to_date() {
 fn guid_is_stable_and_changes_with_the_table() {
     let g = INFO.guid();
     assert_eq!(g.len(), 38);
-    assert!(fmi2_slave::description::model_description(&INFO).contains(&format!("guid=\"{g}\"")));
     assert!(
-        fmi3_slave::description::model_description(&INFO)
+        fmi_export::fmi2::description::model_description(&INFO).contains(&format!("guid=\"{g}\""))
+    );
+    assert!(
+        fmi_export::fmi3::description::model_description(&INFO)
             .contains(&format!("instantiationToken=\"{g}\""))
     );
     let mut other = INFO.clone();
@@ -43,7 +45,7 @@ fn guid_is_stable_and_changes_with_the_table() {
 
 #[test]
 fn every_variable_has_a_description_and_unique_reference() {
-    use fmi2_slave::description::BaseType;
+    use fmi_export::fmi2::description::BaseType;
     for v in INFO.variables {
         assert!(!v.description.is_empty(), "{}", v.name);
         let same = INFO
@@ -115,7 +117,7 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
             .to_string()
             .contains("logStatusDiscard")
     );
-    let vars: &'static mut [fmi2_slave::description::Variable] =
+    let vars: &'static mut [fmi_export::fmi2::description::Variable] =
         Box::leak(INFO.variables.to_vec().into_boxed_slice());
     vars[1].vr = vars[0].vr;
     let mut shared = INFO.clone();
@@ -123,7 +125,7 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
     let e = shared.check().unwrap_err().to_string();
     assert!(e.contains("share the value reference 1"), "{e}");
     // Across types too (FMI 3.0's rule): a String on a Real's number.
-    let vars: &'static mut [fmi2_slave::description::Variable] =
+    let vars: &'static mut [fmi_export::fmi2::description::Variable] =
         Box::leak(INFO.variables.to_vec().into_boxed_slice());
     let string = vars.iter().position(|v| v.name == "aeroTable").unwrap();
     vars[string].vr = 1;
@@ -134,7 +136,7 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
         e.contains("aeroTable") && e.contains("share the value reference 1"),
         "{e}"
     );
-    let vars: &'static mut [fmi2_slave::description::Variable] =
+    let vars: &'static mut [fmi_export::fmi2::description::Variable] =
         Box::leak(INFO.variables.to_vec().into_boxed_slice());
     vars[0].vr = 0;
     let mut zero = INFO.clone();
@@ -164,9 +166,9 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
             .contains("undeclared type")
     );
     // One variable wrong among the declared units and types.
-    use fmi2_slave::description::Kind;
+    use fmi_export::fmi2::description::Kind;
     let wrong = |name: &str, kind: Kind| {
-        let vars: &'static mut [fmi2_slave::description::Variable] =
+        let vars: &'static mut [fmi_export::fmi2::description::Variable] =
             Box::leak(INFO.variables.to_vec().into_boxed_slice());
         vars.iter_mut().find(|v| v.name == name).unwrap().kind = kind;
         let mut info = INFO.clone();
@@ -281,8 +283,8 @@ fn published_value_references_are_kept() {
 /// algebraic loop for an importer).
 #[test]
 fn the_model_structure_declares_the_real_dependencies() {
-    use fmi2_slave::description::Causality;
-    let xml = fmi2_slave::description::model_description(&INFO);
+    use fmi_export::fmi2::description::Causality;
+    let xml = fmi_export::fmi2::description::model_description(&INFO);
     let index = |c: Causality| -> Vec<usize> {
         INFO.variables
             .iter()
@@ -325,7 +327,7 @@ fn the_model_structure_declares_the_real_dependencies() {
 /// reference, and a dimension starting outside its bounds.
 #[test]
 fn the_check_covers_the_arrays() {
-    use fmi2_slave::description::{ArrayVariable, Dimension};
+    use fmi_export::fmi2::description::{ArrayVariable, Dimension};
     let arrays = |f: &dyn Fn(&mut ArrayVariable)| -> &'static [ArrayVariable] {
         let a: &'static mut [ArrayVariable] = Box::leak(INFO.arrays.to_vec().into_boxed_slice());
         f(&mut a[2]);

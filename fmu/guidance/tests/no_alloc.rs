@@ -7,8 +7,8 @@
 
 mod common;
 
-use fmi2_host::{Fmu, in_process};
-use fmi2_slave::types::fmi2Status::fmi2OK;
+use fmi_export::fmi2::types::fmi2Status::fmi2OK;
+use fmi2_import::{Fmu, in_process};
 use rocket_guidance_fmu::vr;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -78,7 +78,7 @@ fn do_step_and_get_real_allocate_nothing() {
         .instantiate(
             "alloc",
             &common::guid(),
-            Some(&fmi2_host::file_uri(&common::resources())),
+            Some(&fmi2_import::file_uri(&common::resources())),
             false,
         )
         .unwrap();
@@ -119,8 +119,8 @@ fn do_step_and_get_real_allocate_nothing() {
 /// integer outputs allocate nothing.
 #[test]
 fn fmi3_do_step_and_gets_allocate_nothing() {
-    use fmi3_slave::ffi as f3;
-    use fmi3_slave::types::fmi3Status::fmi3OK;
+    use fmi_export::ffi::fmi3 as f3;
+    use fmi_export::fmi3::types::fmi3Status::fmi3OK;
     use rocket_guidance_fmu::RocketGuidance as G;
     let token = std::ffi::CString::new(rocket_guidance_fmu::INFO.guid()).unwrap();
     let res = std::ffi::CString::new(format!("{}/", common::resources().display())).unwrap();

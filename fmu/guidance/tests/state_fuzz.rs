@@ -3,8 +3,10 @@
 //! did not write (each the other's states too), and decode a valid state
 //! whose payload was mutated either to an error or to a model.
 
-use fmi2_slave::Model;
-use fmi2_slave::instance::deserialize;
+use fmi_export::Model;
+use fmi_export::fmi2::Fmi2;
+use fmi_export::fmi3::Fmi3;
+use fmi_export::instance::{deserialize, serialize};
 use proptest::prelude::*;
 use rocket_guidance_fmu::RocketGuidance;
 use std::sync::OnceLock;
@@ -20,24 +22,24 @@ fn valid() -> &'static (Vec<u8>, Vec<u8>) {
         }
         let mut m = RocketGuidance::new();
         struct Quiet;
-        impl fmi2_slave::Log for Quiet {
+        impl fmi_export::Log for Quiet {
             fn enabled(&self, _: &str) -> bool {
                 false
             }
-            fn log(&self, _: fmi2_slave::Status, _: &str, _: &str) {}
+            fn log(&self, _: fmi_export::Status, _: &str, _: &str) {}
         }
         m.exit_initialization(0.0, Some(&d), &Quiet).unwrap();
         m.do_step(0.0, 0.5, &Quiet);
         let payload = m.to_bytes();
-        let data = fmi2_slave::instance::Data {
-            state: fmi2_slave::state::MachineState::StepComplete,
+        let data = fmi_export::fmi2::instance::Data {
+            state: fmi_export::fmi2::state::MachineState::StepComplete,
             model: m,
             time: 0.5,
             start_time: 0.0,
             stop_time: None,
             last_successful_time: 0.5,
         };
-        (fmi2_slave::instance::serialize(&data), payload)
+        (serialize::<Fmi2, _>(&data), payload)
     })
 }
 
@@ -46,16 +48,16 @@ fn valid3() -> &'static Vec<u8> {
     static V: OnceLock<Vec<u8>> = OnceLock::new();
     V.get_or_init(|| {
         let (whole, _) = valid();
-        let d2 = deserialize::<RocketGuidance>(whole).unwrap();
-        let data = fmi3_slave::instance::Data {
-            state: fmi3_slave::state::MachineState::StepMode,
+        let d2 = deserialize::<Fmi2, RocketGuidance>(whole).unwrap();
+        let data = fmi_export::fmi3::instance::Data {
+            state: fmi_export::fmi3::state::MachineState::StepMode,
             model: d2.model,
             time: d2.time,
             start_time: d2.start_time,
             stop_time: d2.stop_time,
             last_successful_time: d2.last_successful_time,
         };
-        fmi3_slave::instance::serialize(&data)
+        serialize::<Fmi3, _>(&data)
     })
 }
 
@@ -64,8 +66,8 @@ proptest! {
 
     #[test]
     fn arbitrary_bytes_are_refused(b in proptest::collection::vec(any::<u8>(), 0..2000)) {
-        prop_assert!(deserialize::<RocketGuidance>(&b).is_err());
-        prop_assert!(fmi3_slave::instance::deserialize::<RocketGuidance>(&b).is_err());
+        prop_assert!(deserialize::<Fmi2, RocketGuidance>(&b).is_err());
+        prop_assert!(deserialize::<Fmi3, RocketGuidance>(&b).is_err());
         let _ = RocketGuidance::from_bytes(&b);
     }
 
@@ -78,7 +80,7 @@ proptest! {
             w[i] ^= b.max(1);
         }
         // The envelope's checksum catches every mutation of the whole.
-        prop_assert!(deserialize::<RocketGuidance>(&w).is_err());
+        prop_assert!(deserialize::<Fmi2, RocketGuidance>(&w).is_err());
         // The payload decoder, reached directly (no checksum): error or a model.
         let mut m = payload.clone();
         for &(p, b) in &edits {
@@ -95,7 +97,7 @@ proptest! {
             let i = p % w.len();
             w[i] ^= b.max(1);
         }
-        prop_assert!(fmi3_slave::instance::deserialize::<RocketGuidance>(&w).is_err());
+        prop_assert!(deserialize::<Fmi3, RocketGuidance>(&w).is_err());
     }
 }
 
@@ -103,17 +105,17 @@ proptest! {
 fn each_layer_reads_its_own_states_only() {
     let (whole, _) = valid();
     let three = valid3();
-    let d = fmi3_slave::instance::deserialize::<RocketGuidance>(three).unwrap();
-    assert_eq!(d.state, fmi3_slave::state::MachineState::StepMode);
+    let d = deserialize::<Fmi3, RocketGuidance>(three).unwrap();
+    assert_eq!(d.state, fmi_export::fmi3::state::MachineState::StepMode);
     assert_eq!(d.time, 0.5);
-    let e = fmi3_slave::instance::deserialize::<RocketGuidance>(whole)
+    let e = deserialize::<Fmi3, RocketGuidance>(whole)
         .unwrap_err()
         .to_string();
     assert!(
         e.contains("bad magic bytes") && e.contains("FMI2 layer"),
         "{e}"
     );
-    let e = deserialize::<RocketGuidance>(three)
+    let e = deserialize::<Fmi2, RocketGuidance>(three)
         .unwrap_err()
         .to_string();
     assert!(e.contains("FMI3 layer"), "{e}");
@@ -122,5 +124,5 @@ fn each_layer_reads_its_own_states_only() {
 #[test]
 fn the_valid_state_decodes() {
     let (whole, _) = valid();
-    assert!(deserialize::<RocketGuidance>(whole).is_ok());
+    assert!(deserialize::<Fmi2, RocketGuidance>(whole).is_ok());
 }

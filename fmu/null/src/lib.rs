@@ -132,8 +132,8 @@ impl Model for NullUnit {
     }
 }
 
-fmi2_slave::export_fmi2!(crate::NullUnit);
-fmi3_slave::export_fmi3!(crate::NullUnit);
+fmi_export::export_fmi2!(crate::NullUnit);
+fmi_export::export_fmi3!(crate::NullUnit);
 
 #[cfg(test)]
 mod tests {

@@ -461,5 +461,5 @@ impl Model for RocketPlant {
     }
 }
 
-fmi2_slave::export_fmi2!(crate::RocketPlant);
-fmi3_slave::export_fmi3!(crate::RocketPlant);
+fmi_export::export_fmi2!(crate::RocketPlant);
+fmi_export::export_fmi3!(crate::RocketPlant);

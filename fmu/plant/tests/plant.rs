@@ -1,8 +1,8 @@
 //! RocketPlant through dlopen: its modelDescription is current, and flown with
 //! the guidance's command it stays on the line.
 
-use fmi2_host::Fmu;
-use fmi2_slave::types::fmi2Status::*;
+use fmi_export::fmi2::types::fmi2Status::*;
+use fmi2_import::Fmu;
 use rocket_guidance::guidance::{Guidance, SolverOptions};
 use rocket_guidance::model::{Parameters, example_tables};
 use rocket_plant_fmu::{INFO, vr};
@@ -30,12 +30,12 @@ fn resources() -> std::path::PathBuf {
 }
 
 /// An instance of the dlopened unit with the bundled tables.
-fn instance(logging: bool) -> fmi2_host::Instance {
+fn instance(logging: bool) -> fmi2_import::Instance {
     let unit = Fmu::load(&so()).unwrap();
     unit.instantiate(
         "plant",
         INFO.guid(),
-        Some(&fmi2_host::file_uri(&resources())),
+        Some(&fmi2_import::file_uri(&resources())),
         logging,
     )
     .unwrap()
@@ -47,14 +47,15 @@ fn committed_model_description_is_up_to_date() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../modelDescription/RocketPlant.xml");
     assert!(
-        std::fs::read_to_string(path).unwrap() == fmi2_slave::description::model_description(&INFO),
+        std::fs::read_to_string(path).unwrap()
+            == fmi_export::fmi2::description::model_description(&INFO),
         "modelDescription/RocketPlant.xml is out of date: run `cargo xtask model-description`"
     );
     let path3 = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../modelDescription/fmi3/RocketPlant.xml");
     assert!(
         std::fs::read_to_string(path3).unwrap()
-            == fmi3_slave::description::model_description(&INFO),
+            == fmi_export::fmi3::description::model_description(&INFO),
         "modelDescription/fmi3/RocketPlant.xml is out of date: run `cargo xtask model-description`"
     );
 }
@@ -204,7 +205,7 @@ fn a_restored_state_reads_the_restoring_instances_resources() {
     };
     let (gone, kept) = (dir("gone"), dir("kept"));
     let at = |d: &std::path::Path| {
-        unit.instantiate("plant", INFO.guid(), Some(&fmi2_host::file_uri(d)), true)
+        unit.instantiate("plant", INFO.guid(), Some(&fmi2_import::file_uri(d)), true)
             .unwrap()
     };
     let a = at(&gone);

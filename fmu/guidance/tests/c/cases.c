@@ -1,4 +1,4 @@
-/* The platform importer: a C program on the official FMI 2.0 headers (fmi2/c/)
+/* The platform importer: a C program on the official FMI 2.0 headers (third_party/fmi2-headers/)
    that loads RocketGuidance's binary from an extracted FMU, with dlopen on
    Linux and LoadLibrary on Windows, and runs what the platform tests compare
    between binaries (fmu-test/test_platforms.py):

@@ -1,5 +1,5 @@
 /* The FMI 3.0 platform importer: a C program on the official FMI 3.0 headers
-   (fmi3/c/) that loads RocketGuidance's binary from an extracted FMI 3.0 FMU,
+   (third_party/fmi3-headers/) that loads RocketGuidance's binary from an extracted FMI 3.0 FMU,
    with dlopen on Linux (x86_64 and, under qemu-user, aarch64) and LoadLibrary
    on Windows, and runs what fmu-test/test_fmi3_platforms.py compares between
    binaries. The modes are cases.c's, through the 3.0 functions:

@@ -1,4 +1,4 @@
-/* A C importer compiled against the official FMI 2.0 headers (fmi2/c/): it
+/* A C importer compiled against the official FMI 2.0 headers (third_party/fmi2-headers/): it
    loads the unit with dlopen, takes every one of the 34 functions through the
    standard's own function types (fmi2...TYPE) and runs a short simulation,
    so that a Rust export whose signature differs from the standard's shows as

@@ -5,7 +5,7 @@
 // unit against.
 #![allow(clippy::undocumented_unsafe_blocks)]
 
-use fmi2_host::{Fmu, Instance};
+use fmi2_import::{Fmu, Instance};
 use std::path::PathBuf;
 use std::sync::{Arc, OnceLock};
 
@@ -48,22 +48,22 @@ pub fn instance(name: &str) -> Instance {
         .instantiate(
             name,
             &guid(),
-            Some(&fmi2_host::file_uri(&resources())),
+            Some(&fmi2_import::file_uri(&resources())),
             true,
         )
         .expect("instantiate")
 }
 
 /// An instance of `u` driven into `state` (messages drained).
-pub fn in_state(u: &Arc<Fmu>, state: fmi2_slave::state::MachineState) -> Instance {
-    use fmi2_slave::state::MachineState;
-    use fmi2_slave::types::fmi2Status::*;
+pub fn in_state(u: &Arc<Fmu>, state: fmi_export::fmi2::state::MachineState) -> Instance {
+    use fmi_export::fmi2::state::MachineState;
+    use fmi_export::fmi2::types::fmi2Status::*;
     use rocket_guidance_fmu::vr;
     let i = u
         .instantiate(
             "misuse",
             &guid(),
-            Some(&fmi2_host::file_uri(&resources())),
+            Some(&fmi2_import::file_uri(&resources())),
             true,
         )
         .unwrap();

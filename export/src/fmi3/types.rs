@@ -129,7 +129,7 @@ mod tests {
             size_of::<fmi3IntermediateUpdateCallback>(),
             size_of::<usize>()
         );
-        let header = include_str!("../c/fmi3PlatformTypes.h");
+        let header = include_str!("../../../third_party/fmi3-headers/fmi3PlatformTypes.h");
         for (c, ty) in [
             ("uint32_t fmi3ValueReference", "u32"),
             ("double fmi3Float64", "f64"),
@@ -141,7 +141,7 @@ mod tests {
             let squeezed: String = header.split_whitespace().collect::<Vec<_>>().join(" ");
             assert!(squeezed.contains(c), "{c} ({ty}) not in the header");
         }
-        let status = include_str!("../c/fmi3FunctionTypes.h");
+        let status = include_str!("../../../third_party/fmi3-headers/fmi3FunctionTypes.h");
         for s in [
             "fmi3OK",
             "fmi3Warning",

@@ -1,5 +1,5 @@
 //! The Co-Simulation rules, in safe code: what each FMI 2.0 function does
-//! once [`crate::ffi`] has checked the instance pointer, the state machine
+//! once [`crate::ffi::fmi2`] has checked the instance pointer, the state machine
 //! and the argument pointers. Times, step sizes and the stop time are checked
 //! here; the model's results move the machine state here; every refusal is
 //! logged with its reason.
@@ -24,28 +24,21 @@
 //!   there); outputs read after a set, without an fmi2DoStep in between, are
 //!   those of the last communication point.
 
-use crate::description::LOG_DISCARD;
-use crate::instance::{Data, Instance, Log, Model, StepOutcome};
-use crate::state::MachineState;
-use crate::types::*;
+use crate::fmi2::description::LOG_DISCARD;
+use crate::fmi2::instance::{Instance, Log, Model, StepOutcome};
+use crate::fmi2::state::MachineState;
+use crate::fmi2::types::*;
 use std::path::PathBuf;
 
-/// Relative slack when comparing communication times, s per s.
-pub const TIME_SLACK: f64 = 1e-9;
+pub use crate::instance::TIME_SLACK;
 
 impl<M: Model> Instance<M> {
     /// fmi2SetupExperiment: the start and the optional stop time.
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> fmi2Status {
-        const F: &str = "fmi2SetupExperiment";
-        if let Err(e) = fmi_unit::check_experiment(start, stop) {
-            return self.error(F, &e);
+        match self.set_experiment(start, stop) {
+            Ok(()) => fmi2Status::fmi2OK,
+            Err(s) => s,
         }
-        let d = &mut self.data;
-        d.start_time = start;
-        d.time = start;
-        d.last_successful_time = start;
-        d.stop_time = stop;
-        fmi2Status::fmi2OK
     }
 
     /// fmi2EnterInitializationMode.
@@ -54,61 +47,16 @@ impl<M: Model> Instance<M> {
         fmi2Status::fmi2OK
     }
 
-    /// fmi2ExitInitializationMode: the model validates its parameters, loads
-    /// its tables (relative paths against this instance's resources folder)
-    /// and computes the outputs at the start time. On failure the model is
-    /// left as it was and the instance is in the error state.
-    pub fn exit_initialization(&mut self) -> fmi2Status {
-        let start = self.data.start_time;
-        let mut model = self.data.model.clone();
-        match model.exit_initialization(start, self.resources(), &self.log()) {
-            Ok(()) => {
-                self.data.model = model;
-                self.data.state = MachineState::StepComplete;
-                fmi2Status::fmi2OK
-            }
-            Err(e) => {
-                self.data.state = MachineState::Error;
-                self.error("fmi2ExitInitializationMode", &e)
-            }
-        }
-    }
-
-    /// fmi2Terminate.
-    pub fn terminate(&mut self) -> fmi2Status {
-        self.data.state = MachineState::Terminated;
-        fmi2Status::fmi2OK
-    }
-
-    /// fmi2DoStep from `t` over `h`: `t` must be the current time (to a
-    /// relative [`TIME_SLACK`]), `h` finite and positive, and the step must
-    /// not pass the stop time. A discarded step leaves the unit at the last
-    /// point the model reached, in the stepFailed state.
+    /// fmi2DoStep from `t` over `h` ([`Instance::check_step`]). A discarded
+    /// step leaves the unit at the last point the model reached, in the
+    /// stepFailed state.
     pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
         const F: &str = "fmi2DoStep";
+        let end = match self.check_step(t, h) {
+            Ok(end) => end,
+            Err(e) => return self.error(F, e),
+        };
         let now = self.data.time;
-        let slack = TIME_SLACK * now.abs().max(1.0);
-        if !(h.is_finite() && h > 0.0) {
-            return self.error(
-                F,
-                format!("communicationStepSize = {h} must be finite and > 0"),
-            );
-        }
-        if !t.is_finite() || (t - now).abs() > slack {
-            return self.error(
-                F,
-                format!("expected currentCommunicationPoint = {now} but was {t}"),
-            );
-        }
-        let end = t + h;
-        if let Some(stop) = self.data.stop_time
-            && end > stop + TIME_SLACK * stop.abs().max(1.0)
-        {
-            return self.error(
-                F,
-                format!("the step to {end} passes the stop time {stop} set by fmi2SetupExperiment"),
-            );
-        }
         match self.step(now, end - now) {
             StepOutcome::Done => {
                 self.data.time = end;
@@ -200,19 +148,6 @@ impl<M: Model> Instance<M> {
     pub fn not_provided(&self, func: &str, why: &str) -> fmi2Status {
         self.error(func, format!("not provided ({why})"))
     }
-
-    /// fmi2GetFMUstate: a copy of everything but the importer's callbacks and
-    /// the resources folder, which belong to the instance.
-    pub fn snapshot(&self) -> Data<M> {
-        self.data.clone()
-    }
-
-    /// fmi2SetFMUstate: the state, from this instance or another of the same
-    /// unit; this instance keeps its own resources folder and logger.
-    pub fn restore(&mut self, data: &Data<M>) -> fmi2Status {
-        self.data = data.clone();
-        fmi2Status::fmi2OK
-    }
 }
 
 /// Why fmi2Instantiate refuses.
@@ -229,22 +164,12 @@ pub enum InstantiationError {
         /// The unit.
         unit: &'static str,
     },
-    /// Another build's GUID.
-    #[error(
-        "GUID {given} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds"
-    )]
-    Guid {
-        /// The importer's.
-        given: String,
-        /// This binary's.
-        expected: &'static str,
-    },
-    /// No GUID.
-    #[error("fmuGUID is NULL")]
-    NullGuid,
+    /// Not this binary's GUID.
+    #[error(transparent)]
+    Token(#[from] crate::instance::TokenError),
     /// A resource location that is no local folder's `file:` URI.
     #[error(transparent)]
-    Resources(#[from] crate::uri::UriError),
+    Resources(#[from] crate::fmi2::uri::UriError),
 }
 
 /// fmi2Instantiate's checks: a Co-Simulation instance, the GUID of this
@@ -266,18 +191,8 @@ pub fn check_instantiation<M: Model>(
             unit: info.model_identifier,
         });
     }
-    let expected = info.guid();
-    match guid {
-        Some(g) if g == expected => {}
-        Some(g) => {
-            return Err(InstantiationError::Guid {
-                given: g.to_string(),
-                expected,
-            });
-        }
-        None => return Err(InstantiationError::NullGuid),
-    }
-    match resource_location.map(crate::uri::resource_dir) {
+    crate::instance::check_token(info, guid, ("GUID", "fmuGUID"))?;
+    match resource_location.map(crate::fmi2::uri::resource_dir) {
         None => Ok((
             None,
             vec!["fmuResourceLocation is NULL: table paths must be absolute".into()],

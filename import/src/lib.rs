@@ -5,7 +5,7 @@
 //! Messages the unit logs are collected per instance ([`Instance::messages`]).
 #![allow(non_snake_case)]
 
-use fmi2_slave::types::*;
+use fmi_export::fmi2::types::*;
 use libloading::Library;
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::path::Path;
@@ -35,13 +35,13 @@ macro_rules! api {
 }
 
 // The table of the 34 functions, from the layer's one list of prototypes.
-fmi2_slave::fmi2_functions!(api);
+fmi_export::fmi2_functions!(api);
 
 #[doc(hidden)]
-pub use fmi2_slave::fmi2_functions;
+pub use fmi_export::fmi2_functions;
 
 /// The [`Api`] of a unit crate linked into this process (its rlib), by path:
-/// `fmi2_host::in_process!(rocket_guidance_fmu)`. The field types check the
+/// `fmi2_import::in_process!(rocket_guidance_fmu)`. The field types check the
 /// crate's exports against this importer's prototypes at compile time.
 #[macro_export]
 macro_rules! in_process {

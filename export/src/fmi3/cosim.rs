@@ -1,7 +1,7 @@
 //! The Co-Simulation rules of FMI 3.0, in safe code: what each function does
-//! once [`crate::ffi`] has checked the instance pointer, the state machine
+//! once [`crate::ffi::fmi3`] has checked the instance pointer, the state machine
 //! and the argument pointers. The policy is the FMI 2.0 layer's (see
-//! `fmi2_slave::cosim`): a call refused for its arguments or its place in
+//! `fmi_export::fmi2::cosim`): a call refused for its arguments or its place in
 //! the call sequence changes nothing; a failure of the model moves the
 //! instance to `error`, from which fmi3Reset, fmi3SetFMUState and
 //! fmi3FreeInstance lead out.
@@ -21,21 +21,20 @@
 //!   smaller step from the same point;
 //! * with an importer's intermediate-update callback, a unit that declares
 //!   intermediate inputs steps piece by piece between its
-//!   [`Model::intermediate_points`]
-//!   ([`Instance::intermediate_plan`]; `ffi` calls the importer between the
-//!   pieces);
+//!   [`Model::intermediate_points`] ([`do_step`], [`Instance::intermediate_plan`];
+//!   `ffi` gives the instance and calls the importer's callback, through
+//!   [`Reentry`]);
 //! * the status functions of 2.0 are gone (`lastSuccessfulTime` replaces
 //!   fmi2GetRealStatus).
 
-use crate::instance::{Data, Instance, Model, StepOutcome, StepStart};
-use crate::state::MachineState;
-use crate::types::*;
+use crate::fmi3::instance::{Instance, Model, StepOutcome, StepStart};
+use crate::fmi3::state::MachineState;
+use crate::fmi3::types::*;
 use fmi_unit::Log;
 use fmi_unit::description::LOG_DISCARD;
 use std::path::PathBuf;
 
-/// Relative slack when comparing communication times, s per s (as in 2.0).
-pub const TIME_SLACK: f64 = 1e-9;
+pub use crate::instance::TIME_SLACK;
 
 /// What fmi3DoStep writes through its out-arguments.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -55,36 +54,11 @@ impl<M: Model> Instance<M> {
     /// stop time (the tolerance is not used: the solver's own tolerances
     /// are parameters).
     pub fn enter_initialization(&mut self, start: f64, stop: Option<f64>) -> fmi3Status {
-        const F: &str = "fmi3EnterInitializationMode";
-        if let Err(e) = fmi_unit::check_experiment(start, stop) {
-            return self.error(F, &e);
+        if let Err(s) = self.set_experiment(start, stop) {
+            return s;
         }
-        let d = &mut self.data;
-        d.start_time = start;
-        d.time = start;
-        d.last_successful_time = start;
-        d.stop_time = stop;
-        d.state = MachineState::InitializationMode;
+        self.data.state = MachineState::InitializationMode;
         fmi3Status::fmi3OK
-    }
-
-    /// fmi3ExitInitializationMode: the model validates its parameters and
-    /// loads its tables; on to `stepMode` (no event mode). On failure the
-    /// model is left as it was and the instance is in the error state.
-    pub fn exit_initialization(&mut self) -> fmi3Status {
-        let start = self.data.start_time;
-        let mut model = self.data.model.clone();
-        match model.exit_initialization(start, self.resources(), &self.log()) {
-            Ok(()) => {
-                self.data.model = model;
-                self.data.state = MachineState::StepMode;
-                fmi3Status::fmi3OK
-            }
-            Err(e) => {
-                self.data.state = MachineState::Error;
-                self.error("fmi3ExitInitializationMode", &e)
-            }
-        }
     }
 
     /// fmi3EnterConfigurationMode: from `instantiated` to
@@ -116,20 +90,13 @@ impl<M: Model> Instance<M> {
         fmi3Status::fmi3OK
     }
 
-    /// fmi3Terminate.
-    pub fn terminate(&mut self) -> fmi3Status {
-        self.data.state = MachineState::Terminated;
-        fmi3Status::fmi3OK
-    }
-
-    /// fmi3DoStep from `t` over `h`: `t` must be the current time (to a
-    /// relative [`TIME_SLACK`]), `h` finite and positive, and the step must
-    /// not pass the stop time. The report is written for every status but
-    /// `fmi3Error`'s refusals, where `lastSuccessfulTime` is the current
-    /// time and nothing moved.
+    /// fmi3DoStep from `t` over `h` in one piece, for an importer that
+    /// takes no intermediate updates ([`do_step`] runs the pieces): `t` must
+    /// be the current time (to a relative [`TIME_SLACK`]), `h` finite and
+    /// positive, and the step must not pass the stop time. The report is
+    /// written for every status but `fmi3Error`'s refusals, where
+    /// `lastSuccessfulTime` is the current time and nothing moved.
     pub fn do_step(&mut self, t: f64, h: f64) -> (fmi3Status, StepReport) {
-        // (`ffi` runs the same sequence, piece by piece with the importer's
-        // callback between the pieces, when it takes intermediate updates.)
         match self.begin_step(t, h) {
             Err(refused) => refused,
             Ok(end) => {
@@ -153,46 +120,20 @@ impl<M: Model> Instance<M> {
     /// its report. An accepted step takes the model's checkpoint, for a
     /// discard to put back.
     pub fn begin_step(&mut self, t: f64, h: f64) -> Result<f64, (fmi3Status, StepReport)> {
-        const F: &str = "fmi3DoStep";
+        let end = match self.check_step(t, h) {
+            Ok(end) => end,
+            Err(e) => {
+                let now = self.data.time;
+                return Err((self.error("fmi3DoStep", e), Self::report(now)));
+            }
+        };
         let now = self.data.time;
-        let refuse = |message: String| Err((self.error(F, &message), Self::report(now)));
-        let slack = TIME_SLACK * now.abs().max(1.0);
-        if !(h.is_finite() && h > 0.0) {
-            return refuse(format!(
-                "communicationStepSize = {h} must be finite and > 0"
-            ));
-        }
-        if !t.is_finite() || (t - now).abs() > slack {
-            return refuse(format!(
-                "expected currentCommunicationPoint = {now} but was {t}"
-            ));
-        }
-        let end = t + h;
-        if let Some(stop) = self.data.stop_time
-            && end > stop + TIME_SLACK * stop.abs().max(1.0)
-        {
-            return refuse(format!(
-                "the step to {end} passes the stop time {stop} set by fmi3EnterInitializationMode"
-            ));
-        }
-        self.step_start = Some(StepStart {
+        self.extra.step_start = Some(StepStart {
             checkpoint: self.data.model.checkpoint(),
             time: now,
             last_successful_time: self.data.last_successful_time,
         });
         Ok(end)
-    }
-
-    /// The model from the current time to `to`; on success the instance is
-    /// at `to`.
-    pub fn advance(&mut self, to: f64) -> StepOutcome {
-        let now = self.data.time;
-        let outcome = self.step(now, to - now);
-        if outcome == StepOutcome::Done {
-            self.data.time = to;
-            self.data.last_successful_time = to;
-        }
-        outcome
     }
 
     /// The status and report of a step from `t` to `end` that ended with
@@ -209,7 +150,7 @@ impl<M: Model> Instance<M> {
         outcome: StepOutcome,
     ) -> (fmi3Status, StepReport) {
         const F: &str = "fmi3DoStep";
-        let start = self.step_start.take();
+        let start = self.extra.step_start.take();
         match outcome {
             StepOutcome::Done => (fmi3Status::fmi3OK, Self::report(end)),
             StepOutcome::Discard { reached, reason } => {
@@ -263,19 +204,101 @@ impl<M: Model> Instance<M> {
             .collect();
         (!inner.is_empty()).then_some(inner)
     }
+}
 
-    /// fmi3GetFMUState: a copy of everything but the importer's callbacks
-    /// and the resources folder, which belong to the instance.
-    pub fn snapshot(&self) -> Data<M> {
-        self.data.clone()
-    }
+/// How fmi3DoStep reaches its instance while the importer may call back
+/// into the unit: `ffi` implements it with the instance pointer and the
+/// panic guard, so that no reference to the instance lives across the
+/// importer's callback.
+pub trait Reentry<M: Model> {
+    /// Runs `body` on the instance, if the machine is in one of `mask`'s
+    /// states (else the refusal of `func`).
+    fn enter(
+        &mut self,
+        func: &'static str,
+        mask: u16,
+        body: impl FnOnce(&mut Instance<M>) -> fmi3Status,
+    ) -> fmi3Status;
 
-    /// fmi3SetFMUState: the state, from this instance or another of the same
-    /// unit; this instance keeps its own resources folder and logger.
-    pub fn restore(&mut self, data: &Data<M>) -> fmi3Status {
-        self.data = data.clone();
-        fmi3Status::fmi3OK
+    /// Calls the importer's intermediate-update callback at `tau` (FMI 3.0
+    /// section 4.2.2: the unit may be read, and its intermediate inputs set,
+    /// from inside it).
+    fn intermediate_update(
+        &mut self,
+        callback: (fmi3IntermediateUpdateCallback, fmi3InstanceEnvironment),
+        tau: f64,
+    );
+}
+
+/// fmi3DoStep from `t` over `h`: the checks (`null_out` names the first
+/// NULL out-argument, if any), then the step in one piece, or, if the
+/// importer takes intermediate updates, piece by piece between the model's
+/// [`Model::intermediate_points`] with the importer's callback at each inner
+/// point, in `intermediateUpdateMode` (where only the inputs of the unit's
+/// `intermediate_update` list can be set and no step, reset, state restore
+/// or free is allowed). Gives the status and, unless the call was refused
+/// before the step, the report for the out-arguments.
+pub fn do_step<M: Model>(
+    unit: &mut impl Reentry<M>,
+    t: f64,
+    h: f64,
+    null_out: Option<&'static str>,
+) -> (fmi3Status, Option<StepReport>) {
+    const F: &str = "fmi3DoStep";
+    const STEP: u16 = crate::fmi3::state::mask_of(F);
+    const UPDATE: u16 = MachineState::IntermediateUpdateMode.bit();
+    let mut report = None;
+    let mut plan = None;
+    let status = unit.enter(F, STEP, |inst| {
+        if let Some(what) = null_out {
+            return inst.error(F, format!("{what} is NULL"));
+        }
+        let end = match inst.begin_step(t, h) {
+            Ok(end) => end,
+            Err((s, r)) => {
+                report = Some(r);
+                return s;
+            }
+        };
+        match (inst.intermediate_plan(end), inst.extra.update) {
+            (Some(points), Some(callback)) => {
+                plan = Some((points, end, callback));
+                fmi3Status::fmi3OK
+            }
+            _ => {
+                let outcome = inst.advance(end);
+                let (s, r) = inst.finish_step(t, end, outcome);
+                report = Some(r);
+                s
+            }
+        }
+    });
+    let Some((points, end, callback)) = plan else {
+        return (status, report);
+    };
+    for tau in points.iter().copied().chain([end]) {
+        let mut piece = None;
+        let s = unit.enter(F, STEP, |inst| {
+            let outcome = inst.advance(tau);
+            if outcome == StepOutcome::Done && tau < end {
+                inst.data.state = MachineState::IntermediateUpdateMode;
+                return fmi3Status::fmi3OK;
+            }
+            let (s, r) = inst.finish_step(t, end, outcome);
+            piece = Some(r);
+            s
+        });
+        if piece.is_some() || s != fmi3Status::fmi3OK {
+            return (s, piece);
+        }
+        unit.intermediate_update(callback, tau);
+        unit.enter(F, UPDATE, |inst| {
+            inst.data.state = MachineState::StepMode;
+            fmi3Status::fmi3OK
+        });
     }
+    // The last piece ends at `end` and always reports.
+    (status, report)
 }
 
 /// fmi3InstantiateCoSimulation's checks: the instantiation token of this
@@ -297,17 +320,7 @@ pub fn check_instantiation<M: Model>(
     if event_mode_used {
         return Err(InstantiationError::EventMode);
     }
-    let expected = info.guid();
-    match token {
-        Some(g) if g == expected => {}
-        Some(g) => {
-            return Err(InstantiationError::Token {
-                given: g.to_string(),
-                expected,
-            });
-        }
-        None => return Err(InstantiationError::NullToken),
-    }
+    crate::instance::check_token(info, token, ("instantiationToken", "instantiationToken"))?;
     match resource_path {
         None => Ok((
             None,
@@ -335,19 +348,9 @@ pub enum InstantiationError {
         "eventModeUsed = fmi3True, but this unit has no Event Mode (hasEventMode = false): instantiate it with eventModeUsed = fmi3False"
     )]
     EventMode,
-    /// Another build's token.
-    #[error(
-        "instantiationToken {given} does not match this binary's {expected}: the modelDescription.xml and the binary are from different builds"
-    )]
-    Token {
-        /// The importer's.
-        given: String,
-        /// This binary's.
-        expected: &'static str,
-    },
-    /// No token.
-    #[error("instantiationToken is NULL")]
-    NullToken,
+    /// Not this binary's GUID.
+    #[error(transparent)]
+    Token(#[from] crate::instance::TokenError),
     /// A resource path that is no folder.
     #[error("resourcePath '{0}' is not a folder")]
     NotAFolder(String),

@@ -6,87 +6,36 @@
 //! Scheduled Execution or Model Exchange, whose functions are allowed in no
 //! state: they answer `fmi3Error` with the reason.
 
-/// A state of the machine (a bit, so that sets of states are masks).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(u16)]
-pub enum MachineState {
-    /// After fmi3InstantiateCoSimulation or fmi3Reset.
-    Instantiated = 1 << 0,
-    /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode, from
-    /// `instantiated`: structural parameters may be set.
-    ConfigurationMode = 1 << 1,
-    /// Between fmi3EnterInitializationMode and fmi3ExitInitializationMode.
-    InitializationMode = 1 << 2,
-    /// Event mode (never entered: the unit has no event mode).
-    EventMode = 1 << 3,
-    /// Ready for fmi3DoStep.
-    StepMode = 1 << 4,
-    /// Inside the intermediate-update callback during fmi3DoStep.
-    IntermediateUpdateMode = 1 << 5,
-    /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode, from
-    /// `stepMode`: tunable structural parameters may be set.
-    ReconfigurationMode = 1 << 6,
-    /// After fmi3Terminate.
-    Terminated = 1 << 7,
-    /// A call failed with fmi3Error.
-    Error = 1 << 8,
-    /// A call failed with fmi3Fatal (a panic): only fmi3FreeInstance.
-    Fatal = 1 << 9,
-}
-
-impl MachineState {
-    /// The standard's name of the state.
-    pub fn name(self) -> &'static str {
-        match self {
-            MachineState::Instantiated => "instantiated",
-            MachineState::ConfigurationMode => "configurationMode",
-            MachineState::InitializationMode => "initializationMode",
-            MachineState::EventMode => "eventMode",
-            MachineState::StepMode => "stepMode",
-            MachineState::IntermediateUpdateMode => "intermediateUpdateMode",
-            MachineState::ReconfigurationMode => "reconfigurationMode",
-            MachineState::Terminated => "terminated",
-            MachineState::Error => "error",
-            MachineState::Fatal => "fatal",
-        }
+fmi_unit::machine_states! {
+    /// A state of the machine (a bit, so that sets of states are masks).
+    pub enum MachineState: ALLOWED, "FMI 3.0" {
+        /// After fmi3InstantiateCoSimulation or fmi3Reset.
+        Instantiated = "instantiated",
+        /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode, from
+        /// `instantiated`: structural parameters may be set.
+        ConfigurationMode = "configurationMode",
+        /// Between fmi3EnterInitializationMode and fmi3ExitInitializationMode.
+        InitializationMode = "initializationMode",
+        /// Event mode (never entered: the unit has no event mode).
+        EventMode = "eventMode",
+        /// Ready for fmi3DoStep.
+        StepMode = "stepMode",
+        /// Inside the intermediate-update callback during fmi3DoStep.
+        IntermediateUpdateMode = "intermediateUpdateMode",
+        /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode, from
+        /// `stepMode`: tunable structural parameters may be set.
+        ReconfigurationMode = "reconfigurationMode",
+        /// After fmi3Terminate.
+        Terminated = "terminated",
+        /// A call failed with fmi3Error.
+        Error = "error",
+        /// A call failed with fmi3Fatal (a panic): only fmi3FreeInstance.
+        Fatal = "fatal",
     }
-
-    /// Every state, for tests that walk the machine.
-    pub const ALL: [MachineState; 10] = [
-        MachineState::Instantiated,
-        MachineState::ConfigurationMode,
-        MachineState::InitializationMode,
-        MachineState::EventMode,
-        MachineState::StepMode,
-        MachineState::IntermediateUpdateMode,
-        MachineState::ReconfigurationMode,
-        MachineState::Terminated,
-        MachineState::Error,
-        MachineState::Fatal,
-    ];
-
-    /// As a byte, for snapshots.
-    pub fn to_u8(self) -> u8 {
-        (self as u16).trailing_zeros() as u8
-    }
-
-    /// From [`MachineState::to_u8`].
-    pub fn from_u8(b: u8) -> Option<Self> {
-        Self::ALL.get(b as usize).copied()
-    }
+    instantiated: Instantiated, error: Error, fatal: Fatal
 }
 
 use MachineState as S;
-
-const fn mask(states: &[MachineState]) -> u16 {
-    let mut m = 0;
-    let mut i = 0;
-    while i < states.len() {
-        m |= states[i] as u16;
-        i += 1;
-    }
-    m
-}
 
 /// Every state but `fatal`.
 const ANY: u16 = mask(&[
@@ -135,12 +84,12 @@ const NEVER: u16 = 0;
 /// and refuse every value reference.
 pub const ALLOWED: &[(&str, u16)] = &[
     ("fmi3SetDebugLogging", ANY),
-    ("fmi3FreeInstance", ANY | S::Fatal as u16),
-    ("fmi3EnterInitializationMode", S::Instantiated as u16),
-    ("fmi3ExitInitializationMode", S::InitializationMode as u16),
+    ("fmi3FreeInstance", ANY | S::Fatal.bit()),
+    ("fmi3EnterInitializationMode", S::Instantiated.bit()),
+    ("fmi3ExitInitializationMode", S::InitializationMode.bit()),
     ("fmi3EnterEventMode", NEVER),
     ("fmi3Terminate", mask(&[S::EventMode, S::StepMode])),
-    ("fmi3Reset", ANY & !(S::IntermediateUpdateMode as u16)),
+    ("fmi3Reset", ANY & !(S::IntermediateUpdateMode.bit())),
     ("fmi3GetFloat32", GET),
     ("fmi3GetFloat64", GET),
     ("fmi3GetInt8", GET),
@@ -212,7 +161,7 @@ pub const ALLOWED: &[(&str, u16)] = &[
         "fmi3GetOutputDerivatives",
         mask(&[S::StepMode, S::Terminated, S::Error]),
     ),
-    ("fmi3DoStep", S::StepMode as u16),
+    ("fmi3DoStep", S::StepMode.bit()),
     ("fmi3ActivateModelPartition", NEVER),
 ];
 
@@ -267,36 +216,13 @@ pub const WITHOUT_INSTANCE: [&str; 4] = [
     "fmi3InstantiateScheduledExecution",
 ];
 
-/// The mask of `function` in [`ALLOWED`], for use in constants (a name not in
-/// the table fails to compile).
-pub const fn mask_of(function: &str) -> u16 {
-    match fmi_unit::machine::mask_in(ALLOWED, function) {
-        Some(m) => m,
-        None => panic!("not an FMI 3.0 function with an instance"),
-    }
-}
-
-/// Whether `function` may be called in `state`.
-pub fn allowed(function: &str, state: MachineState) -> bool {
-    fmi_unit::machine::allowed_in(ALLOWED, function, state as u16)
-}
-
-/// The states `function` may be called in, by name (for the refusal's message).
-pub fn allowed_states(function: &str) -> Vec<&'static str> {
-    MachineState::ALL
-        .iter()
-        .filter(|s| allowed(function, **s))
-        .map(|s| s.name())
-        .collect()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     /// Every function type the official header declares.
     fn header_functions() -> Vec<String> {
-        let h = include_str!("../c/fmi3FunctionTypes.h");
+        let h = include_str!("../../../third_party/fmi3-headers/fmi3FunctionTypes.h");
         h.split("typedef")
             .filter_map(|t| {
                 let name = t.split("TYPE").next()?;

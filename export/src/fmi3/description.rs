@@ -14,27 +14,10 @@
 //!   [`ModelInfo::dimensions`]), which 2.0 cannot declare.
 
 pub use fmi_unit::description::*;
-use quick_xml::Writer;
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::events::{BytesEnd, BytesStart, Event};
 
 /// The value reference of `time`, the independent variable.
 pub const TIME_VR: u32 = 0;
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Fixed => "fixed",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
 
 /// The capability flags of `<CoSimulation>`, as written (and as tested
 /// against the functions' behaviour).
@@ -67,46 +50,18 @@ pub fn capabilities(info: &ModelInfo) -> Vec<(&'static str, String)> {
 
 /// The unit's FMI 3.0 `modelDescription.xml`.
 pub fn model_description(info: &ModelInfo) -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    let r = (|| -> std::io::Result<()> {
-        w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-        let mut root = BytesStart::new("fmiModelDescription");
-        root.push_attribute(("fmiVersion", "3.0"));
-        root.push_attribute(("modelName", info.model_identifier));
-        root.push_attribute(("instantiationToken", info.guid()));
-        root.push_attribute(("description", info.description));
-        root.push_attribute(("version", info.version));
-        root.push_attribute(("generationTool", "fmi3-slave (rocket-guidance workspace)"));
-        root.push_attribute(("variableNamingConvention", "flat"));
-        w.write_event(Event::Start(root))?;
-
+    fmi_unit::xml::model_description(info, "3.0", "instantiationToken", &[], |w| {
         let mut cs = BytesStart::new("CoSimulation");
         for (k, v) in capabilities(info) {
             cs.push_attribute((k, v.as_str()));
         }
         w.write_event(Event::Empty(cs))?;
 
-        fmi_unit::xml::units(&mut w, info)?;
+        fmi_unit::xml::units(w, info)?;
 
-        if !info.enumerations.is_empty() {
-            w.write_event(Event::Start(BytesStart::new("TypeDefinitions")))?;
-            for en in info.enumerations {
-                let mut st = BytesStart::new("EnumerationType");
-                st.push_attribute(("name", en.name));
-                w.write_event(Event::Start(st))?;
-                for (item, value, desc) in en.items {
-                    let mut i = BytesStart::new("Item");
-                    i.push_attribute(("name", *item));
-                    i.push_attribute(("value", value.to_string().as_str()));
-                    i.push_attribute(("description", *desc));
-                    w.write_event(Event::Empty(i))?;
-                }
-                w.write_event(Event::End(BytesEnd::new("EnumerationType")))?;
-            }
-            w.write_event(Event::End(BytesEnd::new("TypeDefinitions")))?;
-        }
+        fmi_unit::xml::type_definitions(w, info, "EnumerationType", None)?;
 
-        fmi_unit::xml::categories_and_experiment(&mut w, info)?;
+        fmi_unit::xml::categories_and_experiment(w, info)?;
 
         w.write_event(Event::Start(BytesStart::new("ModelVariables")))?;
         let mut time = BytesStart::new("Float64");
@@ -130,47 +85,15 @@ pub fn model_description(info: &ModelInfo) -> String {
             e.push_attribute(("name", v.name));
             e.push_attribute(("valueReference", v.vr.to_string().as_str()));
             e.push_attribute(("description", v.description));
-            e.push_attribute(("causality", causality(v.causality)));
-            e.push_attribute(("variability", variability(v.variability)));
+            e.push_attribute(("causality", v.causality.name()));
+            e.push_attribute(("variability", v.variability.name()));
             if let Some(init) = v.initial() {
                 e.push_attribute(("initial", init));
             }
             if info.intermediate_update.contains(&v.vr) {
                 e.push_attribute(("intermediateUpdate", "true"));
             }
-            let mut string_start = None;
-            match v.kind {
-                Kind::Real {
-                    start,
-                    unit,
-                    display_unit,
-                } => {
-                    if let Some(u) = unit {
-                        e.push_attribute(("unit", u));
-                    }
-                    if let Some(d) = display_unit {
-                        e.push_attribute(("displayUnit", d));
-                    }
-                    if let Some(s) = start {
-                        e.push_attribute(("start", format!("{s:?}").as_str()));
-                    }
-                }
-                Kind::Integer { start } => {
-                    if let Some(s) = start {
-                        e.push_attribute(("start", s.to_string().as_str()));
-                    }
-                }
-                Kind::Enumeration {
-                    declared_type,
-                    start,
-                } => {
-                    e.push_attribute(("declaredType", declared_type));
-                    if let Some(s) = start {
-                        e.push_attribute(("start", s.to_string().as_str()));
-                    }
-                }
-                Kind::String { start } => string_start = start,
-            }
+            let string_start = fmi_unit::xml::kind_attributes(&mut e, v.kind);
             match string_start {
                 None => w.write_event(Event::Empty(e))?,
                 Some(s) => {
@@ -216,11 +139,8 @@ pub fn model_description(info: &ModelInfo) -> String {
         }
         w.write_event(Event::End(BytesEnd::new("ModelVariables")))?;
 
-        // The dependencies, as in the FMI 2.0 description: no output depends
-        // directly on an input (an output at a communication point follows
-        // from the inputs set before the step that ended there), and the
-        // initial outputs follow from the parameters alone.
-        w.write_event(Event::Start(BytesStart::new("ModelStructure")))?;
+        // The dependencies (value references; the parameters include the
+        // array lengths and the arrays).
         let vrs = |c: Causality| -> Vec<String> {
             info.variables
                 .iter()
@@ -228,25 +148,16 @@ pub fn model_description(info: &ModelInfo) -> String {
                 .map(|v| v.vr.to_string())
                 .collect()
         };
-        let outputs = vrs(Causality::Output);
         let mut parameters = vrs(Causality::Parameter);
         parameters.extend(info.dimensions.iter().map(|d| d.vr.to_string()));
         parameters.extend(info.arrays.iter().map(|a| a.vr.to_string()));
-        let parameters = parameters.join(" ");
-        for (tag, dependencies) in [("Output", ""), ("InitialUnknown", parameters.as_str())] {
-            for vr in &outputs {
-                let mut u = BytesStart::new(tag);
-                u.push_attribute(("valueReference", vr.as_str()));
-                u.push_attribute(("dependencies", dependencies));
-                w.write_event(Event::Empty(u))?;
-            }
-        }
-        w.write_event(Event::End(BytesEnd::new("ModelStructure")))?;
-        w.write_event(Event::End(BytesEnd::new("fmiModelDescription")))?;
+        fmi_unit::xml::model_structure(
+            w,
+            [("Output", None), ("InitialUnknown", None)],
+            "valueReference",
+            &vrs(Causality::Output),
+            &parameters.join(" "),
+        )?;
         Ok(())
-    })();
-    r.expect("writing XML to memory cannot fail");
-    let mut s = String::from_utf8(w.into_inner()).expect("the XML is UTF-8");
-    s.push('\n');
-    s
+    })
 }

@@ -1,8 +1,7 @@
-//! The FMI 3.0 instance: logging, value access with the standard's rules,
-//! and state snapshots, in safe code (the importer's logger is called
-//! through `ffi::call_logger`). The Co-Simulation rules of the functions are
-//! in [`crate::cosim`]; the model is the same [`Model`] the FMI 2.0 layer
-//! serves.
+//! The FMI 3.0 instance: value access with the standard's rules, in safe
+//! code. What both versions share (the model and its clock, logging, start
+//! values, snapshots) is in [`crate::instance`]; the Co-Simulation rules of
+//! the functions are in [`crate::fmi3::cosim`].
 //!
 //! How the unit's variables map to 3.0's types: Real → `Float64`, Integer →
 //! `Int32`, Enumeration → `Int64` (the standard reads and writes
@@ -11,97 +10,21 @@
 //! read in every state that allows a get. The unit has no variable of the
 //! other types: their getters and setters refuse every value reference.
 
-use crate::description::{
-    ArrayVariable, Causality, Dimension, Kind, LOG_ERROR, LOG_WARNING, ModelInfo, TIME_VR,
-    Variability, Variable,
+use crate::fmi3::Fmi3;
+use crate::fmi3::description::{
+    ArrayVariable, Causality, Dimension, Kind, ModelInfo, TIME_VR, Variability, Variable,
 };
-use crate::state::MachineState;
-use crate::types::*;
+use crate::fmi3::state::MachineState;
+use crate::fmi3::types::*;
+pub use crate::instance::{InstanceLog, Logger};
+use fmi_unit::Refusal;
 pub use fmi_unit::model::{Log, Model, START_VALUES_FILE, StartValue, Status, StepOutcome};
-use fmi_unit::snapshot::Envelope;
-use fmi_unit::{Refusal, SnapshotError};
-use std::ffi::CString;
-use std::path::{Path, PathBuf};
 
-/// What a snapshot captures: everything but the importer's callbacks.
-#[derive(Debug, Clone)]
-pub struct Data<M> {
-    /// Machine state.
-    pub state: MachineState,
-    /// The model.
-    pub model: M,
-    /// Current time, s.
-    pub time: f64,
-    /// Experiment start, s.
-    pub start_time: f64,
-    /// Experiment stop, if defined, s.
-    pub stop_time: Option<f64>,
-    /// Last time a step ended successfully, s.
-    pub last_successful_time: f64,
-}
+/// An FMI 3.0 instance.
+pub type Instance<M> = crate::instance::Instance<Fmi3, M>;
 
-impl<M: Model> Data<M> {
-    fn new(model: M) -> Self {
-        Data {
-            state: MachineState::Instantiated,
-            model,
-            time: 0.0,
-            start_time: 0.0,
-            stop_time: None,
-            last_successful_time: 0.0,
-        }
-    }
-}
-
-/// The importer's logger and the enabled categories.
-pub struct Logger {
-    environment: fmi3InstanceEnvironment,
-    callback: fmi3LogMessageCallback,
-    /// The categories that reach it.
-    categories: fmi_unit::Categories,
-}
-
-impl Logger {
-    /// A logger calling `callback` with the importer's `environment`.
-    pub fn new(
-        environment: fmi3InstanceEnvironment,
-        callback: fmi3LogMessageCallback,
-        logging_on: bool,
-        info: &'static ModelInfo,
-    ) -> Self {
-        Logger {
-            environment,
-            callback,
-            categories: fmi_unit::Categories::new(info, logging_on),
-        }
-    }
-}
-
-/// The logger as seen by a model.
-pub struct InstanceLog<'a> {
-    logger: &'a Logger,
-}
-
-impl Log for InstanceLog<'_> {
-    fn enabled(&self, category: &str) -> bool {
-        self.logger.categories.enabled(category)
-    }
-
-    fn log(&self, status: Status, category: &str, message: &str) {
-        if !self.enabled(category) {
-            return;
-        }
-        let cat = CString::new(category).unwrap_or_default();
-        let msg = CString::new(message.replace('\0', " ")).unwrap_or_default();
-        crate::ffi::call_logger(
-            self.logger.callback,
-            self.logger.environment,
-            fmi3Status::from(status),
-            &cat,
-            &msg,
-        );
-    }
-}
+/// What an FMI 3.0 snapshot captures.
+pub type Data<M> = crate::instance::Data<MachineState, M>;
 
 /// The FMI 3.0 types a getter or setter is for. The unit's variables are of
 /// the first four; the others exist in the API only.
@@ -144,22 +67,27 @@ impl Type3 {
     }
 }
 
-/// One instance of a unit.
-pub struct Instance<M: Model> {
-    /// The model and its machine state.
-    pub data: Data<M>,
-    logger: Logger,
-    resources: Option<PathBuf>,
-    strings: Vec<CString>,
+/// What an FMI 3.0 instance holds besides the shared parts.
+pub struct Extra<M: Model> {
     /// Value reference → the variable (value references are unique across
     /// types in FMI 3.0), built once so that a get or set looks up in O(1).
     index: Vec<Option<Entry>>,
-    /// Whether the importer gave an intermediate-update callback (the
-    /// callback itself is kept by `ffi`).
-    intermediate: bool,
+    /// The importer's intermediate-update callback and its environment
+    /// (called by `ffi`; `None` if the importer gave none).
+    pub(crate) update: Option<(fmi3IntermediateUpdateCallback, fmi3InstanceEnvironment)>,
     /// Where the step under way started: what a discard puts back
-    /// ([`crate::cosim`]).
+    /// ([`crate::fmi3::cosim`]).
     pub(crate) step_start: Option<StepStart<M>>,
+}
+
+impl<M: Model> Extra<M> {
+    pub(crate) fn new(info: &'static ModelInfo) -> Self {
+        Extra {
+            index: build_index(info),
+            update: None,
+            step_start: None,
+        }
+    }
 }
 
 /// The model and the clock at the start of a step.
@@ -223,116 +151,33 @@ fn build_index(info: &'static ModelInfo) -> Vec<Option<Entry>> {
 }
 
 impl<M: Model> Instance<M> {
-    /// A new instance, with the start values of [`START_VALUES_FILE`] in the
-    /// resources folder applied as by the FMI 2.0 layer.
-    pub fn new(logger: Logger, resources: Option<PathBuf>) -> Self {
-        let mut inst = Instance {
-            data: Data::new(M::new()),
-            logger,
-            resources,
-            strings: Vec::new(),
-            index: build_index(M::info()),
-            intermediate: false,
-            step_start: None,
-        };
-        inst.apply_start_values();
-        inst
-    }
-
-    /// Notes that the importer gave an intermediate-update callback.
-    pub fn want_intermediate_update(&mut self) {
-        self.intermediate = true;
+    /// Notes the importer's intermediate-update callback.
+    pub fn want_intermediate_update(
+        &mut self,
+        callback: fmi3IntermediateUpdateCallback,
+        environment: fmi3InstanceEnvironment,
+    ) {
+        self.extra.update = callback.is_some().then_some((callback, environment));
     }
 
     /// Whether the importer gave an intermediate-update callback.
     pub fn intermediate_update_wanted(&self) -> bool {
-        self.intermediate
-    }
-
-    fn apply_start_values(&mut self) {
-        let Some(path) = self.resources.as_ref().map(|r| r.join(START_VALUES_FILE)) else {
-            return;
-        };
-        let Ok(text) = std::fs::read_to_string(&path) else {
-            return;
-        };
-        for (n, line) in fmi_unit::start_values(M::info(), &text) {
-            let problem = match line {
-                Err(e) => Some(e.to_string()),
-                Ok((v, value)) => {
-                    let ok = match value {
-                        StartValue::Real(x) => self.set_float64("start values", &[v.vr], &[x]),
-                        StartValue::Integer(x) => {
-                            self.set_integers("start values", Type3::of(v), &[v.vr], &[x as i64])
-                        }
-                        StartValue::String(x) => self.set_strings("start values", &[v.vr], &[x]),
-                    };
-                    (ok != fmi3Status::fmi3OK).then(|| {
-                        Refusal::StartValue {
-                            name: v.name,
-                            value: format!("{value:?}"),
-                        }
-                        .to_string()
-                    })
-                }
-            };
-            if let Some(p) = problem {
-                self.warning(
-                    "fmi3InstantiateCoSimulation",
-                    format!("{}, line {n}: {p}; ignored", path.display()),
-                );
-            }
-        }
-    }
-
-    /// The model's logger.
-    pub fn log(&self) -> InstanceLog<'_> {
-        InstanceLog {
-            logger: &self.logger,
-        }
-    }
-
-    /// Logs an error of function `func` (category `logStatusError`).
-    pub fn error(&self, func: &str, message: impl std::fmt::Display) -> fmi3Status {
-        self.log()
-            .log(Status::Error, LOG_ERROR, &format!("{func}: {message}"));
-        fmi3Status::fmi3Error
-    }
-
-    /// Logs a warning of function `func` (category `logStatusWarning`).
-    pub fn warning(&self, func: &str, message: impl std::fmt::Display) {
-        self.log()
-            .log(Status::Warning, LOG_WARNING, &format!("{func}: {message}"));
-    }
-
-    /// The resources directory.
-    pub fn resources(&self) -> Option<&Path> {
-        self.resources.as_deref()
-    }
-
-    /// fmi3SetDebugLogging with category names already read.
-    pub fn set_debug_logging(&mut self, on: bool, names: &[&str]) -> fmi3Status {
-        match self.logger.categories.set(on, names) {
-            None => fmi3Status::fmi3OK,
-            Some(w) => {
-                self.warning("fmi3SetDebugLogging", &w);
-                fmi3Status::fmi3Warning
-            }
-        }
+        self.extra.update.is_some()
     }
 
     /// What `vr` names, accessed as `ty`, or a message saying what is wrong.
     fn lookup(&self, ty: Type3, vr: u32) -> Result<Entry, Refusal> {
         let info = M::info();
-        let e = self
-            .index
-            .get(vr as usize)
-            .copied()
-            .flatten()
-            .ok_or(Refusal::NoVariable {
-                vr,
-                unit: info.model_identifier,
-            })?;
+        let e =
+            self.extra
+                .index
+                .get(vr as usize)
+                .copied()
+                .flatten()
+                .ok_or(Refusal::NoVariable {
+                    vr,
+                    unit: info.model_identifier,
+                })?;
         if e.type3() == ty {
             Ok(e)
         } else {
@@ -570,13 +415,7 @@ impl<M: Model> Instance<M> {
                 return Err(self.error(func, &e));
             }
         }
-        self.strings = vrs
-            .iter()
-            .map(|vr| {
-                CString::new(self.data.model.get_string(*vr).replace('\0', " ")).unwrap_or_default()
-            })
-            .collect();
-        Ok(self.strings.iter().map(|s| s.as_ptr()).collect())
+        Ok(self.strings(vrs))
     }
 
     /// Whether `v` may be set in the current state (FMI 3.0 section 2.3.1's
@@ -626,19 +465,7 @@ impl<M: Model> Instance<M> {
                 state: s.name(),
             });
         }
-        match v.causality {
-            Causality::Output => Err(Refusal::Output(v.name)),
-            Causality::Input => Ok(()),
-            Causality::Parameter if v.variability == Variability::Fixed => match s {
-                MachineState::Instantiated | MachineState::InitializationMode => Ok(()),
-                _ => Err(Refusal::Fixed {
-                    name: v.name,
-                    until: "fmi3ExitInitializationMode",
-                    state: s.name(),
-                }),
-            },
-            Causality::Parameter => Ok(()),
-        }
+        self.causality_allows(v)
     }
 
     fn check_set(&self, func: &str, ty: Type3, vrs: &[u32]) -> Result<(), fmi3Status> {
@@ -731,9 +558,8 @@ impl<M: Model> Instance<M> {
         fmi3Status::fmi3OK
     }
 
-    /// fmi3GetOutputDerivatives: every (vr, order) is checked first (a
-    /// Float64 output, 1 <= order <= maxOutputDerivativeOrder, one the unit
-    /// provides), then all are written.
+    /// fmi3GetOutputDerivatives: one value per value reference
+    /// ([`crate::instance::Instance::output_derivatives`]; `time` has none).
     pub fn get_output_derivatives(
         &self,
         func: &str,
@@ -744,75 +570,9 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.count(func, vrs, out.len()) {
             return s;
         }
-        for (vr, order) in vrs.iter().zip(orders) {
-            let checked = match self.scalar(Type3::Float64, *vr) {
-                Ok(Some(v)) => {
-                    fmi_unit::output_derivative(&self.data.model, v, *order).map_err(Refusal::from)
-                }
-                Ok(None) => Err(fmi_unit::DerivativeError::NotAnOutput("time").into()),
-                Err(e) => Err(e),
-            };
-            if let Err(e) = checked {
-                return self.error(func, &e);
-            }
-        }
-        for ((vr, order), o) in vrs.iter().zip(orders).zip(out) {
-            *o = self
-                .data
-                .model
-                .output_derivative(*vr, *order)
-                .unwrap_or(f64::NAN);
-        }
-        fmi3Status::fmi3OK
+        self.output_derivatives(func, vrs, orders, out, |vr| {
+            self.scalar(Type3::Float64, vr)?
+                .ok_or_else(|| fmi_unit::DerivativeError::NotAnOutput("time").into())
+        })
     }
-
-    /// Runs the model's step with the instance's logger.
-    pub fn step(&mut self, t: f64, h: f64) -> StepOutcome {
-        let log = InstanceLog {
-            logger: &self.logger,
-        };
-        self.data.model.do_step(t, h, &log)
-    }
-
-    /// fmi3Reset: back to the start values, as after instantiation
-    /// (`startValues.txt` applied again).
-    pub fn reset(&mut self) -> fmi3Status {
-        self.data = Data::new(M::new());
-        self.apply_start_values();
-        fmi3Status::fmi3OK
-    }
-}
-
-// ------------------------------------------------------------------ snapshots
-
-/// The magic bytes of an FMI 3.0 state (the 2.0 layer refuses it).
-const MAGIC: &[u8; 8] = b"FMI3SNAP";
-
-/// Serializes a snapshot in the envelope of [`fmi_unit::snapshot`].
-pub fn serialize<M: Model>(data: &Data<M>) -> Vec<u8> {
-    fmi_unit::snapshot::serialize::<M>(
-        MAGIC,
-        &Envelope {
-            state: data.state.to_u8(),
-            time: data.time,
-            start_time: data.start_time,
-            stop_time: data.stop_time,
-            last_successful_time: data.last_successful_time,
-        },
-        &data.model,
-    )
-}
-
-/// Reads what [`serialize`] wrote; refuses truncated, corrupted, other-version,
-/// other-layer and other-unit byte strings with a message that says which.
-pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Data<M>, SnapshotError> {
-    let (e, model) = fmi_unit::snapshot::deserialize::<M>(MAGIC, bytes)?;
-    Ok(Data {
-        state: MachineState::from_u8(e.state).ok_or(SnapshotError::UnknownState(e.state))?,
-        model,
-        time: e.time,
-        start_time: e.start_time,
-        stop_time: e.stop_time,
-        last_successful_time: e.last_successful_time,
-    })
 }
