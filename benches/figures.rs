@@ -18,7 +18,7 @@
 //! machine, so compare figures of one run with each other, not across runs.
 
 use rocket_guidance::guidance::{Guidance, SolverOptions, Trajectory, naive};
-use rocket_guidance::model::{Factors, Model};
+use rocket_guidance::model::{Factors, FlightModel};
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -33,17 +33,17 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-fn model(clb_scale: f64) -> Arc<Model> {
+fn model(clb_scale: f64) -> Arc<FlightModel> {
     let factors = Factors {
         clb: clb_scale,
         ..Factors::default()
     };
-    Arc::new(Model::paper_example_with(23_000.0, factors).unwrap())
+    Arc::new(FlightModel::paper_example_with(23_000.0, factors).unwrap())
 }
 
 /// Figure 1: ns per internal step: `n` consecutive steps inside one stage from
 /// `at`, timed together (the state is put back before each sample).
-fn step_ns(m: &Arc<Model>, at: f64, n: u32) -> f64 {
+fn step_ns(m: &Arc<FlightModel>, at: f64, n: u32) -> f64 {
     let mut g = Guidance::new(m.clone(), SolverOptions::default()).unwrap();
     g.step_to(at, |_| {}).unwrap();
     let saved = g.clone();
@@ -59,7 +59,7 @@ fn step_ns(m: &Arc<Model>, at: f64, n: u32) -> f64 {
     median(samples)
 }
 
-fn whole_run(m: &Arc<Model>, dt: f64) -> (f64, Guidance) {
+fn whole_run(m: &Arc<FlightModel>, dt: f64) -> (f64, Guidance) {
     let t0 = Instant::now();
     let mut g = Guidance::new(
         m.clone(),
@@ -190,7 +190,7 @@ fn main() {
     }
 }
 
-fn figure_1(m: &Arc<Model>) {
+fn figure_1(m: &Arc<FlightModel>) {
     println!("== 1. one internal step (median ns; Δt = 1 ms)");
     for (stage, at, n) in [
         ("powered", 0.3, 2000),
@@ -201,7 +201,7 @@ fn figure_1(m: &Arc<Model>) {
     }
 }
 
-fn figure_2(m: &Arc<Model>) {
+fn figure_2(m: &Arc<FlightModel>) {
     println!("== 2. the whole example, 25 s at Δt = 1 ms (T0 = 23 000 N)");
     let runs: Vec<f64> = (0..15).map(|_| whole_run(m, 1e-3).0 * 1e3).collect();
     println!(
@@ -285,7 +285,7 @@ fn figure_4() {
     }
 }
 
-fn figure_5(m: &Arc<Model>) {
+fn figure_5(m: &Arc<FlightModel>) {
     println!(
         "== 5. accuracy per cost (T0 = 23 000 N, 25 s; errors against the paper's method at Δt = 1/64 ms)"
     );

@@ -402,7 +402,11 @@ fn run_loop_sweep(
     Ok(())
 }
 
-fn solve(model: &Arc<Model>, options: SolverOptions, t_final: f64) -> Result<Trajectory, Failure> {
+fn solve(
+    model: &Arc<FlightModel>,
+    options: SolverOptions,
+    t_final: f64,
+) -> Result<Trajectory, Failure> {
     Ok(Guidance::new(model.clone(), options)
         .map_err(|e| Failure {
             code: 1,
@@ -412,7 +416,7 @@ fn solve(model: &Arc<Model>, options: SolverOptions, t_final: f64) -> Result<Tra
 }
 
 use rocket_guidance::guidance::steer::LineFeedback;
-use rocket_guidance::model::Model;
+use rocket_guidance::model::FlightModel;
 
 /// A case of the example: thrust, trajectory, solve time.
 type Case = (f64, Trajectory, std::time::Duration);

@@ -8,15 +8,15 @@
 //! the largest Δt (of those) at which the naive method completes the 25 s.
 
 use rocket_guidance::guidance::{Guidance, SolverOptions, Trajectory, halving, naive};
-use rocket_guidance::model::{Factors, Model};
+use rocket_guidance::model::{Factors, FlightModel};
 use std::sync::Arc;
 
-fn model(clb_scale: f64) -> Arc<Model> {
+fn model(clb_scale: f64) -> Arc<FlightModel> {
     let factors = Factors {
         clb: clb_scale,
         ..Factors::default()
     };
-    Arc::new(Model::paper_example_with(23_000.0, factors).unwrap())
+    Arc::new(FlightModel::paper_example_with(23_000.0, factors).unwrap())
 }
 
 fn describe(a: &Trajectory, b: &Trajectory) -> String {

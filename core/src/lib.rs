@@ -26,9 +26,9 @@
 //! * [`plant`]: the rocket flown forward in time from the force and moment balance.
 //!
 //! ```
-//! use rocket_guidance::{guidance::{Guidance, SolverOptions}, model::Model};
+//! use rocket_guidance::{guidance::{Guidance, SolverOptions}, model::FlightModel};
 //! use std::sync::Arc;
-//! let model = Arc::new(Model::paper_example(23_000.0).unwrap());
+//! let model = Arc::new(FlightModel::paper_example(23_000.0).unwrap());
 //! let mut solver = Guidance::new(model, SolverOptions::default()).unwrap();
 //! solver.step_to(1.0, |_| {}).unwrap();
 //! assert!(solver.current().beta.abs() < 0.2);

@@ -99,7 +99,7 @@ impl Conditions {
 
 /// The rocket, its aerodynamics, the atmosphere and the launch.
 #[derive(Debug, Clone)]
-pub struct Model {
+pub struct FlightModel {
     /// Mass, thrust and mass properties.
     pub vehicle: Vehicle,
     /// The aerodynamic table.
@@ -114,7 +114,7 @@ pub struct Model {
     pub g: f64,
 }
 
-impl Model {
+impl FlightModel {
     /// Combines the parts, after checking the launch and g.
     pub fn new(
         vehicle: Vehicle,
@@ -126,7 +126,7 @@ impl Model {
     ) -> Result<Self, InvalidParameter> {
         launch.validate()?;
         crate::params::G.check(g, f64::NAN)?;
-        Ok(Model {
+        Ok(FlightModel {
             vehicle,
             aero,
             atmosphere,
@@ -139,7 +139,7 @@ impl Model {
     /// The paper's example (section 6) with thrust `thrust` (N), on the bundled
     /// tables, the paper's atmosphere and standard gravity.
     pub fn paper_example(thrust: f64) -> Result<Self, GuidanceError> {
-        Model::paper_example_with(thrust, Factors::default())
+        FlightModel::paper_example_with(thrust, Factors::default())
     }
 
     /// The paper's example with factors on the table columns (e.g. C_L^β scaled).
@@ -188,7 +188,7 @@ impl Model {
         self.conditions_hinted(t, x, v, stage, &mut Hints::default())
     }
 
-    /// [`Model::conditions`] with the caller's table-interval hints (a solver
+    /// [`FlightModel::conditions`] with the caller's table-interval hints (a solver
     /// keeps them from one step to the next); the same values.
     #[inline(always)]
     pub fn conditions_hinted(
@@ -272,9 +272,9 @@ impl Model {
     /// coefficients, J, ξ or the groups of the α equation. The inner
     /// Runge-Kutta stages of a step use it, with the step's start as the
     /// atmosphere's `reference` (altitude, density; see
-    /// [`Atmosphere::near`]). Same checks as [`Model::conditions_hinted`],
+    /// [`Atmosphere::near`]). Same checks as [`FlightModel::conditions_hinted`],
     /// and, without a reference, the same value, to the bit, as
-    /// [`Model::v_dot_cos`] on those conditions (with one, the same to
+    /// [`FlightModel::v_dot_cos`] on those conditions (with one, the same to
     /// rounding).
     #[inline]
     #[allow(clippy::too_many_arguments)]
@@ -314,7 +314,7 @@ impl Model {
         self.v_dot_cos(c, alpha, alpha.cos())
     }
 
-    /// [`Model::v_dot`] with cos α given.
+    /// [`FlightModel::v_dot`] with cos α given.
     #[inline]
     pub fn v_dot_cos(&self, c: &Conditions, alpha: f64, cos_alpha: f64) -> f64 {
         self.accel(
@@ -376,7 +376,7 @@ impl Parameters {
         &self,
         aero: &tables::AeroTable,
         mass: &tables::MassTable,
-    ) -> Result<Model, InvalidParameter> {
+    ) -> Result<FlightModel, InvalidParameter> {
         self.build_on(aero, mass, Path::line(self.launch.theta))
     }
 
@@ -386,11 +386,11 @@ impl Parameters {
         aero: &tables::AeroTable,
         mass: &tables::MassTable,
         path: Path,
-    ) -> Result<Model, InvalidParameter> {
+    ) -> Result<FlightModel, InvalidParameter> {
         self.validate()?;
         let (aero, mass) = self.factors.apply(aero, mass)?;
         let vehicle = Vehicle::new(self.vehicle, &mass)?;
-        Model::new(
+        FlightModel::new(
             vehicle,
             Aerodynamics::new(&aero),
             self.atmosphere,

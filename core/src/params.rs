@@ -13,7 +13,7 @@
 //! * [`ATMOSPHERE`]: the atmosphere model, an enumeration ([`Atmosphere::ALL`]).
 //! * [`TABLES`]: the two table files ([`TableParam`]).
 //!
-//! SI units inside; angles in rad ([`Unit::Rad`], displayed in degrees). The
+//! SI units inside; angles in rad ([`SiUnit::Rad`], displayed in degrees). The
 //! defaults are the paper's example (section 6) with T0 = 23 000 N on the
 //! bundled tables, Δt = 1 ms.
 
@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 
 /// A unit of the SI (with the radian as a base unit, as FMI counts it).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Unit {
+pub enum SiUnit {
     /// Dimensionless.
     One,
     /// Metre.
@@ -54,56 +54,56 @@ pub enum Unit {
 /// Degrees per radian, 180/π: the display factor of the angles.
 pub const DEG_PER_RAD: f64 = 57.295_779_513_082_32;
 
-impl Unit {
-    /// Every unit with a symbol (all but [`Unit::One`]).
-    pub const ALL: [Unit; 11] = [
-        Unit::M,
-        Unit::M2,
-        Unit::MPerS,
-        Unit::MPerS2,
-        Unit::S,
-        Unit::Kg,
-        Unit::N,
-        Unit::Rad,
-        Unit::RadPerS,
-        Unit::RadPerS2,
-        Unit::RadPerM,
+impl SiUnit {
+    /// Every unit with a symbol (all but [`SiUnit::One`]).
+    pub const ALL: [SiUnit; 11] = [
+        SiUnit::M,
+        SiUnit::M2,
+        SiUnit::MPerS,
+        SiUnit::MPerS2,
+        SiUnit::S,
+        SiUnit::Kg,
+        SiUnit::N,
+        SiUnit::Rad,
+        SiUnit::RadPerS,
+        SiUnit::RadPerS2,
+        SiUnit::RadPerM,
     ];
 
     /// The symbol in ASCII, as FMI names units (`m/s2`); `None` when
     /// dimensionless.
     pub const fn symbol(self) -> Option<&'static str> {
         Some(match self {
-            Unit::One => return None,
-            Unit::M => "m",
-            Unit::M2 => "m2",
-            Unit::MPerS => "m/s",
-            Unit::MPerS2 => "m/s2",
-            Unit::S => "s",
-            Unit::Kg => "kg",
-            Unit::N => "N",
-            Unit::Rad => "rad",
-            Unit::RadPerS => "rad/s",
-            Unit::RadPerS2 => "rad/s2",
-            Unit::RadPerM => "rad/m",
+            SiUnit::One => return None,
+            SiUnit::M => "m",
+            SiUnit::M2 => "m2",
+            SiUnit::MPerS => "m/s",
+            SiUnit::MPerS2 => "m/s2",
+            SiUnit::S => "s",
+            SiUnit::Kg => "kg",
+            SiUnit::N => "N",
+            SiUnit::Rad => "rad",
+            SiUnit::RadPerS => "rad/s",
+            SiUnit::RadPerS2 => "rad/s2",
+            SiUnit::RadPerM => "rad/m",
         })
     }
 
     /// Exponents of kg, m, s and rad.
     pub const fn base(self) -> [i8; 4] {
         match self {
-            Unit::One => [0, 0, 0, 0],
-            Unit::M => [0, 1, 0, 0],
-            Unit::M2 => [0, 2, 0, 0],
-            Unit::MPerS => [0, 1, -1, 0],
-            Unit::MPerS2 => [0, 1, -2, 0],
-            Unit::S => [0, 0, 1, 0],
-            Unit::Kg => [1, 0, 0, 0],
-            Unit::N => [1, 1, -2, 0],
-            Unit::Rad => [0, 0, 0, 1],
-            Unit::RadPerS => [0, 0, -1, 1],
-            Unit::RadPerS2 => [0, 0, -2, 1],
-            Unit::RadPerM => [0, -1, 0, 1],
+            SiUnit::One => [0, 0, 0, 0],
+            SiUnit::M => [0, 1, 0, 0],
+            SiUnit::M2 => [0, 2, 0, 0],
+            SiUnit::MPerS => [0, 1, -1, 0],
+            SiUnit::MPerS2 => [0, 1, -2, 0],
+            SiUnit::S => [0, 0, 1, 0],
+            SiUnit::Kg => [1, 0, 0, 0],
+            SiUnit::N => [1, 1, -2, 0],
+            SiUnit::Rad => [0, 0, 0, 1],
+            SiUnit::RadPerS => [0, 0, -1, 1],
+            SiUnit::RadPerS2 => [0, 0, -2, 1],
+            SiUnit::RadPerM => [0, -1, 0, 1],
         }
     }
 
@@ -111,10 +111,10 @@ impl Unit {
     /// degrees for the angles, none for the rest.
     pub const fn display(self) -> Option<(&'static str, f64)> {
         match self {
-            Unit::Rad => Some(("deg", DEG_PER_RAD)),
-            Unit::RadPerS => Some(("deg/s", DEG_PER_RAD)),
-            Unit::RadPerS2 => Some(("deg/s2", DEG_PER_RAD)),
-            Unit::RadPerM => Some(("deg/km", DEG_PER_RAD * 1000.0)),
+            SiUnit::Rad => Some(("deg", DEG_PER_RAD)),
+            SiUnit::RadPerS => Some(("deg/s", DEG_PER_RAD)),
+            SiUnit::RadPerS2 => Some(("deg/s2", DEG_PER_RAD)),
+            SiUnit::RadPerM => Some(("deg/km", DEG_PER_RAD * 1000.0)),
             _ => None,
         }
     }
@@ -213,7 +213,7 @@ pub struct Param {
     /// value reference (users' scripts and SSP files refer to it).
     pub id: u32,
     /// SI unit.
-    pub unit: Unit,
+    pub unit: SiUnit,
     /// Allowed values.
     pub range: Range,
     /// Default (the paper's example), in the SI unit.
@@ -259,7 +259,7 @@ const BASE: Param = Param {
     flag: "",
     flag_unit: FlagUnit::Si,
     id: 0,
-    unit: Unit::One,
+    unit: SiUnit::One,
     range: Range::Finite,
     default: f64::NAN,
     description: "",
@@ -309,7 +309,7 @@ registry! {
         name: "theta",
         flag: "theta-deg",
         flag_unit: FlagUnit::Degrees,
-        unit: Unit::Rad,
+        unit: SiUnit::Rad,
         range: Range::Open {
             min: -std::f64::consts::FRAC_PI_2,
             max: std::f64::consts::FRAC_PI_2,
@@ -323,7 +323,7 @@ registry! {
     H0 = 2 => launch.h0 {
         name: "h0",
         flag: "h0",
-        unit: Unit::M,
+        unit: SiUnit::M,
         default: 1000.0,
         description: "Altitude of the line at x = 0",
     };
@@ -331,7 +331,7 @@ registry! {
     X0 = 3 => launch.x0 {
         name: "x0",
         flag: "x0",
-        unit: Unit::M,
+        unit: SiUnit::M,
         default: 0.0,
         description: "Initial distance along the line",
     };
@@ -339,7 +339,7 @@ registry! {
     V0 = 4 => launch.v0 {
         name: "V0",
         flag: "v0",
-        unit: Unit::MPerS,
+        unit: SiUnit::MPerS,
         range: Range::Positive,
         default: 900.0,
         description: "Initial speed (V0 > 0)",
@@ -348,7 +348,7 @@ registry! {
     Q0 = 5 => launch.q0 {
         name: "q0",
         flag: "q0",
-        unit: Unit::RadPerS,
+        unit: SiUnit::RadPerS,
         default: 0.0,
         description: "Initial pitch rate at t = 0 (d(alpha)/dt on the straight line; d(alpha)/dt + kappa V on a path)",
     };
@@ -356,7 +356,7 @@ registry! {
     EPS0 = 6 => launch.eps0 {
         name: "eps0",
         flag: "eps0",
-        unit: Unit::RadPerS2,
+        unit: SiUnit::RadPerS2,
         default: 0.0,
         description: "Initial pitch acceleration at t = 0 (d2(alpha)/dt2 on the straight line; plus d2(gamma)/dt2 on a path)",
     };
@@ -364,7 +364,7 @@ registry! {
     T0 = 7 => vehicle.thrust {
         name: "T0",
         flag: "thrust",
-        unit: Unit::N,
+        unit: SiUnit::N,
         range: Range::NonNegative,
         default: 23_000.0,
         description: "Full thrust (T0 >= 0)",
@@ -373,7 +373,7 @@ registry! {
     T_A = 8 => vehicle.t_a {
         name: "t_a",
         flag: "t-burn",
-        unit: Unit::S,
+        unit: SiUnit::S,
         range: Range::Positive,
         default: 3.0,
         description: "Burn time, tail-off included (t_a > 0); the mass table must cover [0, t_a]",
@@ -382,7 +382,7 @@ registry! {
     T_TR = 9 => vehicle.t_tr {
         name: "t_tr",
         flag: "t-tail",
-        unit: Unit::S,
+        unit: SiUnit::S,
         range: Range::NonNegativeAtMost("t_a"),
         default: 0.4,
         description: "Duration of the linear thrust tail-off (0 <= t_tr <= t_a)",
@@ -391,7 +391,7 @@ registry! {
     M0 = 10 => vehicle.m0 {
         name: "m0",
         flag: "m0",
-        unit: Unit::Kg,
+        unit: SiUnit::Kg,
         range: Range::Positive,
         default: 600.0,
         description: "Initial mass (m0 > 0)",
@@ -400,7 +400,7 @@ registry! {
     M_F = 11 => vehicle.m_f {
         name: "m_f",
         flag: "mf",
-        unit: Unit::Kg,
+        unit: SiUnit::Kg,
         range: Range::PositiveAtMost("m0"),
         default: 400.0,
         description: "Mass after burn-out (0 < m_f <= m0)",
@@ -409,7 +409,7 @@ registry! {
     S = 12 => vehicle.area {
         name: "S",
         flag: "area",
-        unit: Unit::M2,
+        unit: SiUnit::M2,
         range: Range::Positive,
         default: 1.0,
         description: "Reference area of the aerodynamic coefficients (S > 0)",
@@ -418,7 +418,7 @@ registry! {
     L = 13 => vehicle.ref_length {
         name: "l",
         flag: "ref-length",
-        unit: Unit::M,
+        unit: SiUnit::M,
         range: Range::Positive,
         default: 0.7,
         description: "Reference length of the moment coefficients (l > 0)",
@@ -427,7 +427,7 @@ registry! {
     G = 14 => g {
         name: "g",
         flag: "g",
-        unit: Unit::MPerS2,
+        unit: SiUnit::MPerS2,
         range: Range::Positive,
         default: G0,
         description: "Gravity (g > 0)",
@@ -436,7 +436,7 @@ registry! {
     DT = 15 => solver.dt {
         name: "dt",
         flag: "dt",
-        unit: Unit::S,
+        unit: SiUnit::S,
         range: Range::Positive,
         default: 1e-3,
         description: "Largest internal step (dt > 0); each communication step is split into steps no larger than this",
@@ -445,7 +445,7 @@ registry! {
     ALPHA_TOLERANCE = 16 => solver.iteration.tolerance {
         name: "alphaTolerance",
         flag: "alpha-tol",
-        unit: Unit::Rad,
+        unit: SiUnit::Rad,
         range: Range::Positive,
         default: 1e-12,
         description: "Stopping tolerance of the fixed-point iteration for alpha, the error bound of eq. (22) (alphaTolerance > 0)",
@@ -455,7 +455,7 @@ registry! {
     CD0_FACTOR = 40 => factors.cd0 {
         name: "cd0Factor",
         flag: "cd0-factor",
-        unit: Unit::One,
+        unit: SiUnit::One,
         default: 1.0,
         description: "Factor on the CD0 column of the aerodynamic table (dispersion, model error)",
     };
@@ -463,7 +463,7 @@ registry! {
     CLA_FACTOR = 41 => factors.cla {
         name: "claFactor",
         flag: "cla-factor",
-        unit: Unit::One,
+        unit: SiUnit::One,
         default: 1.0,
         description: "Factor on the CLa column of the aerodynamic table",
     };
@@ -471,7 +471,7 @@ registry! {
     CLB_FACTOR = 42 => factors.clb {
         name: "clbFactor",
         flag: "clb-factor",
-        unit: Unit::One,
+        unit: SiUnit::One,
         default: 1.0,
         description: "Factor on the CLb column of the aerodynamic table",
     };
@@ -479,7 +479,7 @@ registry! {
     CMA_FACTOR = 43 => factors.cma {
         name: "cmaFactor",
         flag: "cma-factor",
-        unit: Unit::One,
+        unit: SiUnit::One,
         default: 1.0,
         description: "Factor on the Cma column of the aerodynamic table",
     };
@@ -487,7 +487,7 @@ registry! {
     CMB_FACTOR = 44 => factors.cmb {
         name: "cmbFactor",
         flag: "cmb-factor",
-        unit: Unit::One,
+        unit: SiUnit::One,
         default: 1.0,
         description: "Factor on the Cmb column of the aerodynamic table",
     };
@@ -495,7 +495,7 @@ registry! {
     CMQ_FACTOR = 45 => factors.cmq {
         name: "cmqFactor",
         flag: "cmq-factor",
-        unit: Unit::One,
+        unit: SiUnit::One,
         default: 1.0,
         description: "Factor on the Cmq column of the aerodynamic table",
     };
@@ -503,7 +503,7 @@ registry! {
     J_FACTOR = 46 => factors.j {
         name: "JFactor",
         flag: "j-factor",
-        unit: Unit::One,
+        unit: SiUnit::One,
         range: Range::Positive,
         default: 1.0,
         description: "Factor on the J column of the mass table (JFactor > 0)",
@@ -512,7 +512,7 @@ registry! {
     XI_FACTOR = 47 => factors.xi {
         name: "xiFactor",
         flag: "xi-factor",
-        unit: Unit::One,
+        unit: SiUnit::One,
         default: 1.0,
         description: "Factor on the xi column of the mass table",
     };
@@ -1060,7 +1060,7 @@ mod tests {
             }
             e
         }
-        for u in Unit::ALL {
+        for u in SiUnit::ALL {
             let s = u.symbol().unwrap();
             assert_eq!(u.base(), parse(s), "{s}");
             match u.display() {
@@ -1080,10 +1080,14 @@ mod tests {
             }
         }
         assert_eq!(
-            (Unit::One.symbol(), Unit::One.base(), Unit::One.display()),
+            (
+                SiUnit::One.symbol(),
+                SiUnit::One.base(),
+                SiUnit::One.display()
+            ),
             (None, [0; 4], None)
         );
-        let symbols: Vec<_> = Unit::ALL.iter().map(|u| u.symbol().unwrap()).collect();
+        let symbols: Vec<_> = SiUnit::ALL.iter().map(|u| u.symbol().unwrap()).collect();
         assert_eq!(
             symbols,
             [

@@ -21,7 +21,7 @@
 
 use crate::error::GuidanceError;
 use crate::grid;
-use crate::model::Model;
+use crate::model::FlightModel;
 use crate::path::Path;
 use crate::vehicle::Stage;
 use std::sync::Arc;
@@ -33,7 +33,7 @@ pub type State = [f64; 6];
 /// `thrust_factor` (a thrust error of the real rocket).
 #[inline]
 pub fn derivatives(
-    model: &Model,
+    model: &FlightModel,
     stage: Stage,
     t: f64,
     y: &State,
@@ -103,7 +103,7 @@ pub struct Outputs {
 /// held constant over each [`Plant::step_to`] call (zero-order hold).
 #[derive(Debug, Clone)]
 pub struct Plant {
-    model: Arc<Model>,
+    model: Arc<FlightModel>,
     thrust_factor: f64,
     dt: f64,
     t: f64,
@@ -115,7 +115,7 @@ impl Plant {
     /// pitch rate q0, and attitude γ + `alpha0` (the trimmed start the
     /// guidance assumes: pass its α0).
     pub fn new(
-        model: Arc<Model>,
+        model: Arc<FlightModel>,
         thrust_factor: f64,
         dt: f64,
         alpha0: f64,

@@ -7,7 +7,7 @@ mod common;
 use common::{THRUSTS, curved_model, errors, example_model, run, run_to_rounding};
 use rocket_guidance::GuidanceError;
 use rocket_guidance::guidance::{Guidance, SolverOptions, halving::compare, naive};
-use rocket_guidance::model::{Model, example_tables};
+use rocket_guidance::model::{FlightModel, example_tables};
 use rocket_guidance::params::Parameters;
 use rocket_guidance::path::Path;
 use rocket_guidance::tables::{PathTable, parse_path};
@@ -22,7 +22,7 @@ fn table(rows: impl IntoIterator<Item = (f64, f64)>) -> PathTable {
 }
 
 /// The example's parameters on `path`.
-fn model_on(p: Parameters, path: Path) -> Arc<Model> {
+fn model_on(p: Parameters, path: Path) -> Arc<FlightModel> {
     let (aero, mass) = example_tables();
     Arc::new(p.build_on(&aero, &mass, path).unwrap())
 }

@@ -8,7 +8,7 @@ mod common;
 use common::{eq12, errors};
 use rocket_guidance::guidance::law::IterationOptions;
 use rocket_guidance::guidance::{Guidance, SolverOptions, Trajectory};
-use rocket_guidance::model::{Model, example_tables};
+use rocket_guidance::model::{FlightModel, example_tables};
 use rocket_guidance::params::{FlagUnit, Parameters, REAL, Range};
 use rocket_guidance::tables::AeroTable;
 use rocket_guidance::vehicle::Stage;
@@ -17,19 +17,19 @@ use std::sync::Arc;
 const Q0: f64 = 0.02;
 const EPS0: f64 = -0.5;
 
-fn model(p: &Parameters, aero: &AeroTable) -> Arc<Model> {
+fn model(p: &Parameters, aero: &AeroTable) -> Arc<FlightModel> {
     let (_, mass) = example_tables();
     Arc::new(p.build(aero, &mass).unwrap())
 }
 
-fn launched_pitching() -> Arc<Model> {
+fn launched_pitching() -> Arc<FlightModel> {
     let mut p = Parameters::paper_example(50_000.0);
     p.launch.q0 = Q0;
     p.launch.eps0 = EPS0;
     model(&p, &example_tables().0)
 }
 
-fn run(model: &Arc<Model>, dt: f64, t_final: f64) -> Trajectory {
+fn run(model: &Arc<FlightModel>, dt: f64, t_final: f64) -> Trajectory {
     let opts = SolverOptions {
         dt,
         ..Default::default()
@@ -230,7 +230,7 @@ fn leaving_the_mach_range_at_both_ends_is_counted_and_warned() {
 /// Each parameter at and beyond its bounds: refused with its name where the
 /// bound is open (or the value beyond a closed one), accepted where the range
 /// is closed; by the registry's validation and by the check of its own group
-/// (the one a hand-built Model, Vehicle or Guidance runs).
+/// (the one a hand-built FlightModel, Vehicle or Guidance runs).
 #[test]
 fn every_parameter_is_checked_at_its_bounds() {
     let (aero, mass) = example_tables();

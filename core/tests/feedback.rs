@@ -9,7 +9,7 @@
 
 use rocket_guidance::guidance::steer::{LineFeedback, Measurement};
 use rocket_guidance::guidance::{Guidance, ImpulseMeter, SolverOptions};
-use rocket_guidance::model::Model;
+use rocket_guidance::model::FlightModel;
 use rocket_guidance::params::Factors;
 use rocket_guidance::plant::Plant;
 use std::sync::Arc;
@@ -24,8 +24,8 @@ fn fly(
     feedback: Option<LineFeedback>,
     h: f64,
 ) -> (f64, f64) {
-    let nominal = Arc::new(Model::paper_example(thrust).unwrap());
-    let real = Arc::new(Model::paper_example_with(thrust, factors).unwrap());
+    let nominal = Arc::new(FlightModel::paper_example(thrust).unwrap());
+    let real = Arc::new(FlightModel::paper_example_with(thrust, factors).unwrap());
     let opts = SolverOptions::default();
     let mut g = Guidance::new(nominal.clone(), opts).unwrap();
     let alpha0 = g.current().alpha;
@@ -125,7 +125,7 @@ fn on_the_perfect_model_the_loop_changes_nothing() {
 /// measurement is refused with the variable's name, changing nothing.
 #[test]
 fn a_steered_state_restores_and_bad_measurements_are_refused() {
-    let model = Arc::new(Model::paper_example(THRUSTS[0]).unwrap());
+    let model = Arc::new(FlightModel::paper_example(THRUSTS[0]).unwrap());
     let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
     let design = LineFeedback::default();
     let m = Measurement {
@@ -173,7 +173,7 @@ fn a_steered_state_restores_and_bad_measurements_are_refused() {
 /// output over V², the sample's κ on the line.
 #[test]
 fn the_command_is_the_pid_of_the_measurement() {
-    let model = Arc::new(Model::paper_example(THRUSTS[0]).unwrap());
+    let model = Arc::new(FlightModel::paper_example(THRUSTS[0]).unwrap());
     let theta = model.launch.theta;
     let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
     let design = LineFeedback::default();
@@ -226,7 +226,7 @@ fn the_command_is_the_pid_of_the_measurement() {
 /// the substep grid (increasing, at most dt apart, ending on the target).
 #[test]
 fn substep_by_substep_is_the_same_flight() {
-    let model = Arc::new(Model::paper_example(50_000.0).unwrap());
+    let model = Arc::new(FlightModel::paper_example(50_000.0).unwrap());
     let dt = SolverOptions::default().dt;
     let mut whole = Plant::new(model.clone(), 1.0, dt, 0.01).unwrap();
     let mut pieces = Plant::new(model, 1.0, dt, 0.01).unwrap();

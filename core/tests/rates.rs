@@ -3,11 +3,11 @@
 //! the step, at points inside each stage and past the startup.
 
 use rocket_guidance::guidance::{Guidance, Sample, SolverOptions};
-use rocket_guidance::model::Model;
+use rocket_guidance::model::FlightModel;
 use std::sync::Arc;
 
 fn samples(thrust: f64, dt: f64, t_end: f64) -> Vec<Sample> {
-    let model = Arc::new(Model::paper_example(thrust).unwrap());
+    let model = Arc::new(FlightModel::paper_example(thrust).unwrap());
     let opts = SolverOptions {
         dt,
         ..SolverOptions::default()
@@ -25,7 +25,7 @@ fn the_derivatives_match_central_differences_of_a_fine_run() {
     let fine_dt = 5e-5;
     let fine = samples(50_000.0, fine_dt, 12.0);
     let at = |t: f64| fine[(t / fine_dt).round() as usize];
-    let model = Arc::new(Model::paper_example(50_000.0).unwrap());
+    let model = Arc::new(FlightModel::paper_example(50_000.0).unwrap());
     let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
     for t in [1.5, 2.8, 8.0, 12.0 - 0.01] {
         g.step_to(t, |_| {}).unwrap();

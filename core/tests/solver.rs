@@ -6,7 +6,7 @@ use common::{eq12, example_model, run};
 use rocket_guidance::GuidanceError;
 use rocket_guidance::guidance::law::{Differences, FixedPoint, IterationOptions, beta, solve};
 use rocket_guidance::guidance::{Guidance, SolverOptions, halving};
-use rocket_guidance::model::{Launch, Model, Parameters, example_tables};
+use rocket_guidance::model::{FlightModel, Launch, Parameters, example_tables};
 use rocket_guidance::vehicle::Stage;
 use std::sync::Arc;
 
@@ -238,7 +238,7 @@ fn step_halving_reaches_the_tolerance() {
     assert!(!h.converged, "β impulses grow like 1/Δt at C_L^β = 0");
 }
 
-fn model_with(launch: Launch) -> Arc<Model> {
+fn model_with(launch: Launch) -> Arc<FlightModel> {
     let (aero, mass) = example_tables();
     let mut p = Parameters::paper_example(23_000.0);
     p.launch = launch;

@@ -21,7 +21,7 @@
 use nalgebra::DMatrix;
 use rocket_guidance::guidance::steer::LineFeedback;
 use rocket_guidance::guidance::{Guidance, SolverOptions};
-use rocket_guidance::model::Model;
+use rocket_guidance::model::FlightModel;
 use rocket_guidance::plant::derivatives;
 use std::fmt::Write as _;
 use std::sync::Arc;
@@ -48,7 +48,7 @@ pub struct PitchMode {
 /// The pitch mode of the example rocket of thrust `thrust` at time `t`, on
 /// the nominal law's trajectory.
 pub fn pitch_mode(thrust: f64, t: f64) -> Result<PitchMode, String> {
-    let model = Arc::new(Model::paper_example(thrust).map_err(|e| e.to_string())?);
+    let model = Arc::new(FlightModel::paper_example(thrust).map_err(|e| e.to_string())?);
     let mut g =
         Guidance::new(model.clone(), SolverOptions::default()).map_err(|e| e.to_string())?;
     g.step_to(t, |_| {}).map_err(|e| e.to_string())?;
@@ -321,7 +321,7 @@ mod tests {
     fn the_pitch_mode_is_the_short_period() {
         for (thrust, t) in [(23_000.0, 0.0), (50_000.0, 3.0), (100_000.0, 25.0)] {
             let p = pitch_mode(thrust, t).unwrap();
-            let model = Model::paper_example(thrust).unwrap();
+            let model = FlightModel::paper_example(thrust).unwrap();
             let mut g = Guidance::new(Arc::new(model.clone()), SolverOptions::default()).unwrap();
             g.step_to(t, |_| {}).unwrap();
             let s = *g.current();

@@ -196,7 +196,7 @@ pub struct ArrayVariable {
 
 /// A unit: its name, its SI base-unit exponents and an optional display unit.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Unit {
+pub struct UnitDefinition {
     /// Name, e.g. `m/s`.
     pub name: &'static str,
     /// Exponents of (kg, m, s, rad).
@@ -255,7 +255,7 @@ pub struct ModelInfo {
     /// Default experiment (start, stop, step), s.
     pub default_experiment: (f64, f64, f64),
     /// Units.
-    pub units: &'static [Unit],
+    pub units: &'static [UnitDefinition],
     /// Enumeration types.
     pub enumerations: &'static [Enumeration],
     /// Variables, in the order of `<ModelVariables>`.

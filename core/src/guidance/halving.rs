@@ -9,7 +9,7 @@
 
 use super::{Guidance, SolverOptions, Trajectory};
 use crate::error::GuidanceError;
-use crate::model::Model;
+use crate::model::FlightModel;
 use std::sync::Arc;
 
 /// One level of the halving.
@@ -66,7 +66,7 @@ pub fn compare(coarse: &Trajectory, fine: &Trajectory) -> [f64; 3] {
 /// Runs to `t_final` with `options.dt`, then Δt/2, Δt/4, … (at most
 /// `max_halvings` times) until two successive runs agree within `tolerance`.
 pub fn run(
-    model: Arc<Model>,
+    model: Arc<FlightModel>,
     options: SolverOptions,
     t_final: f64,
     tolerance: f64,

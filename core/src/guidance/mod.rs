@@ -14,7 +14,7 @@
 //!    storage), so either gives the same 4th order here. The first stage
 //!    reuses the previous step's end conditions; the three inner stages look
 //!    up only what V̇ needs, with the density from the step's start by a series
-//!    ([`Model::v_dot_at`], [`crate::atmosphere::Atmosphere::near`]).
+//!    ([`FlightModel::v_dot_at`], [`crate::atmosphere::Atmosphere::near`]).
 //! 3. **Solve for α_i**: with `α̇_i = b1 α_i + b2`, `α̈_i = c1 α_i + c2` (14, 16,
 //!    [`differences`]) eq. (12) becomes the fixed point `α = f(α)` (17)-(19),
 //!    iterated from `α_{i−1}` (23) until the bound (22) is below the tolerance
@@ -53,7 +53,7 @@ pub mod steer;
 use crate::error::GuidanceError;
 use crate::grid;
 // Defined with the registry (`crate::params`).
-use crate::model::{Conditions, Hints, Model};
+use crate::model::{Conditions, FlightModel, Hints};
 pub use crate::params::SolverOptions;
 use crate::vehicle::Stage;
 use differences::{
@@ -189,7 +189,7 @@ impl Diagnostics {
     }
 
     /// Human-readable warnings (empty when there is nothing to say).
-    pub fn warnings(&self, model: &Model) -> Vec<String> {
+    pub fn warnings(&self, model: &FlightModel) -> Vec<String> {
         let mut w = Vec::new();
         if self.mach_below + self.mach_above > 0 {
             let (lo, hi) = model.aero.mach_range();
@@ -380,7 +380,7 @@ impl ImpulseMeter {
 /// The solver: a shared model and its own state.
 #[derive(Debug, Clone)]
 pub struct Guidance {
-    model: Arc<Model>,
+    model: Arc<FlightModel>,
     options: SolverOptions,
     state: State,
     /// The conditions at the last point (a cache: the next step's first
@@ -417,7 +417,7 @@ impl Trajectory {
 /// already evaluated (the end of the previous step): they are used instead of
 /// evaluating them again.
 pub fn rk_gill_step(
-    model: &Model,
+    model: &FlightModel,
     stage: Stage,
     (t, x, v): (f64, f64, f64),
     h: f64,
@@ -448,7 +448,7 @@ pub fn rk_gill_step(
         }
     };
     let reference = Some((start.h, start.rho));
-    // The inner stages need V̇ only: its look-ups alone (see [`Model::v_dot_at`]).
+    // The inner stages need V̇ only: its look-ups alone (see [`FlightModel::v_dot_at`]).
     let mut rate = |tt: f64,
                     xx: f64,
                     vv: f64,
@@ -511,7 +511,7 @@ fn quotient_rates([f, f1, f2]: [f64; 3], [g, g1, g2]: [f64; 3]) -> [f64; 2] {
 /// extrapolation the Runge-Kutta stages use, error O(Δt³)), which puts an
 /// error `κ ∂V̇/∂α · O(Δt³)` into γ̈, far below the O(Δt²) of the differences.
 #[inline]
-pub(crate) fn path_rates(model: &Model, k: &Conditions, alpha: f64) -> Option<(f64, f64)> {
+pub(crate) fn path_rates(model: &FlightModel, k: &Conditions, alpha: f64) -> Option<(f64, f64)> {
     let p = &k.path;
     if p.kappa == 0.0 && p.dkappa == 0.0 {
         return None;
@@ -525,7 +525,7 @@ pub(crate) fn path_rates(model: &Model, k: &Conditions, alpha: f64) -> Option<(f
 /// curvature `κ + u_f / V²`. The path's κ' is kept: the loop's share of γ̈
 /// is added by [`steered_rates`].
 #[inline]
-pub(crate) fn steered(model: &Model, k: &Conditions, uf: f64, dgamma: f64) -> Conditions {
+pub(crate) fn steered(model: &FlightModel, k: &Conditions, uf: f64, dgamma: f64) -> Conditions {
     let mut s = *k;
     let v2 = k.v * k.v;
     s.path.gamma = k.path.gamma + dgamma;
@@ -541,7 +541,7 @@ pub(crate) fn steered(model: &Model, k: &Conditions, uf: f64, dgamma: f64) -> Co
 /// [`path_rates`]). Without steering, [`path_rates`].
 #[inline]
 pub(crate) fn steered_rates(
-    model: &Model,
+    model: &FlightModel,
     k: &Conditions,
     alpha: f64,
     accel: Option<(f64, f64)>,
@@ -574,7 +574,7 @@ pub(crate) fn body(diff: &Differences, rates: Option<(f64, f64)>) -> Differences
 
 /// The initial incidence α0 (24)-(27) and the conditions at t0.
 pub(crate) fn initial_point(
-    model: &Model,
+    model: &FlightModel,
     t0: f64,
     opts: &IterationOptions,
 ) -> Result<(Conditions, law::Solution, f64), GuidanceError> {
@@ -625,7 +625,7 @@ pub(crate) fn sample(
 impl Guidance {
     /// Sets up the solver at t = 0: validates the options and computes α0 by
     /// the fixed point (24)-(27) and β0 by (10).
-    pub fn new(model: Arc<Model>, options: SolverOptions) -> Result<Self, GuidanceError> {
+    pub fn new(model: Arc<FlightModel>, options: SolverOptions) -> Result<Self, GuidanceError> {
         options.validate()?;
         let t0 = 0.0;
         let (k, sol, beta) = initial_point(&model, t0, &options.iteration)?;
@@ -674,7 +674,7 @@ impl Guidance {
     }
 
     /// The model.
-    pub fn model(&self) -> &Arc<Model> {
+    pub fn model(&self) -> &Arc<FlightModel> {
         &self.model
     }
 
@@ -1185,7 +1185,7 @@ mod tests {
     /// curvature passes through zero still has its γ̈).
     #[test]
     fn the_path_rates_are_those_of_the_path() {
-        let model = Model::paper_example(50_000.0).unwrap();
+        let model = FlightModel::paper_example(50_000.0).unwrap();
         let mut k = model.conditions(0.5, 400.0, 950.0, Stage::Powered).unwrap();
         assert_eq!(path_rates(&model, &k, 0.01), None);
         let v_dot = model.v_dot(&k, 0.01);
@@ -1208,7 +1208,7 @@ mod tests {
     /// `κ'V² + κV̇ + u̇_f/V − u_f V̇/V²`.
     #[test]
     fn the_steered_conditions_turn_and_bend_the_path() {
-        let model = Model::paper_example(50_000.0).unwrap();
+        let model = FlightModel::paper_example(50_000.0).unwrap();
         let v = 950.0;
         let mut k = model.conditions(0.5, 400.0, v, Stage::Powered).unwrap();
         // A curving path's point, so that every term counts.
@@ -1258,7 +1258,7 @@ mod tests {
     /// Looking ahead moves nothing, and ends where stepping ends, to the bit.
     #[test]
     fn looking_ahead_equals_stepping() {
-        let model = Arc::new(Model::paper_example(50_000.0).unwrap());
+        let model = Arc::new(FlightModel::paper_example(50_000.0).unwrap());
         let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
         g.step_to(2.595, |_| {}).unwrap();
         let before = *g.state();
@@ -1408,7 +1408,7 @@ mod tests {
     #[test]
     fn the_loop_curvature_rates_follow_the_speed_once_settled() {
         use crate::guidance::steer::{LineFeedback, Measurement};
-        let model = Arc::new(Model::paper_example(23_000.0).unwrap());
+        let model = Arc::new(FlightModel::paper_example(23_000.0).unwrap());
         let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
         let design = LineFeedback {
             integral: 0.0,
@@ -1467,7 +1467,7 @@ mod tests {
     /// one changes no value, only the cost: this test is where it shows.
     #[test]
     fn the_shortcuts_engage_on_the_example() {
-        let model = Arc::new(Model::paper_example(23_000.0).unwrap());
+        let model = Arc::new(FlightModel::paper_example(23_000.0).unwrap());
         let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
         shortcuts::take(&NEAR);
         shortcuts::take(&HINT);

@@ -19,11 +19,16 @@ use super::law;
 use super::{Diagnostics, SolverOptions, Trajectory, initial_point, sample};
 use crate::error::GuidanceError;
 use crate::grid;
-use crate::model::Model;
+use crate::model::FlightModel;
 use crate::vehicle::Stage;
 
 /// α̈ from (13.d) at (t, x, V, α, q).
-fn alpha_ddot(model: &Model, stage: Stage, t: f64, y: [f64; 4]) -> Result<[f64; 4], GuidanceError> {
+fn alpha_ddot(
+    model: &FlightModel,
+    stage: Stage,
+    t: f64,
+    y: [f64; 4],
+) -> Result<[f64; 4], GuidanceError> {
     let [x, v, alpha, q] = y;
     let k = model.conditions(t, x, v, stage)?;
     let c = &k.aero;
@@ -49,7 +54,7 @@ fn alpha_ddot(model: &Model, stage: Stage, t: f64, y: [f64; 4]) -> Result<[f64; 
 /// Runs the naive method from t = 0 to `t_final` on the same grid as the
 /// paper's method (`options.dt`, breakpoints, refinement). α0 and β0 are the
 /// same as the paper's method's; β at each point from (10).
-pub fn run(model: &Model, options: &SolverOptions, t_final: f64) -> Trajectory {
+pub fn run(model: &FlightModel, options: &SolverOptions, t_final: f64) -> Trajectory {
     let mut samples = Vec::new();
     let mut diagnostics = Diagnostics::default();
     let error = (|| -> Result<(), GuidanceError> {

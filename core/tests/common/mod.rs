@@ -5,19 +5,19 @@
 pub mod plant;
 
 use rocket_guidance::guidance::{Guidance, SolverOptions, Trajectory};
-use rocket_guidance::model::{Factors, Model};
+use rocket_guidance::model::{Factors, FlightModel};
 use std::sync::Arc;
 
 /// The paper's three thrusts, N.
 pub const THRUSTS: [f64; 3] = [23_000.0, 50_000.0, 100_000.0];
 
 /// The example model with thrust `thrust` and the C_L^β column scaled.
-pub fn example_model(thrust: f64, clb_scale: f64) -> Arc<Model> {
+pub fn example_model(thrust: f64, clb_scale: f64) -> Arc<FlightModel> {
     let factors = Factors {
         clb: clb_scale,
         ..Factors::default()
     };
-    Arc::new(Model::paper_example_with(thrust, factors).unwrap())
+    Arc::new(FlightModel::paper_example_with(thrust, factors).unwrap())
 }
 
 /// The example path (data/path.csv: a pitch-over from 25° to 15° over 8 km).
@@ -32,7 +32,7 @@ pub fn example_path() -> rocket_guidance::path::Path {
 
 /// The example model with thrust `thrust` and the C_L^β column scaled, on
 /// the example's curved path.
-pub fn curved_model(thrust: f64, clb_scale: f64) -> Arc<Model> {
+pub fn curved_model(thrust: f64, clb_scale: f64) -> Arc<FlightModel> {
     let (aero, mass) = rocket_guidance::model::example_tables();
     let mut p = rocket_guidance::params::Parameters::paper_example(thrust);
     p.factors.clb = clb_scale;
@@ -40,7 +40,7 @@ pub fn curved_model(thrust: f64, clb_scale: f64) -> Arc<Model> {
 }
 
 /// The paper's method on `model` to `t_final` with step `dt`.
-pub fn run(model: &Arc<Model>, dt: f64, t_final: f64) -> Trajectory {
+pub fn run(model: &Arc<FlightModel>, dt: f64, t_final: f64) -> Trajectory {
     let opts = SolverOptions {
         dt,
         ..Default::default()
@@ -51,7 +51,7 @@ pub fn run(model: &Arc<Model>, dt: f64, t_final: f64) -> Trajectory {
 /// [`run`] with the fixed-point iteration taken to rounding (tolerance
 /// 1e-16 rad): for measurements of the discretization error that reach below
 /// the default tolerance of 1e-12 rad.
-pub fn run_to_rounding(model: &Arc<Model>, dt: f64, t_final: f64) -> Trajectory {
+pub fn run_to_rounding(model: &Arc<FlightModel>, dt: f64, t_final: f64) -> Trajectory {
     let mut opts = SolverOptions {
         dt,
         ..Default::default()
@@ -93,7 +93,7 @@ pub fn errors(coarse: &Trajectory, reference: &Trajectory) -> [f64; 3] {
 /// iteration's tolerance: α is within `tol` of the root, and q, ε move with
 /// it (b1 = 3/(2Δt), c1 = 2/Δt², eq. 15), so the residual may be
 /// |dr/dα| · tol along that line (dominated by C_L^β J* c1), plus rounding.
-pub fn assert_eq12(model: &Model, s: &rocket_guidance::guidance::Sample, dt: f64, tol: f64) {
+pub fn assert_eq12(model: &FlightModel, s: &rocket_guidance::guidance::Sample, dt: f64, tol: f64) {
     let k = model.conditions(s.t, s.x, s.v, s.stage).unwrap();
     let r = eq12(&k, s.alpha, s.q, s.eps);
     let line = |d: f64| {

@@ -14,14 +14,14 @@
 
 use ode_solvers::{Dop853, System, Vector6};
 use rocket_guidance::guidance::Trajectory;
-use rocket_guidance::model::Model;
+use rocket_guidance::model::FlightModel;
 use rocket_guidance::spline::Spline;
 use rocket_guidance::vehicle::Stage;
 
 const RTOL: f64 = 1e-11;
 
 struct Rocket<'a> {
-    model: &'a Model,
+    model: &'a FlightModel,
     stage: Stage,
     beta: &'a Spline<1>,
 }
@@ -140,7 +140,7 @@ pub struct Flight {
 
 /// Flies the rocket with the command β(t) of `tr` from the launch state of
 /// `model`, comparing with the guidance at every grid point.
-pub fn fly(model: &Model, tr: &Trajectory) -> Flight {
+pub fn fly(model: &FlightModel, tr: &Trajectory) -> Flight {
     let l = model.launch;
     let s_max = tr.samples.last().map_or(0.0, |s| s.x) + 100.0;
     let geometry = RefPath::new(&model.path, s_max);

@@ -11,7 +11,8 @@ mod error;
 pub use error::RocketError;
 
 use fmi_unit::description::{
-    ArrayVariable, Causality::*, Dimension, Enumeration, Kind, Unit, Variability::*, Variable,
+    ArrayVariable, Causality::*, Dimension, Enumeration, Kind, UnitDefinition, Variability::*,
+    Variable,
 };
 use rocket_guidance::atmosphere::Atmosphere;
 use rocket_guidance::params::{
@@ -38,7 +39,7 @@ pub const fn real(start: Option<f64>, unit: &'static str) -> Kind {
 }
 
 /// A Real of the registry's unit `u` (its display unit, if it has one).
-pub const fn of_unit(start: Option<f64>, u: params::Unit) -> Kind {
+pub const fn of_unit(start: Option<f64>, u: params::SiUnit) -> Kind {
     Kind::Real {
         start,
         unit: u.symbol(),
@@ -185,18 +186,18 @@ pub const fn concat<const A: usize, const B: usize, const C: usize>(
 }
 
 /// The SI units both units use: the registry's.
-pub const UNITS: [Unit; params::Unit::ALL.len()] = {
-    let mut out = [Unit {
+pub const UNITS: [UnitDefinition; params::SiUnit::ALL.len()] = {
+    let mut out = [UnitDefinition {
         name: "",
         base: [0; 4],
         display: None,
-    }; params::Unit::ALL.len()];
+    }; params::SiUnit::ALL.len()];
     let mut i = 0;
     while i < out.len() {
-        let u = params::Unit::ALL[i];
+        let u = params::SiUnit::ALL[i];
         let b = u.base();
-        out[i] = Unit {
-            name: u.symbol().expect("every unit of Unit::ALL has a symbol"),
+        out[i] = UnitDefinition {
+            name: u.symbol().expect("every unit of SiUnit::ALL has a symbol"),
             base: [b[0] as i32, b[1] as i32, b[2] as i32, b[3] as i32],
             display: u.display(),
         };
@@ -502,7 +503,7 @@ impl Rocket {
 
     /// The model of these parameters on the given tables; errors name the
     /// parameter or the table.
-    pub fn build(&self, t: &Tables) -> Result<rocket_guidance::model::Model, RocketError> {
+    pub fn build(&self, t: &Tables) -> Result<rocket_guidance::model::FlightModel, RocketError> {
         let path = match &t.path {
             None => rocket_guidance::path::Path::line(self.params.launch.theta),
             Some(t) => rocket_guidance::path::Path::from_table(t)

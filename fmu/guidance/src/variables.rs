@@ -10,7 +10,7 @@ use rocket_fmu_common::{
     ATMOSPHERE_ENUM, UNITS, concat, input, of_unit, output, param, parameter_count, parameters,
     real,
 };
-use rocket_guidance::params::{Scope, Unit};
+use rocket_guidance::params::{Scope, SiUnit};
 
 fmi_unit::declare! {
     RocketGuidance, reexport rocket_fmu_common::vr;
@@ -80,7 +80,7 @@ fmi_unit::declare! {
     GAMMA_IN = 23 => Declared::real(
         input(
             "gamma_in",
-            of_unit(Some(0.0), Unit::Rad),
+            of_unit(Some(0.0), SiUnit::Rad),
             "Measured flight-path angle (RocketPlant's gamma), used only when lineFeedback = on",
         ),
         |g| g.settings.feedback.gamma_in,
@@ -114,7 +114,7 @@ fmi_unit::declare! {
     KAPPA_LOOP = 54 => Declared::real(
         output(
             "kappa_loop",
-            of_unit(None, Unit::RadPerM),
+            of_unit(None, SiUnit::RadPerM),
             "The loop's share of the curvature flown (kappa minus the path's), rad/m; 0 with lineFeedback = off",
         ),
         |g| g.run.as_ref().map_or(0.0, |r| r.solver.feedback_curvature()),
@@ -125,7 +125,7 @@ fmi_unit::declare! {
     ALPHA = 30 => Declared::real(
         output(
             "alpha",
-            of_unit(None, Unit::Rad),
+            of_unit(None, SiUnit::Rad),
             "Incidence: angle from the velocity to the body axis, nose-up positive",
         ),
         |g| g.sample_or(|s| s.alpha, |_| 0.0),
@@ -134,7 +134,7 @@ fmi_unit::declare! {
     BETA = 31 => Declared::real(
         output(
             "beta",
-            of_unit(None, Unit::Rad),
+            of_unit(None, SiUnit::Rad),
             "Canard deflection that keeps the rocket on the path: the command",
         ),
         |g| g.sample_or(|s| s.beta, |_| 0.0),
@@ -179,7 +179,7 @@ fmi_unit::declare! {
     Q = 36 => Declared::real(
         output(
             "q",
-            of_unit(None, Unit::RadPerS),
+            of_unit(None, SiUnit::RadPerS),
             "Pitch rate d(alpha)/dt + d(gamma)/dt (d(alpha)/dt on the straight line)",
         ),
         |g| g.sample_or(|s| s.q, |p| p.launch.q0),
@@ -202,7 +202,7 @@ fmi_unit::declare! {
     GAMMA = 50 => Declared::real(
         output(
             "gamma",
-            of_unit(None, Unit::Rad),
+            of_unit(None, SiUnit::Rad),
             "Flight-path angle above the horizontal: the path's angle theta(x)",
         ),
         |g| g.sample_or(|s| s.gamma, |p| p.launch.theta),
@@ -211,7 +211,7 @@ fmi_unit::declare! {
     KAPPA = 51 => Declared::real(
         output(
             "kappa",
-            of_unit(None, Unit::RadPerM),
+            of_unit(None, SiUnit::RadPerM),
             "Curvature of the path at x, d(theta)/ds, positive turning upward (0 on the straight line)",
         ),
         |g| g.sample_or(|s| s.kappa, |_| 0.0),
@@ -220,7 +220,7 @@ fmi_unit::declare! {
     BETA_HOLD = 53 => Declared::real(
         output(
             "beta_hold",
-            of_unit(None, Unit::Rad),
+            of_unit(None, SiUnit::Rad),
             "For masters that hold inputs over a step: the mean of the command beta over the next communication step (of size holdStep, or the last step's), from the solver's own look-ahead; hold this at the plant",
         ),
         |g| g.run.as_ref().map_or(0.0, |r| r.hold.value),

@@ -19,7 +19,7 @@ const OUT: [u32; 5] = [vr::ALPHA, vr::BETA, vr::V, vr::X, vr::MACH];
 /// The library's solver on the paper's example with the bundled tables (the
 /// FMU's defaults).
 fn library(thrust: f64) -> Guidance {
-    let model = rocket_guidance::model::Model::paper_example(thrust).unwrap();
+    let model = rocket_guidance::model::FlightModel::paper_example(thrust).unwrap();
     Guidance::new(Arc::new(model), SolverOptions::default()).unwrap()
 }
 

@@ -8,7 +8,9 @@
 
 use fmi_export::ffi::fmi3 as f3;
 use fmi_export::fmi3::types::fmi3Status::{self, *};
-use fmi_unit::description::{Causality, GuidCache, Kind, ModelInfo, Unit, Variability, Variable};
+use fmi_unit::description::{
+    Causality, GuidCache, Kind, ModelInfo, UnitDefinition, Variability, Variable,
+};
 use fmi_unit::{Log, Model, StepOutcome};
 use std::ffi::{CStr, CString, c_void};
 use std::path::Path;
@@ -24,7 +26,7 @@ static INFO: ModelInfo = ModelInfo {
         ("logStatusDiscard", ""),
     ],
     default_experiment: (0.0, 1.0, 0.1),
-    units: &[Unit {
+    units: &[UnitDefinition {
         name: "m",
         base: [0, 1, 0, 0],
         display: None,

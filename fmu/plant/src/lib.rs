@@ -40,7 +40,7 @@ use rocket_fmu_common::{
     input, of_unit, output, param, parameter_count, parameters, real,
 };
 use rocket_guidance::guidance::Guidance;
-use rocket_guidance::params::{Scope, Unit};
+use rocket_guidance::params::{Scope, SiUnit};
 use rocket_guidance::plant::Plant;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -66,7 +66,7 @@ fmi_unit::declare! {
     BETA = 20 => Declared::real(
         input(
             "beta",
-            of_unit(Some(0.0), Unit::Rad),
+            of_unit(Some(0.0), SiUnit::Rad),
             "Canard deflection: held constant over each communication step, or, with its first and second derivatives set (FMI 2.0's input derivatives), the polynomial they give over that step; with FMI 3.0's intermediate update, also set at each internal substep",
         ),
         |p| p.settings.beta,
@@ -92,7 +92,7 @@ fmi_unit::declare! {
     GAMMA = 33 => Declared::real(
         output(
             "gamma",
-            of_unit(None, Unit::Rad),
+            of_unit(None, SiUnit::Rad),
             "Flight-path angle above the horizontal",
         ),
         |p| p.output_or(|o| o.gamma, |l| l.theta),
@@ -100,13 +100,13 @@ fmi_unit::declare! {
     ALPHA = 34 => Declared::real(
         output(
             "alpha",
-            of_unit(None, Unit::Rad),
+            of_unit(None, SiUnit::Rad),
             "Incidence: pitch attitude minus flight-path angle",
         ),
         |p| p.output_or(|o| o.alpha, |_| 0.0),
     );
     Q = 35 => Declared::real(
-        output("q", of_unit(None, Unit::RadPerS), "Pitch rate"),
+        output("q", of_unit(None, SiUnit::RadPerS), "Pitch rate"),
         |p| p.output_or(|o| o.q, |l| l.q0),
     );
     DEVIATION = 36 => Declared::real(
