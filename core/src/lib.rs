@@ -21,8 +21,8 @@
 //! * [`path`]: the commanded path: the straight line, or a curve θ(s) from a table.
 //! * [`model`]: the look-ups of one instant, and the paper's example.
 //! * [`guidance`]: the paper's solver, the step halving and the naive method.
-//! * [`grid`]: the internal step grid, landing on the breakpoints (the solver's
-//!   and the forward model's).
+//! * `grid` (internal): the step grid, landing on the breakpoints (the
+//!   solver's and the forward model's).
 //! * [`plant`]: the rocket flown forward in time from the force and moment balance.
 //!
 //! ```
@@ -40,7 +40,7 @@ pub mod aero;
 pub mod atmosphere;
 mod cold;
 pub mod error;
-pub mod grid;
+pub(crate) mod grid;
 pub mod guidance;
 pub mod model;
 pub mod params;

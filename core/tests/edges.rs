@@ -142,7 +142,7 @@ fn a_measured_state_continues_as_a_restored_one() {
         let s = *g.current();
         g.set_position_speed(s.x + 3.0, s.v - 1.5).unwrap();
         let mut r = Guidance::new(m.clone(), SolverOptions::default()).unwrap();
-        r.restore(*g.state()).unwrap();
+        r.restore(g.save()).unwrap();
         for k in 1..=4 {
             let t = t_end - 0.002 + k as f64 * 0.001;
             g.step_to(t, |_| {}).unwrap();
@@ -174,7 +174,7 @@ fn restoring_before_every_step_changes_nothing_across_discontinuous_stages() {
         assert!(whole.error.is_none(), "{name}");
         let mut g = Guidance::new(m, SolverOptions::default()).unwrap();
         for s in &whole.samples[1..] {
-            let state = *g.state();
+            let state = g.save();
             g.restore(state).unwrap();
             g.step_to(s.t, |_| {}).unwrap();
             assert_eq!(g.current(), s, "{name}, at t = {}", s.t);

@@ -135,12 +135,12 @@ fn a_steered_state_restores_and_bad_measurements_are_refused() {
     };
     g.steer(&design, m, 0.01).unwrap();
     g.step_to(0.5, |_| {}).unwrap();
-    let saved = *g.state();
+    let saved = g.save();
     let mut other = g.clone();
     g.step_to(1.0, |_| {}).unwrap();
     other.restore(saved).unwrap();
     other.step_to(1.0, |_| {}).unwrap();
-    assert_eq!(g.state(), other.state());
+    assert_eq!(g.save(), other.save());
     assert!(g.feedback_curvature() != 0.0);
     for (bad, name) in [
         (
@@ -159,10 +159,10 @@ fn a_steered_state_restores_and_bad_measurements_are_refused() {
         ),
         (Measurement { x: f64::NAN, ..m }, "x_in"),
     ] {
-        let before = *g.state();
+        let before = g.save();
         let e = g.steer(&design, bad, 0.01).unwrap_err();
         assert!(e.to_string().contains(name), "{e}");
-        assert_eq!(*g.state(), before);
+        assert_eq!(g.save(), before);
     }
 }
 
@@ -217,8 +217,8 @@ fn the_command_is_the_pid_of_the_measurement() {
         "{} vs {kappa}",
         g.current().kappa
     );
-    let v = g.state().v;
-    assert_eq!(kappa, g.state().steer.filter[2] / (v * v));
+    let v = g.save().v;
+    assert_eq!(kappa, g.save().steer.filter[2] / (v * v));
 }
 
 /// Flying to each of the plant's substep times in turn is the one flight to

@@ -162,7 +162,7 @@ fn state_can_be_saved_restored_and_cloned() {
     let model = example_model(23_000.0, 1.0);
     let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
     g.step_to(1.0, |_| {}).unwrap();
-    let saved = *g.state();
+    let saved = g.save();
     let mut other = g.clone();
     g.step_to(2.0, |_| {}).unwrap();
     let first = *g.current();
@@ -353,7 +353,7 @@ fn a_bad_state_is_refused_and_the_solver_is_unchanged() {
     let model = example_model(23_000.0, 1.0);
     let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
     g.step_to(0.5, |_| {}).unwrap();
-    let good = *g.state();
+    let good = g.save();
     for bad in [
         {
             let mut s = good;
@@ -385,12 +385,17 @@ fn a_bad_state_is_refused_and_the_solver_is_unchanged() {
             s.t = 7.0;
             s
         },
+        {
+            let mut s = good;
+            s.format = rocket_guidance::guidance::saved::FORMAT + 1;
+            s
+        },
     ] {
         assert!(matches!(
             g.restore(bad),
             Err(GuidanceError::BadState { .. })
         ));
-        assert_eq!(*g.state(), good);
+        assert_eq!(g.save(), good);
     }
     g.step_to(0.6, |_| {}).unwrap();
 }
@@ -414,8 +419,7 @@ fn one_evaluation_stop_honours_the_bound() {
     let fp = FixedPoint::new(&k, &diff);
     // The slope against a central difference of f (step 1e-5 rad: truncation
     // ~f''' h², rounding ~1e-16/1e-5; the slope is ~5e-8).
-    let sc = rocket_guidance::guidance::sincos::SinCos::new(a1);
-    let (f0, slope) = fp.f_slope_sc(&sc);
+    let (f0, slope) = fp.f_slope(a1);
     assert_eq!(f0, fp.f(a1));
     let h = 1e-5;
     let fd = (fp.f(a1 + h) - fp.f(a1 - h)) / (2.0 * h);
@@ -469,10 +473,10 @@ fn carried_sine_and_cosine_stay_at_rounding() {
     let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
     let mut worst: f64 = 0.0;
     let mut steps = 0;
-    while g.state().t < 25.0 - 1e-9 {
-        let t = g.state().t + 1e-3;
+    while g.current().t < 25.0 - 1e-9 {
+        let t = g.current().t + 1e-3;
         g.step_to(t, |_| {}).unwrap();
-        let st = g.state();
+        let st = g.save();
         let (s, c) = st.hist_alpha[0].sin_cos();
         worst = worst
             .max(((st.sin_cos[0] - s) / s).abs())
@@ -487,7 +491,7 @@ fn carried_sine_and_cosine_stay_at_rounding() {
     // Measured 17.5 ulp with re-anchoring every 64 steps (about a quarter
     // ulp per step); 32 leaves room for other platforms' libm.
     assert!(worst < 32.0 * f64::EPSILON, "drift {worst:e}");
-    assert!(g.state().check().is_ok());
+    assert!(g.save().check().is_ok());
 }
 
 /// A solver restored from its own state before every step (no cached
@@ -499,7 +503,7 @@ fn restoring_before_every_step_changes_nothing() {
     let whole = run(&model, 1e-3, 3.5);
     let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
     for s in &whole.samples[1..] {
-        let state = *g.state();
+        let state = g.save();
         g.restore(state).unwrap();
         g.step_to(s.t, |_| {}).unwrap();
         assert_eq!(g.current(), s, "at t = {}", s.t);

@@ -254,7 +254,7 @@ pub fn run_case(spec: &Spec, aero: &AeroTable, mass: &MassTable, case: &Case) ->
     }
     let tr = Trajectory {
         samples,
-        diagnostics: g.state().diagnostics,
+        diagnostics: *g.diagnostics(),
         error,
     };
     summarize_run(case.index, &tr, spec.t_final)

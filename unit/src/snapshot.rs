@@ -24,8 +24,9 @@ pub struct Envelope {
 /// Version of the serialized snapshot format (2: the guidance solver's state
 /// carries sin α and cos α; 3: the models' part in postcard's encoding, the
 /// atmosphere as its enumeration, no resources folder; 6: the aerodynamic
-/// table's FMI 3.0 arrays in the models' part).
-pub const SNAPSHOT_VERSION: u32 = 6;
+/// table's FMI 3.0 arrays in the models' part; 7: the solver's part its own
+/// versioned struct, `rocket_guidance::guidance::SavedState`).
+pub const SNAPSHOT_VERSION: u32 = 7;
 
 /// Serializes a snapshot: a self-describing envelope (`magic`, format
 /// version, model identifier, GUID, machine state, times), the model's bytes,

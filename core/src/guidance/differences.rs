@@ -10,7 +10,7 @@
 //!
 //! These are the first derivative of the quadratic through the last three
 //! points and the second derivative of the cubic through the last four, both
-//! taken at the newest point. [`lagrange_weights`] computes the same
+//! taken at the newest point. `lagrange_weights` (in the tests) computes the same
 //! derivatives of the interpolating polynomial on a **non-uniform** grid
 //! (Fornberg's algorithm, B. Fornberg, "Calculation of weights in finite
 //! difference formulas", SIAM Review 40 (1998) 685-691), which reduces to (15)
@@ -36,6 +36,7 @@
 /// Weights `w[j][k]` such that the k-th derivative at `z` of the polynomial
 /// interpolating `(x[j], f_j)` is `Σ_j w[j][k] f_j`, for k = 0…M−1, with `P`
 /// nodes (Fornberg 1998, algorithm of section 3). Requires distinct nodes.
+#[cfg(test)]
 pub fn lagrange_weights<const P: usize, const M: usize>(z: f64, x: &[f64; P]) -> [[f64; M]; P] {
     let mut c = [[0.0; M]; P];
     let m = M - 1;
@@ -67,7 +68,7 @@ pub fn lagrange_weights<const P: usize, const M: usize>(z: f64, x: &[f64; P]) ->
 }
 
 /// Weights of the first derivative at `x[0]` of the quadratic through
-/// `x[0], x[1], x[2]` (closed form of [`lagrange_weights`] for this stencil):
+/// `x[0], x[1], x[2]` (closed form of `lagrange_weights` for this stencil):
 /// with `h1 = x0 − x1`, `h2 = x1 − x2`, `H = h1 + h2`,
 /// `w = [1/h1 + 1/H, −H/(h1 h2), h1/(h2 H)]`, i.e. `[3, −4, 1]/(2Δt)` when uniform.
 #[inline]
@@ -78,7 +79,7 @@ pub fn first_derivative_3(x: &[f64; 3]) -> [f64; 3] {
 }
 
 /// Weights of the second derivative at `x[0]` of the cubic through the four
-/// nodes (closed form of [`lagrange_weights`]): with `d_m = x0 − x_m`,
+/// nodes (closed form of `lagrange_weights`): with `d_m = x0 − x_m`,
 /// `w_0 = 2(d1 + d2 + d3)/(d1 d2 d3)` and, for j ≠ 0,
 /// `w_j = 2(d_a + d_b) / Π_{m≠j} (x_j − x_m)` where {a, b} are the two other
 /// nodes besides 0 and j; `[2, −5, 4, −1]/Δt²` when uniform.

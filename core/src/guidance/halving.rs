@@ -2,7 +2,7 @@
 //! with Δt halved until two successive runs agree within a tolerance.
 //!
 //! Two runs are compared on the coarser run's grid (the finer grid contains it
-//! exactly, see [`super::grid`]) for α, β and V, each difference relative to
+//! exactly, see `grid`) for α, β and V, each difference relative to
 //! that quantity's largest magnitude over the coarse run:
 //! `max_i |y_fine(t_i) − y_coarse(t_i)| / max_i |y_coarse(t_i)|`. The run stops
 //! when all three are at most the tolerance; the finer run is the result.

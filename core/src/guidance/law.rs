@@ -98,10 +98,16 @@ impl FixedPoint {
 
     /// f(α) with sin α and cos α given.
     #[inline]
-    pub fn f_sc(&self, sc: &SinCos) -> f64 {
+    pub(crate) fn f_sc(&self, sc: &SinCos) -> f64 {
         let (alpha, sin, cos) = (sc.angle, sc.sin, sc.cos);
         let w = self.a - self.b * cos + self.c * alpha * alpha;
         (self.e - self.f * cos + w * (alpha - sin)) / (self.d + w)
+    }
+
+    /// f(α) and its slope f'(α) (`f_slope_sc`, sin α and cos
+    /// α from libm).
+    pub fn f_slope(&self, alpha: f64) -> (f64, f64) {
+        self.f_slope_sc(&SinCos::new(alpha))
     }
 
     /// f(α) and its slope f'(α), with sin α and cos α given. With
@@ -110,7 +116,7 @@ impl FixedPoint {
     /// `N' = F sin α + W' (α − sin α) + W (1 − cos α)`. f is the value
     /// [`FixedPoint::f_sc`] gives, to the bit.
     #[inline]
-    pub fn f_slope_sc(&self, sc: &SinCos) -> (f64, f64) {
+    pub(crate) fn f_slope_sc(&self, sc: &SinCos) -> (f64, f64) {
         let (alpha, sin, cos) = (sc.angle, sc.sin, sc.cos);
         let w = self.a - self.b * cos + self.c * alpha * alpha;
         let q = self.d + w;
@@ -157,7 +163,7 @@ pub const CHANGE_TRUSTED: f64 = 1e-3;
 /// no further digit can be gained.
 ///
 /// After the first iterate there is no ratio yet; λ is then estimated by the
-/// slope |f'(α_0)| at the start ([`FixedPoint::f_slope_sc`]: the ratio is
+/// slope |f'(α_0)| at the start (`f_slope`: the ratio is
 /// f' at a point between the iterates, so this is the same estimate taken at
 /// one end). It is trusted only when f is strongly contracting there
 /// (|f'| ≤ [`SLOPE_TRUSTED`]) and the first change is small (≤
@@ -175,7 +181,7 @@ pub fn solve(
 }
 
 /// [`solve`] from a start with its sine and cosine; also returns those of the
-/// solution (each iterate's from the previous one's, see [`SinCos`]).
+/// solution (each iterate's from the previous one's, see `SinCos`).
 pub fn solve_from(
     fp: &FixedPoint,
     start: SinCos,

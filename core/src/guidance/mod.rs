@@ -16,11 +16,11 @@
 //!    up only what V̇ needs, with the density from the step's start by a series
 //!    ([`FlightModel::v_dot_at`], [`crate::atmosphere::Atmosphere::near`]).
 //! 3. **Solve for α_i**: with `α̇_i = b1 α_i + b2`, `α̈_i = c1 α_i + c2` (14, 16,
-//!    [`differences`]) eq. (12) becomes the fixed point `α = f(α)` (17)-(19),
+//!    `differences`) eq. (12) becomes the fixed point `α = f(α)` (17)-(19),
 //!    iterated from `α_{i−1}` (23) until the bound (22) is below the tolerance
 //!    ([`law::solve`]; λ from the slope of f after the first iterate, from the
 //!    ratio of changes after that). sin α and cos α come from the state,
-//!    carried by the angle addition ([`sincos`], [`REANCHOR_STEPS`]).
+//!    carried by the angle addition (`sincos`, [`REANCHOR_STEPS`]).
 //! 4. Optionally (**corrector**), redo 2 and 3 once with α at the stage times
 //!    interpolated through the new α_i instead of extrapolated.
 //! 5. **β_i** from (10) with α̇_i, α̈_i from (14) ([`law::beta`]).
@@ -41,13 +41,14 @@
 //! and can be stepped to any time ([`Guidance::step_to`]) or run to the end
 //! ([`Guidance::run`]); for the same grid both give identical numbers.
 
-pub mod differences;
+pub(crate) mod differences;
 pub mod halving;
 pub mod hold;
 pub mod law;
 pub mod naive;
 pub mod rates;
-pub mod sincos;
+pub mod saved;
+pub(crate) mod sincos;
 pub mod steer;
 
 use crate::error::GuidanceError;
@@ -60,6 +61,7 @@ use differences::{
     Datum, confluent_weights, first_derivative_3, interpolate_3, second_derivative_4,
 };
 use law::{Differences, FixedPoint, IterationOptions};
+pub use saved::SavedState;
 use serde::{Deserialize, Serialize};
 use sincos::SinCos;
 use std::sync::Arc;
@@ -205,97 +207,39 @@ impl Diagnostics {
     }
 }
 
-/// The solver's state: plain data, so a clone is a copy.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct State {
+/// The solver's state: plain data, so a clone is a copy. Saved and
+/// restored as a [`SavedState`], its wire format.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct State {
     /// Time of the last point, s.
-    pub t: f64,
+    pub(crate) t: f64,
     /// Distance along the line, m.
-    pub x: f64,
+    pub(crate) x: f64,
     /// Speed, m/s.
-    pub v: f64,
+    pub(crate) v: f64,
     /// Times of the last three points, newest first.
-    pub hist_t: [f64; 3],
+    pub(crate) hist_t: [f64; 3],
     /// α at those points, newest first.
-    pub hist_alpha: [f64; 3],
+    pub(crate) hist_alpha: [f64; 3],
     /// sin α and cos α at the last point: carried from step to step by the
     /// angle addition ([`sincos`]), from libm every [`REANCHOR_STEPS`] steps.
-    pub sin_cos: [f64; 2],
+    pub(crate) sin_cos: [f64; 2],
     /// Number of α values computed so far (1 after initialisation).
-    pub count: u64,
+    pub(crate) count: u64,
     /// Start time t0, s.
-    pub t0: f64,
+    pub(crate) t0: f64,
     /// α̇ and α̈ at t0: `q0 − κ V0` and `ε0 − γ̈(t0)` (q0 and ε0 on the line),
     /// the startup data of the differences.
-    pub rates0: [f64; 2],
+    pub(crate) rates0: [f64; 2],
     /// The last point.
-    pub sample: Sample,
+    pub(crate) sample: Sample,
     /// Counters.
-    pub diagnostics: Diagnostics,
+    pub(crate) diagnostics: Diagnostics,
     /// The loop on the measured deviation ([`steer`]; off until
     /// [`Guidance::steer`] is first called).
-    pub steer: Steering,
+    pub(crate) steer: Steering,
     /// What the output derivatives need ([`rates`]).
-    pub history: rates::History,
-}
-
-impl State {
-    /// Whether the solver can continue from this state (see [`Guidance::restore`]).
-    pub fn check(&self) -> Result<(), String> {
-        let finite = [
-            self.t,
-            self.x,
-            self.v,
-            self.t0,
-            self.rates0[0],
-            self.rates0[1],
-        ]
-        .iter()
-        .all(|v| v.is_finite());
-        if !finite || self.v <= 0.0 {
-            return Err(format!(
-                "t = {}, x = {}, V = {}, t0 = {}, the rates at t0 {:?} must be finite with V > 0",
-                self.t, self.x, self.v, self.t0, self.rates0
-            ));
-        }
-        if self.count == 0 {
-            return Err("no initial point".into());
-        }
-        let k = self.count.min(3) as usize;
-        if self.hist_t[0] != self.t || self.t < self.t0 {
-            return Err(format!("the history does not end at t = {}", self.t));
-        }
-        if self.hist_t[..k]
-            .windows(2)
-            .any(|w| w[0] <= w[1] || w[1].is_nan())
-            || self.hist_alpha[..k].iter().any(|a| !a.is_finite())
-        {
-            return Err("the α history is not a strictly ordered set of finite points".into());
-        }
-        if self.count <= 2 && self.hist_t[k - 1] != self.t0 {
-            return Err("the startup history does not begin at t0".into());
-        }
-        self.steer.check()?;
-        self.history.check()?;
-        if self.history.time() != self.t {
-            return Err(format!(
-                "the derivatives' history ends at {}, not at t = {}",
-                self.history.time(),
-                self.t
-            ));
-        }
-        // The carried sine and cosine: those of the last α, to well within
-        // what the angle addition drifts between re-anchorings (~1e-14).
-        let (sin, cos) = self.hist_alpha[0].sin_cos();
-        let [s, c] = self.sin_cos;
-        if !((s - sin).abs() <= 1e-12 && (c - cos).abs() <= 1e-12) {
-            return Err(format!(
-                "sin α, cos α = {s}, {c} are not those of α = {}",
-                self.hist_alpha[0]
-            ));
-        }
-        Ok(())
-    }
+    pub(crate) history: rates::History,
 }
 
 /// Every this many steps the sine and cosine of α are taken from libm
@@ -416,7 +360,7 @@ impl Trajectory {
 /// t+h. `start`, when given for (t, x, V) in `stage`, are the conditions there
 /// already evaluated (the end of the previous step): they are used instead of
 /// evaluating them again.
-pub fn rk_gill_step(
+pub(crate) fn rk_gill_step(
     model: &FlightModel,
     stage: Stage,
     (t, x, v): (f64, f64, f64),
@@ -688,23 +632,9 @@ impl Guidance {
         &self.state.sample
     }
 
-    /// The whole state (plain data: copy it to save, [`Guidance::restore`] to
-    /// go back).
-    pub fn state(&self) -> &State {
-        &self.state
-    }
-
-    /// Puts back a state taken from [`Guidance::state`] of a solver on the
-    /// same model and options. A state from outside (a deserialized snapshot)
-    /// is checked first: finite values, a positive speed, a history the
-    /// differences can use; a bad one is refused and the solver is unchanged.
-    pub fn restore(&mut self, state: State) -> Result<(), GuidanceError> {
-        state
-            .check()
-            .map_err(|why| GuidanceError::BadState { why })?;
-        self.state = state;
-        self.last = None;
-        Ok(())
+    /// The solver's counters (steps, halvings, iterations, clamps).
+    pub fn diagnostics(&self) -> &Diagnostics {
+        &self.state.diagnostics
     }
 
     /// Replaces the position and speed (measured-state mode): the next step
@@ -1261,13 +1191,13 @@ mod tests {
         let model = Arc::new(FlightModel::paper_example(50_000.0).unwrap());
         let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
         g.step_to(2.595, |_| {}).unwrap();
-        let before = *g.state();
+        let before = g.state;
         // Across the tail-off breakpoint at 2.6 s.
         let (imp, ahead) = g.look_ahead(0.02).unwrap();
-        assert_eq!(*g.state(), before);
+        assert_eq!(g.state, before);
         let mut betas = vec![(g.current().t, g.current().beta)];
         g.step_to(2.615, |s| betas.push((s.t, s.beta))).unwrap();
-        assert_eq!(ahead.state(), g.state());
+        assert_eq!(&ahead.state, &g.state);
         let trapezoid: f64 = betas
             .windows(2)
             .map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0))
@@ -1473,7 +1403,7 @@ mod tests {
         shortcuts::take(&HINT);
         shortcuts::take(&REUSE);
         g.step_to(25.0, |_| {}).unwrap();
-        let steps = g.state().diagnostics.steps;
+        let steps = g.state.diagnostics.steps;
         assert_eq!(steps, 25_000);
         let (series, direct) = shortcuts::take(&NEAR);
         assert_eq!(series + direct, 3 * steps, "three inner stages a step");
@@ -1497,7 +1427,7 @@ mod tests {
         // but where the stage changes (2.6 s, 3 s): evaluated afresh there.
         assert_eq!(shortcuts::take(&REUSE), (steps - 2, 2));
         // After a restore or a measured state: afresh, once.
-        let state = *g.state();
+        let state = g.save();
         g.restore(state).unwrap();
         g.step_to(25.002, |_| {}).unwrap();
         assert_eq!(shortcuts::take(&REUSE), (1, 1));

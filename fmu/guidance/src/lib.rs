@@ -36,7 +36,7 @@ use rocket_fmu_common::{Rocket, RocketError, SavedTables, Tables, decode, encode
 use rocket_guidance::error::{InvalidParameter, ParameterValue};
 use rocket_guidance::guidance::hold::Hold;
 use rocket_guidance::guidance::steer::{LineFeedback, Measurement};
-use rocket_guidance::guidance::{Guidance, Impulse, ImpulseMeter, State};
+use rocket_guidance::guidance::{Guidance, Impulse, ImpulseMeter, SavedState};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
@@ -191,7 +191,7 @@ struct Saved {
 #[derive(Serialize, Deserialize)]
 struct SavedRun {
     tables: SavedTables,
-    state: State,
+    state: SavedState,
     start_time: f64,
     clamps_reported: u64,
     hold: Hold,
@@ -289,7 +289,7 @@ impl RocketGuidance {
 #[inline(never)]
 fn report_clamps(run: &mut Run, clamps: u64, log: &impl Log) {
     if run.clamps_reported == 0 && log.enabled("logStatusWarning") {
-        let d = &run.solver.state().diagnostics;
+        let d = &run.solver.diagnostics();
         for w in d.warnings(run.solver.model()) {
             log.log(Status::Warning, "logStatusWarning", &w);
         }
@@ -523,7 +523,7 @@ impl Model for RocketGuidance {
                 (r, meter.finish())
             }
         };
-        let d = &run.solver.state().diagnostics;
+        let d = &run.solver.diagnostics();
         let clamps = d.mach_below + d.mach_above;
         if clamps > run.clamps_reported {
             report_clamps(run, clamps, log);
@@ -569,7 +569,7 @@ impl Model for RocketGuidance {
             settings: self.settings.clone(),
             run: self.run.as_ref().map(|r| SavedRun {
                 tables: r.tables.save(),
-                state: *r.solver.state(),
+                state: r.solver.save(),
                 start_time: r.start_time,
                 clamps_reported: r.clamps_reported,
                 hold: r.hold,
