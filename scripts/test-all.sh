@@ -16,8 +16,10 @@ echo "== data: the bundled tables are what data/derive_tables.py derives"
 python3 data/derive_tables.py --check
 python3 data/derive_path.py --check
 
-echo "== format, lints and docs (and every relative link of README.md and docs/)"
+echo "== format, lints and docs (and every relative link of README.md and docs/); the layout rules"
 python3 scripts/check_links.py
+python3 scripts/structure.py --self-test
+python3 scripts/structure.py
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet

@@ -337,19 +337,23 @@ impl<V: Version, M: Model> Instance<V, M> {
         Ok(end)
     }
 
-    /// Runs the model's step with the instance's logger.
-    pub fn step(&mut self, t: f64, h: f64) -> StepOutcome {
-        let log = InstanceLog {
-            logger: &self.logger,
-        };
-        self.data.model.do_step(t, h, &log)
+    /// The model and the logger, borrowed apart (for a step: the model's
+    /// `do_step` takes the logger while the model is borrowed mutably).
+    pub fn model_and_log(&mut self) -> (&mut M, InstanceLog<'_>) {
+        (
+            &mut self.data.model,
+            InstanceLog {
+                logger: &self.logger,
+            },
+        )
     }
 
     /// The model from the current time to `to`; on success the instance is
     /// at `to`.
     pub fn advance(&mut self, to: f64) -> StepOutcome {
         let now = self.data.time;
-        let outcome = self.step(now, to - now);
+        let (model, log) = self.model_and_log();
+        let outcome = model.do_step(now, to - now, &log);
         if outcome == StepOutcome::Done {
             self.data.time = to;
             self.data.last_successful_time = to;

@@ -3,8 +3,6 @@
 //! serialized state. Each message says what is wrong with the numbers and
 //! names; the FMI layers log them as they are, after the function's name.
 
-use crate::snapshot::SNAPSHOT_VERSION;
-
 /// A [`crate::ModelInfo`] that breaks one of the rules
 /// [`crate::ModelInfo::check`] enforces (`unit`: its model identifier).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -194,8 +192,13 @@ pub enum SnapshotError {
         other: String,
     },
     /// Another format version.
-    #[error("serialized with format version {0}; this unit reads version {SNAPSHOT_VERSION}")]
-    Version(u32),
+    #[error("serialized with format version {found}; this unit reads version {reads}")]
+    Version {
+        /// The state's.
+        found: u32,
+        /// This build's (`snapshot::SNAPSHOT_VERSION`).
+        reads: u32,
+    },
     /// Fewer bytes than a field needs.
     #[error("truncated: {len} bytes where at least {needed} are needed")]
     Truncated {

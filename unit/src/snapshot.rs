@@ -128,7 +128,10 @@ pub fn deserialize<M: Model>(
     };
     let version = r.u32()?;
     if version != SNAPSHOT_VERSION {
-        return Err(SnapshotError::Version(version));
+        return Err(SnapshotError::Version {
+            found: version,
+            reads: SNAPSHOT_VERSION,
+        });
     }
     let total = r.u32()? as usize;
     if bytes.len() != total {

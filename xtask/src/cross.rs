@@ -17,11 +17,19 @@
 //! The tools are looked for in `ROCKET_CROSS_TOOLS` (default `.cross/`) and
 //! under `ROCKET_WIN64_PREFIX` (default `/usr`, Debian's layout).
 
-use crate::package::Version;
-use crate::{root, run};
+use crate::workspace::{root, run};
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+/// The FMI version of a package.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Version {
+    /// FMI 2.0.
+    Fmi2,
+    /// FMI 3.0.
+    Fmi3,
+}
 
 /// A platform folder of `binaries/`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -97,7 +105,7 @@ fn tools() -> PathBuf {
 }
 
 fn target_dir(name: &str) -> PathBuf {
-    crate::package::target_dir().join(name)
+    crate::workspace::target_dir().join(name)
 }
 
 fn package_args(cmd: &mut Command, packages: &[&str]) {

@@ -251,7 +251,7 @@ const UNITS: [&str; 2] = ["RocketGuidance", "RocketPlant"];
 
 /// A unit's committed FMI 2.0 and FMI 3.0 descriptions.
 fn descriptions(unit: &str) -> Result<[String; 2], String> {
-    let dir = crate::root().join("modelDescription");
+    let dir = crate::workspace::root().join("modelDescription");
     let read =
         |p: PathBuf| std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()));
     Ok([
@@ -318,7 +318,7 @@ pub fn documentation(id: &str, from_binary: &str) -> Result<String, String> {
     if id == "NullUnit" {
         return Ok(from_binary.to_string());
     }
-    let path = crate::root().join("docs").join("guide.md");
+    let path = crate::workspace::root().join("docs").join("guide.md");
     let guide = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let end = from_binary
         .rfind("</body>")
@@ -333,7 +333,7 @@ pub fn documentation(id: &str, from_binary: &str) -> Result<String, String> {
 
 /// `docs/variables.md`.
 pub fn variables_path() -> PathBuf {
-    crate::root().join("docs").join("variables.md")
+    crate::workspace::root().join("docs").join("variables.md")
 }
 
 /// Writes `docs/variables.md`.

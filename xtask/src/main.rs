@@ -15,36 +15,12 @@
 mod cross;
 mod docs;
 mod package;
+mod workspace;
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode};
+use workspace::cargo;
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("xtask/ is in the workspace")
-        .to_path_buf()
-}
-
-/// Runs `cmd` in the workspace root; `what` names it in the error.
-fn run(mut cmd: Command, what: &str) -> Result<(), String> {
-    let st = cmd
-        .current_dir(root())
-        .status()
-        .map_err(|e| format!("{what}: cannot start: {e}"))?;
-    if st.success() {
-        Ok(())
-    } else {
-        Err(format!("{what} failed ({st})"))
-    }
-}
-
-fn cargo(args: &[&str]) -> Result<(), String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut cmd = Command::new(&cargo);
-    cmd.args(args);
-    run(cmd, &format!("cargo {}", args.join(" ")))
-}
+use std::path::PathBuf;
+use std::process::ExitCode;
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();

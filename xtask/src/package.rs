@@ -1,7 +1,7 @@
 //! Building, packaging and running the FMU.
 
-use crate::cross::{self, Binaries};
-use crate::{cargo, root};
+use crate::cross::{self, Binaries, Version};
+use crate::workspace::{cargo, root, target_dir};
 use std::ffi::{CStr, c_char};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -34,12 +34,6 @@ pub const UNITS: [Unit; 3] = [
         id: "NullUnit",
     },
 ];
-
-pub fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target"))
-}
 
 /// What the packager reads from a built binary.
 struct Texts {
@@ -143,15 +137,6 @@ pub fn fmu(out: Option<PathBuf>) -> Result<Vec<PathBuf>, String> {
     Ok(out_paths)
 }
 
-/// The FMI version of a package.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Version {
-    /// FMI 2.0.
-    Fmi2,
-    /// FMI 3.0.
-    Fmi3,
-}
-
 /// One `.fmu`: the description, each platform's binary (one binary serves
 /// both versions: it exports the 2.0 and the 3.0 functions), the bundled
 /// tables, the documentation.
@@ -203,7 +188,7 @@ fn write_fmu(
                 crate::docs::ICON,
             ),
         ] {
-            let path = crate::root().join(file);
+            let path = crate::workspace::root().join(file);
             add(
                 name,
                 &std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?,

@@ -3,7 +3,9 @@
 //! number, so that the solver's fields can change without changing what a
 //! saved state means: a change of [`SavedState`] is a new [`FORMAT`].
 
-use super::{Diagnostics, Guidance, Sample, State, Steering, rates};
+use super::rates;
+use super::sample::{Diagnostics, Sample};
+use super::steer::Steering;
 use crate::error::GuidanceError;
 use serde::{Deserialize, Serialize};
 
@@ -12,8 +14,8 @@ use serde::{Deserialize, Serialize};
 /// history).
 pub const FORMAT: u32 = 1;
 
-/// The solver's state as saved ([`Guidance::save`]) and restored
-/// ([`Guidance::restore`]): plain data. A state from outside is checked
+/// The solver's state as saved ([`super::Guidance::save`]) and restored
+/// ([`super::Guidance::restore`]): plain data. A state from outside is checked
 /// before it is used.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SavedState {
@@ -44,56 +46,15 @@ pub struct SavedState {
     /// Counters.
     pub diagnostics: Diagnostics,
     /// The loop on the measured deviation ([`super::steer`]; off until
-    /// [`Guidance::steer`] is first called).
+    /// [`super::Guidance::steer`] is first called).
     pub steer: Steering,
     /// What the output derivatives need ([`rates`]).
     pub history: rates::History,
 }
 
-impl From<&State> for SavedState {
-    fn from(s: &State) -> Self {
-        SavedState {
-            format: FORMAT,
-            t: s.t,
-            x: s.x,
-            v: s.v,
-            hist_t: s.hist_t,
-            hist_alpha: s.hist_alpha,
-            sin_cos: s.sin_cos,
-            count: s.count,
-            t0: s.t0,
-            rates0: s.rates0,
-            sample: s.sample,
-            diagnostics: s.diagnostics,
-            steer: s.steer,
-            history: s.history,
-        }
-    }
-}
-
-impl From<&SavedState> for State {
-    fn from(s: &SavedState) -> Self {
-        State {
-            t: s.t,
-            x: s.x,
-            v: s.v,
-            hist_t: s.hist_t,
-            hist_alpha: s.hist_alpha,
-            sin_cos: s.sin_cos,
-            count: s.count,
-            t0: s.t0,
-            rates0: s.rates0,
-            sample: s.sample,
-            diagnostics: s.diagnostics,
-            steer: s.steer,
-            history: s.history,
-        }
-    }
-}
-
 impl SavedState {
     /// Why the solver cannot continue from this state, if it cannot (see
-    /// [`Guidance::restore`]).
+    /// [`super::Guidance::restore`]).
     fn problem(&self) -> Result<(), String> {
         if self.format != FORMAT {
             return Err(format!(
@@ -165,23 +126,5 @@ impl SavedState {
     pub fn check(&self) -> Result<(), GuidanceError> {
         self.problem()
             .map_err(|why| GuidanceError::BadState { why })
-    }
-}
-
-impl Guidance {
-    /// The state, to save ([`Guidance::restore`] goes back to it).
-    pub fn save(&self) -> SavedState {
-        SavedState::from(&self.state)
-    }
-
-    /// Puts back a state taken from [`Guidance::save`] of a solver on the
-    /// same model and options. A state from outside (a deserialized
-    /// snapshot) is checked first ([`SavedState::check`]); a bad one is
-    /// refused and the solver is unchanged.
-    pub fn restore(&mut self, saved: SavedState) -> Result<(), GuidanceError> {
-        saved.check()?;
-        self.state = State::from(&saved);
-        self.last = None;
-        Ok(())
     }
 }

@@ -57,7 +57,8 @@ impl<M: Model> Instance<M> {
             Err(e) => return self.error(F, e),
         };
         let now = self.data.time;
-        match self.step(now, end - now) {
+        let (model, log) = self.model_and_log();
+        match model.do_step(now, end - now, &log) {
             StepOutcome::Done => {
                 self.data.time = end;
                 self.data.last_successful_time = end;

@@ -4,14 +4,13 @@
 //! snapshots) is in [`crate::instance`]; the Co-Simulation rules of the
 //! functions are in [`crate::fmi2::cosim`].
 
-use crate::fmi2::Fmi2;
 use crate::fmi2::description::{BaseType, Causality, ModelInfo, Variable};
 use crate::fmi2::state::MachineState;
 use crate::fmi2::types::*;
 pub use crate::instance::{InstanceLog, Logger};
-use fmi_unit::Refusal;
 pub use fmi_unit::model::{Log, Model, START_VALUES_FILE, Status, StepOutcome};
 pub use fmi_unit::snapshot::SNAPSHOT_VERSION;
+use fmi_unit::{Refusal, StartValue};
 use std::ffi::CStr;
 
 /// An FMI 2.0 instance.
@@ -200,4 +199,53 @@ pub enum Out<'a> {
 /// A C string argument as UTF-8, or why not.
 pub fn c_str<'a>(p: &'a CStr, what: &str) -> Result<&'a str, Refusal> {
     p.to_str().map_err(|_| Refusal::NotUtf8(what.to_string()))
+}
+
+/// FMI 2.0, as the shared code sees it ([`crate::instance::Version`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Fmi2;
+
+impl crate::instance::Version for Fmi2 {
+    type Status = fmi2Status;
+    type State = MachineState;
+    type Extra<M: Model> = Index;
+    const MAGIC: &'static [u8; 8] = b"FMI2SNAP";
+    const INSTANTIATE: &'static str = "fmi2Instantiate";
+    const SETS_EXPERIMENT: &'static str = "fmi2SetupExperiment";
+    const EXIT_INITIALIZATION: &'static str = "fmi2ExitInitializationMode";
+    const SET_DEBUG_LOGGING: &'static str = "fmi2SetDebugLogging";
+    const INITIALIZATION: MachineState = MachineState::InitializationMode;
+    const READY: MachineState = MachineState::StepComplete;
+    const TERMINATED: MachineState = MachineState::Terminated;
+    const FREE_INSTANCE: &'static str = "fmi2FreeInstance";
+    const FMU_STATE: &'static str = "FMUstate";
+    const SERIALIZED_SIZE: &'static str = "fmi2SerializedFMUstateSize";
+    const ARRAY_LENGTH: &'static str = "nvr";
+    const VR_ARRAY: &'static str = "vr[]";
+    const VALUE_ARRAY: &'static str = "value[]";
+    const VALUES: &'static str = "value";
+    const ORDER_ARRAY: &'static str = "order[]";
+
+    fn not_provided(_function: &str) -> &'static str {
+        "not provided by this unit"
+    }
+
+    fn extra<M: Model>(info: &'static ModelInfo) -> Index {
+        build_index(info)
+    }
+
+    /// Sets a start value as fmi2SetReal, fmi2SetInteger or fmi2SetString.
+    fn set_start<M: Model>(
+        inst: &mut Instance<M>,
+        v: &'static Variable,
+        value: StartValue<'_>,
+    ) -> bool {
+        let (f, vr) = ("start values", &[v.vr]);
+        let status = match value {
+            StartValue::Real(x) => inst.set(f, BaseType::Real, vr, Values::Real(&[x])),
+            StartValue::Integer(x) => inst.set(f, BaseType::Integer, vr, Values::Integer(&[x])),
+            StartValue::String(x) => inst.set(f, BaseType::String, vr, Values::String(&[x])),
+        };
+        status == fmi2Status::fmi2OK
+    }
 }

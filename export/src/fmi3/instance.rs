@@ -10,7 +10,6 @@
 //! read in every state that allows a get. The unit has no variable of the
 //! other types: their getters and setters refuse every value reference.
 
-use crate::fmi3::Fmi3;
 use crate::fmi3::description::{
     ArrayVariable, Causality, Dimension, Kind, ModelInfo, TIME_VR, Variability, Variable,
 };
@@ -574,5 +573,55 @@ impl<M: Model> Instance<M> {
             self.scalar(Type3::Float64, vr)?
                 .ok_or_else(|| fmi_unit::DerivativeError::NotAnOutput("time").into())
         })
+    }
+}
+
+/// FMI 3.0, as the shared code sees it ([`crate::instance::Version`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Fmi3;
+
+impl crate::instance::Version for Fmi3 {
+    type Status = fmi3Status;
+    type State = MachineState;
+    type Extra<M: Model> = Extra<M>;
+    const MAGIC: &'static [u8; 8] = b"FMI3SNAP";
+    const INSTANTIATE: &'static str = "fmi3InstantiateCoSimulation";
+    const SETS_EXPERIMENT: &'static str = "fmi3EnterInitializationMode";
+    const EXIT_INITIALIZATION: &'static str = "fmi3ExitInitializationMode";
+    const SET_DEBUG_LOGGING: &'static str = "fmi3SetDebugLogging";
+    const INITIALIZATION: MachineState = MachineState::InitializationMode;
+    const READY: MachineState = MachineState::StepMode;
+    const TERMINATED: MachineState = MachineState::Terminated;
+    const FREE_INSTANCE: &'static str = "fmi3FreeInstance";
+    const FMU_STATE: &'static str = "FMUState";
+    const SERIALIZED_SIZE: &'static str = "fmi3SerializedFMUStateSize";
+    const ARRAY_LENGTH: &'static str = "n";
+    const VR_ARRAY: &'static str = "valueReferences[]";
+    const VALUE_ARRAY: &'static str = "values[]";
+    const VALUES: &'static str = "values";
+    const ORDER_ARRAY: &'static str = "orders[]";
+
+    fn not_provided(function: &str) -> &'static str {
+        crate::fmi3::state::not_provided(function)
+    }
+
+    fn extra<M: Model>(info: &'static ModelInfo) -> Extra<M> {
+        Extra::new(info)
+    }
+
+    /// Sets a start value as fmi3SetFloat64, fmi3SetInt32/Int64 or
+    /// fmi3SetString.
+    fn set_start<M: Model>(
+        inst: &mut Instance<M>,
+        v: &'static Variable,
+        value: StartValue<'_>,
+    ) -> bool {
+        const F: &str = "start values";
+        let status = match value {
+            StartValue::Real(x) => inst.set_float64(F, &[v.vr], &[x]),
+            StartValue::Integer(x) => inst.set_integers(F, Type3::of(v), &[v.vr], &[i64::from(x)]),
+            StartValue::String(x) => inst.set_strings(F, &[v.vr], &[x]),
+        };
+        status == fmi3Status::fmi3OK
     }
 }
