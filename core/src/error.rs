@@ -2,6 +2,11 @@
 
 use crate::atmosphere::AltitudeOutOfRange;
 
+/// A name that is no Real parameter of the registry.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("'{0}' is not a parameter")]
+pub struct UnknownParameter(pub String);
+
 /// A parameter outside its allowed range.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("parameter {name} = {value} is invalid: expected {expected}")]

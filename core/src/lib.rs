@@ -50,4 +50,4 @@ pub mod spline;
 pub mod tables;
 pub mod vehicle;
 
-pub use error::{GuidanceError, InvalidParameter};
+pub use error::{GuidanceError, InvalidParameter, UnknownParameter};

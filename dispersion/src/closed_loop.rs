@@ -16,6 +16,7 @@
 use crate::{Case, Spec, set_parameter, stretch_mass_table};
 use rocket_guidance::guidance::hold::Hold;
 use rocket_guidance::guidance::steer::{LineFeedback, Measurement};
+use rocket_guidance::GuidanceError;
 use rocket_guidance::guidance::{Guidance, ImpulseMeter};
 use rocket_guidance::plant::Plant;
 use rocket_guidance::tables::{AeroTable, MassTable};
@@ -64,7 +65,7 @@ pub fn run_loop_case(
         failure: None,
     };
     if let Err(e) = fly(spec, aero, mass, case, options, &mut result) {
-        result.failure = Some(e);
+        result.failure = Some(e.to_string());
     }
     result
 }
@@ -76,28 +77,28 @@ fn fly(
     case: &Case,
     options: LoopOptions,
     r: &mut LoopResult,
-) -> Result<(), String> {
+) -> Result<(), GuidanceError> {
     let nominal = spec.nominal();
     let mut real = nominal;
     for (name, v) in &case.values {
         if !LINE.contains(&name.as_str()) {
-            set_parameter(&mut real, name, *v)?;
+            set_parameter(&mut real, name, *v).expect("checked by Spec::parse");
         }
     }
-    let nominal_model = Arc::new(nominal.build(aero, mass).map_err(|e| e.to_string())?);
+    let nominal_model = Arc::new(nominal.build(aero, mass)?);
     let real_mass = stretch_mass_table(mass, nominal.vehicle.t_a, real.vehicle.t_a);
-    let real_model = Arc::new(real.build(aero, &real_mass).map_err(|e| e.to_string())?);
-    let mut g = Guidance::new(nominal_model, nominal.solver).map_err(|e| e.to_string())?;
+    let real_model = Arc::new(real.build(aero, &real_mass)?);
+    let mut g = Guidance::new(nominal_model, nominal.solver)?;
     // RocketPlant starts at the trimmed incidence of its own rocket.
     let alpha0 = Guidance::new(real_model.clone(), real.solver)
-        .map_err(|e| e.to_string())?
+        ?
         .current()
         .alpha;
-    let mut p = Plant::new(real_model, 1.0, real.solver.dt, alpha0).map_err(|e| e.to_string())?;
+    let mut p = Plant::new(real_model, 1.0, real.solver.dt, alpha0)?;
     let h = options.step;
     let n = (spec.t_final / h).round() as usize;
     let mut hold = Hold::default();
-    let first = g.look_ahead(h).map_err(|e| e.to_string())?.0;
+    let first = g.look_ahead(h)?.0;
     hold.set_next(first.mean(g.current().beta), h);
     r.max_beta = g.current().beta.abs();
     for k in 0..n {
@@ -106,14 +107,14 @@ fn fly(
         r.max_deviation = r.max_deviation.max(o.deviation.abs());
         r.final_deviation = o.deviation;
         let held = hold.value;
-        g.set_position_speed(o.x, o.v).map_err(|e| e.to_string())?;
+        g.set_position_speed(o.x, o.v)?;
         if let Some(design) = &options.feedback {
             let m = Measurement {
                 deviation: o.deviation,
                 gamma: o.gamma,
                 x: o.x,
             };
-            g.steer(design, m, h).map_err(|e| e.to_string())?;
+            g.steer(design, m, h)?;
         }
         let s = *g.current();
         let mut meter = ImpulseMeter::new(s.t, s.beta);
@@ -122,11 +123,11 @@ fn fly(
             meter.add(s.t, s.beta);
             *max_beta = max_beta.max(s.beta.abs());
         })
-        .map_err(|e| e.to_string())?;
+        ?;
         hold.record(&meter.finish());
-        let next = g.look_ahead(h).map_err(|e| e.to_string())?.0;
+        let next = g.look_ahead(h)?.0;
         hold.set_next(next.mean(g.current().beta), h);
-        p.step_to(t + h, held).map_err(|e| e.to_string())?;
+        p.step_to(t + h, held)?;
     }
     let o = p.outputs();
     r.max_deviation = r.max_deviation.max(o.deviation.abs());

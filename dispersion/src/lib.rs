@@ -32,6 +32,7 @@ pub mod closed_loop;
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal, Uniform};
 use rocket_guidance::guidance::{Guidance, Trajectory};
+use rocket_guidance::UnknownParameter;
 use rocket_guidance::params::Parameters;
 use rocket_guidance::tables::{AeroTable, MassTable};
 use serde::Deserialize;
@@ -108,24 +109,69 @@ pub struct CaseResult {
 
 /// Sets a Real parameter by its registry name (the FMU variable's,
 /// [`rocket_guidance::params::REAL`]).
-pub fn set_parameter(p: &mut Parameters, name: &str, v: f64) -> Result<(), String> {
-    p.set(name, v).map_err(|_| {
-        format!(
-            "'{name}' is not a parameter a dispersion can vary (see rocket_guidance::params::REAL)"
-        )
-    })
+pub fn set_parameter(p: &mut Parameters, name: &str, v: f64) -> Result<(), UnknownParameter> {
+    p.set(name, v)
+}
+
+/// Why a dispersion specification is refused (`source` names the file).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SpecError {
+    /// Not TOML of the specification's shape.
+    #[error("{file}: {message}")]
+    Toml {
+        /// The file.
+        file: String,
+        /// The TOML parser's message.
+        message: String,
+    },
+    /// A name that is no parameter a dispersion can vary.
+    #[error("{file}: [{section}] {name} a dispersion can vary (see rocket_guidance::params::REAL)")]
+    NotAParameter {
+        /// The file.
+        file: String,
+        /// `nominal` or `quantities`.
+        section: &'static str,
+        /// The error, which names the parameter.
+        name: UnknownParameter,
+    },
+    /// A distribution with bad numbers.
+    #[error("{file}: quantities.{name}: a normal needs a finite sigma >= 0, a uniform finite low <= high")]
+    Distribution {
+        /// The file.
+        file: String,
+        /// The quantity.
+        name: String,
+    },
+    /// A run length that is not positive.
+    #[error("{file}: t_final = {t_final} must be > 0 s")]
+    TFinal {
+        /// The file.
+        file: String,
+        /// The value given, s.
+        t_final: f64,
+    },
 }
 
 impl Spec {
     /// Parses a spec from TOML text; `source` names it in errors.
-    pub fn parse(text: &str, source: &str) -> Result<Spec, String> {
-        let spec: Spec = toml::from_str(text).map_err(|e| format!("{source}: {e}"))?;
+    pub fn parse(text: &str, source: &str) -> Result<Spec, SpecError> {
+        let spec: Spec = toml::from_str(text).map_err(|e| SpecError::Toml {
+            file: source.to_string(),
+            message: e.to_string(),
+        })?;
+        let not_a_parameter = |section| {
+            move |name| SpecError::NotAParameter {
+                file: source.to_string(),
+                section,
+                name,
+            }
+        };
         let mut p = Parameters::paper_example(23_000.0);
         for (name, v) in spec.nominal.iter() {
-            set_parameter(&mut p, name, *v).map_err(|e| format!("{source}: [nominal] {e}"))?;
+            set_parameter(&mut p, name, *v).map_err(not_a_parameter("nominal"))?;
         }
         for (name, d) in &spec.quantities {
-            set_parameter(&mut p, name, 0.0).map_err(|e| format!("{source}: [quantities] {e}"))?;
+            set_parameter(&mut p, name, 0.0).map_err(not_a_parameter("quantities"))?;
             let ok = match *d {
                 Dist::Normal { sigma, mean } => {
                     sigma.is_finite() && sigma >= 0.0 && mean.is_none_or(f64::is_finite)
@@ -133,16 +179,17 @@ impl Spec {
                 Dist::Uniform { low, high } => low.is_finite() && high.is_finite() && low <= high,
             };
             if !ok {
-                return Err(format!(
-                    "{source}: quantities.{name}: a normal needs a finite sigma >= 0, a uniform finite low <= high"
-                ));
+                return Err(SpecError::Distribution {
+                    file: source.to_string(),
+                    name: name.clone(),
+                });
             }
         }
         if !(spec.t_final.is_finite() && spec.t_final > 0.0) {
-            return Err(format!(
-                "{source}: t_final = {} must be > 0 s",
-                spec.t_final
-            ));
+            return Err(SpecError::TFinal {
+                file: source.to_string(),
+                t_final: spec.t_final,
+            });
         }
         Ok(spec)
     }
@@ -226,7 +273,7 @@ pub fn run_case(spec: &Spec, aero: &AeroTable, mass: &MassTable, case: &Case) ->
     };
     for (name, v) in &case.values {
         if let Err(e) = set_parameter(&mut p, name, *v) {
-            return fail(e);
+            return fail(e.to_string());
         }
     }
     let mass = stretch_mass_table(mass, t_a_nominal, p.vehicle.t_a);
@@ -404,12 +451,16 @@ mod tests {
         }
         let e = set_parameter(&mut Parameters::default(), "atmosphere", 1.0).unwrap_err();
         assert!(
-            e.contains("'atmosphere' is not a parameter a dispersion can vary"),
+            e.to_string() == "'atmosphere' is not a parameter",
             "{e}"
         );
         let toml = "seed = 1\n[quantities.thrust]\ndist = \"normal\"\nsigma = 1.0\n";
         let e = Spec::parse(toml, "spec.toml").unwrap_err();
-        assert!(e.contains("spec.toml: [quantities] 'thrust'"), "{e}");
+        assert!(
+            e.to_string()
+                .contains("spec.toml: [quantities] 'thrust' is not a parameter a dispersion can vary"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -451,6 +502,7 @@ mod tests {
                 "s.toml"
             )
             .unwrap_err()
+            .to_string()
             .contains("Tzero")
         );
         assert!(

@@ -312,27 +312,24 @@ impl<V: Version, M: Model> Instance<V, M> {
     /// A DoStep's arguments: `t` must be the current time (to a relative
     /// [`TIME_SLACK`]), `h` finite and positive, and the step must not pass
     /// the stop time. Gives the end of the step, or why not.
-    pub fn check_step(&self, t: f64, h: f64) -> Result<f64, String> {
+    pub fn check_step(&self, t: f64, h: f64) -> Result<f64, StepRefusal> {
         let now = self.data.time;
         let slack = TIME_SLACK * now.abs().max(1.0);
         if !(h.is_finite() && h > 0.0) {
-            return Err(format!(
-                "communicationStepSize = {h} must be finite and > 0"
-            ));
+            return Err(StepRefusal::StepSize(h));
         }
         if !t.is_finite() || (t - now).abs() > slack {
-            return Err(format!(
-                "expected currentCommunicationPoint = {now} but was {t}"
-            ));
+            return Err(StepRefusal::Time { expected: now, was: t });
         }
         let end = t + h;
         if let Some(stop) = self.data.stop_time
             && end > stop + TIME_SLACK * stop.abs().max(1.0)
         {
-            return Err(format!(
-                "the step to {end} passes the stop time {stop} set by {}",
-                V::SETS_EXPERIMENT
-            ));
+            return Err(StepRefusal::PastStop {
+                end,
+                stop,
+                set_by: V::SETS_EXPERIMENT,
+            });
         }
         Ok(end)
     }
@@ -462,6 +459,32 @@ pub fn deserialize<V: Version, M: Model>(bytes: &[u8]) -> Result<Data<V::State, 
         stop_time: e.stop_time,
         last_successful_time: e.last_successful_time,
     })
+}
+
+/// Why a DoStep is refused before the model runs (both versions).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StepRefusal {
+    /// A step size that is not finite and positive.
+    #[error("communicationStepSize = {0} must be finite and > 0")]
+    StepSize(f64),
+    /// Not the current time.
+    #[error("expected currentCommunicationPoint = {expected} but was {was}")]
+    Time {
+        /// The instance's time, s.
+        expected: f64,
+        /// The importer's, s.
+        was: f64,
+    },
+    /// A step past the experiment's stop time.
+    #[error("the step to {end} passes the stop time {stop} set by {set_by}")]
+    PastStop {
+        /// Where the step would end, s.
+        end: f64,
+        /// The stop time, s.
+        stop: f64,
+        /// The function that set it.
+        set_by: &'static str,
+    },
 }
 
 /// A GUID (2.0) or instantiation token (3.0) refused.

@@ -229,7 +229,7 @@ fn spec(py: Python<'_>, text: Option<&str>) -> PyResult<Spec> {
         Some(t) => (t, "the spec given"),
         None => (DEFAULT_SPEC, "the default spec (data/dispersion.toml)"),
     };
-    Spec::parse(text, source).map_err(|e| error(py, "SpecError", (e,)))
+    Spec::parse(text, source).map_err(|e| error(py, "SpecError", (e.to_string(),)))
 }
 
 /// The sample set of `n` cases of the spec (TOML text; `None`: the default

@@ -25,6 +25,7 @@
 //! three the three-point formulas for both (second and first order).
 
 use super::differences::{first_derivative_3, second_derivative_4};
+use crate::error::GuidanceError;
 use serde::{Deserialize, Serialize};
 
 /// The last points' values the differences need: a ring of four, the
@@ -140,7 +141,7 @@ impl History {
 
     /// Whether the history can be continued: 1 to 4 points, a slot in the
     /// ring, finite, times strictly decreasing from the newest.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), GuidanceError> {
         let n = self.n as usize;
         let ok =
             (1..=4).contains(&n) && self.head < 4 && self.alpha.iter().all(|v| v.is_finite()) && {
@@ -153,7 +154,9 @@ impl History {
         if ok {
             Ok(())
         } else {
-            Err(format!("the derivatives' history {self:?} is invalid"))
+            Err(GuidanceError::BadState {
+                why: format!("the derivatives' history {self:?} is invalid"),
+            })
         }
     }
 }

@@ -55,12 +55,13 @@ pub struct SavedState {
 impl SavedState {
     /// Why the solver cannot continue from this state, if it cannot (see
     /// [`super::Guidance::restore`]).
-    fn problem(&self) -> Result<(), String> {
+    fn problem(&self) -> Result<(), GuidanceError> {
+        let bad = |why: String| GuidanceError::BadState { why };
         if self.format != FORMAT {
-            return Err(format!(
+            return Err(bad(format!(
                 "saved in format {}; this build reads format {FORMAT}",
                 self.format
-            ));
+            )));
         }
         let finite = [
             self.t,
@@ -73,46 +74,46 @@ impl SavedState {
         .iter()
         .all(|v| v.is_finite());
         if !finite || self.v <= 0.0 {
-            return Err(format!(
+            return Err(bad(format!(
                 "t = {}, x = {}, V = {}, t0 = {}, the rates at t0 {:?} must be finite with V > 0",
                 self.t, self.x, self.v, self.t0, self.rates0
-            ));
+            )));
         }
         if self.count == 0 {
-            return Err("no initial point".into());
+            return Err(bad("no initial point".into()));
         }
         let k = self.count.min(3) as usize;
         if self.hist_t[0] != self.t || self.t < self.t0 {
-            return Err(format!("the history does not end at t = {}", self.t));
+            return Err(bad(format!("the history does not end at t = {}", self.t)));
         }
         if self.hist_t[..k]
             .windows(2)
             .any(|w| w[0] <= w[1] || w[1].is_nan())
             || self.hist_alpha[..k].iter().any(|a| !a.is_finite())
         {
-            return Err("the α history is not a strictly ordered set of finite points".into());
+            return Err(bad("the α history is not a strictly ordered set of finite points".into()));
         }
         if self.count <= 2 && self.hist_t[k - 1] != self.t0 {
-            return Err("the startup history does not begin at t0".into());
+            return Err(bad("the startup history does not begin at t0".into()));
         }
         self.steer.check()?;
         self.history.check()?;
         if self.history.time() != self.t {
-            return Err(format!(
+            return Err(bad(format!(
                 "the derivatives' history ends at {}, not at t = {}",
                 self.history.time(),
                 self.t
-            ));
+            )));
         }
         // The carried sine and cosine: those of the last α, to well within
         // what the angle addition drifts between re-anchorings (~1e-14).
         let (sin, cos) = self.hist_alpha[0].sin_cos();
         let [s, c] = self.sin_cos;
         if !((s - sin).abs() <= 1e-12 && (c - cos).abs() <= 1e-12) {
-            return Err(format!(
+            return Err(bad(format!(
                 "sin α, cos α = {s}, {c} are not those of α = {}",
                 self.hist_alpha[0]
-            ));
+            )));
         }
         Ok(())
     }
@@ -125,6 +126,5 @@ impl SavedState {
     /// does.
     pub fn check(&self) -> Result<(), GuidanceError> {
         self.problem()
-            .map_err(|why| GuidanceError::BadState { why })
     }
 }

@@ -45,7 +45,7 @@
 //! deviation the law cannot correct stops the solver with `AlphaOutOfRange`
 //! first).
 
-use crate::error::{InvalidParameter, require};
+use crate::error::{GuidanceError, InvalidParameter, require};
 use serde::{Deserialize, Serialize};
 
 /// ω_f / ω: the filter's lags sit a decade above the loop's bandwidth.
@@ -197,13 +197,15 @@ impl Steering {
     }
 
     /// Whether the state can be continued (all finite, rate > 0 when on).
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), GuidanceError> {
         let finite = [self.rate, self.command, self.dgamma, self.integral]
             .iter()
             .chain(&self.filter)
             .all(|v| v.is_finite());
         if !finite || (self.on && self.rate <= 0.0) {
-            return Err(format!("the steering state {self:?} is not finite"));
+            return Err(GuidanceError::BadState {
+                why: format!("the steering state {self:?} is not finite"),
+            });
         }
         Ok(())
     }

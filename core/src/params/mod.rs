@@ -18,7 +18,7 @@
 //! bundled tables, Δt = 1 ms.
 
 use crate::atmosphere::{Atmosphere, G0};
-use crate::error::{InvalidParameter, require};
+use crate::error::{InvalidParameter, UnknownParameter, require};
 use crate::tables::{AeroTable, MassTable};
 use serde::{Deserialize, Serialize};
 
@@ -688,8 +688,8 @@ impl Parameters {
     }
 
     /// Sets the Real parameter called `name`; the error names the unknown one.
-    pub fn set(&mut self, name: &str, v: f64) -> Result<(), String> {
-        let p = find(name).ok_or_else(|| format!("'{name}' is not a parameter"))?;
+    pub fn set(&mut self, name: &str, v: f64) -> Result<(), UnknownParameter> {
+        let p = find(name).ok_or_else(|| UnknownParameter(name.to_string()))?;
         (p.set)(self, v);
         Ok(())
     }

@@ -49,6 +49,7 @@ fn get_and_set_reach_the_named_field_and_only_it() {
         Parameters::default()
             .set("nope", 1.0)
             .unwrap_err()
+            .to_string()
             .contains("'nope'")
     );
     assert_eq!(Parameters::default().get("nope"), None);
