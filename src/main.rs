@@ -371,7 +371,7 @@ fn run_loop_design(d: DesignArgs, out: Option<&Path>) -> Result<(), Failure> {
         .unwrap_or_default();
     let text = cli::loop_design::report(&design).map_err(|e| Failure {
         code: 1,
-        message: e,
+        message: e.to_string(),
     })?;
     if let Some(p) = out {
         std::fs::write(p, &text)
@@ -421,7 +421,7 @@ use rocket_guidance::model::FlightModel;
 /// A case of the example: thrust, trajectory, solve time.
 type Case = (f64, Trajectory, std::time::Duration);
 /// A figure set: draws the cases into a directory, returns the files.
-type Figures = fn(&Path, &[(f64, &Trajectory)]) -> Result<Vec<PathBuf>, String>;
+type Figures = fn(&Path, &[(f64, &Trajectory)]) -> Result<Vec<PathBuf>, cli::error::CliError>;
 
 /// The example's three thrusts on `path` (the line at θ when `None`), each
 /// written to `out/T<thrust>.csv`; `label` prefixes the errors.

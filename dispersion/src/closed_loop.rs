@@ -14,9 +14,9 @@
 //! not have). The guidance keeps the nominal values.
 
 use crate::{Case, Spec, set_parameter, stretch_mass_table};
+use rocket_guidance::GuidanceError;
 use rocket_guidance::guidance::hold::Hold;
 use rocket_guidance::guidance::steer::{LineFeedback, Measurement};
-use rocket_guidance::GuidanceError;
 use rocket_guidance::guidance::{Guidance, ImpulseMeter};
 use rocket_guidance::plant::Plant;
 use rocket_guidance::tables::{AeroTable, MassTable};
@@ -90,8 +90,7 @@ fn fly(
     let real_model = Arc::new(real.build(aero, &real_mass)?);
     let mut g = Guidance::new(nominal_model, nominal.solver)?;
     // RocketPlant starts at the trimmed incidence of its own rocket.
-    let alpha0 = Guidance::new(real_model.clone(), real.solver)
-        ?
+    let alpha0 = Guidance::new(real_model.clone(), real.solver)?
         .current()
         .alpha;
     let mut p = Plant::new(real_model, 1.0, real.solver.dt, alpha0)?;
@@ -122,8 +121,7 @@ fn fly(
         g.step_to(t + h, |s| {
             meter.add(s.t, s.beta);
             *max_beta = max_beta.max(s.beta.abs());
-        })
-        ?;
+        })?;
         hold.record(&meter.finish());
         let next = g.look_ahead(h)?.0;
         hold.set_next(next.mean(g.current().beta), h);

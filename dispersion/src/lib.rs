@@ -31,8 +31,8 @@ pub mod closed_loop;
 
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal, Uniform};
-use rocket_guidance::guidance::{Guidance, Trajectory};
 use rocket_guidance::UnknownParameter;
+use rocket_guidance::guidance::{Guidance, Trajectory};
 use rocket_guidance::params::Parameters;
 use rocket_guidance::tables::{AeroTable, MassTable};
 use serde::Deserialize;
@@ -135,7 +135,9 @@ pub enum SpecError {
         name: UnknownParameter,
     },
     /// A distribution with bad numbers.
-    #[error("{file}: quantities.{name}: a normal needs a finite sigma >= 0, a uniform finite low <= high")]
+    #[error(
+        "{file}: quantities.{name}: a normal needs a finite sigma >= 0, a uniform finite low <= high"
+    )]
     Distribution {
         /// The file.
         file: String,
@@ -450,15 +452,13 @@ mod tests {
             assert_eq!(p, q, "{} sets only its own field", r.name);
         }
         let e = set_parameter(&mut Parameters::default(), "atmosphere", 1.0).unwrap_err();
-        assert!(
-            e.to_string() == "'atmosphere' is not a parameter",
-            "{e}"
-        );
+        assert!(e.to_string() == "'atmosphere' is not a parameter", "{e}");
         let toml = "seed = 1\n[quantities.thrust]\ndist = \"normal\"\nsigma = 1.0\n";
         let e = Spec::parse(toml, "spec.toml").unwrap_err();
         assert!(
-            e.to_string()
-                .contains("spec.toml: [quantities] 'thrust' is not a parameter a dispersion can vary"),
+            e.to_string().contains(
+                "spec.toml: [quantities] 'thrust' is not a parameter a dispersion can vary"
+            ),
             "{e}"
         );
     }

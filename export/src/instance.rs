@@ -319,7 +319,10 @@ impl<V: Version, M: Model> Instance<V, M> {
             return Err(StepRefusal::StepSize(h));
         }
         if !t.is_finite() || (t - now).abs() > slack {
-            return Err(StepRefusal::Time { expected: now, was: t });
+            return Err(StepRefusal::Time {
+                expected: now,
+                was: t,
+            });
         }
         let end = t + h;
         if let Some(stop) = self.data.stop_time

@@ -11,19 +11,40 @@ use std::ffi::{CStr, CString, c_char, c_void};
 use std::path::Path;
 use std::sync::{Arc, Mutex};
 
+/// Why a unit's library cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    /// The library does not load.
+    #[error("cannot load {}: {source}", path.display())]
+    Library {
+        /// Its file.
+        path: std::path::PathBuf,
+        /// The loader's reason.
+        source: libloading::Error,
+    },
+    /// A function of the standard is missing.
+    #[error("missing symbol {name}: {source}")]
+    Symbol {
+        /// The function.
+        name: &'static str,
+        /// The loader's reason.
+        source: libloading::Error,
+    },
+}
+
 macro_rules! api {
     ([] $($name:ident($($arg:ident: $ty:ty),*) -> $ret:ty;)*) => {
         /// The unit's functions, resolved once.
         #[allow(missing_docs)]
         pub struct Api { $(pub $name: unsafe extern "C" fn($($ty),*) -> $ret,)* pub _lib: Option<Library> }
         impl Api {
-            fn load(lib: Library) -> Result<Self, String> {
+            fn load(lib: Library) -> Result<Self, LoadError> {
                 // SAFETY: each symbol is looked up by its standard name and
                 // given the standard's prototype.
                 unsafe {
                     Ok(Api {
                         $($name: *lib.get::<unsafe extern "C" fn($($ty),*) -> $ret>(concat!(stringify!($name), "\0").as_bytes())
-                            .map_err(|e| format!("missing symbol {}: {e}", stringify!($name)))?,)*
+                            .map_err(|source| LoadError::Symbol { name: stringify!($name), source })?,)*
                         _lib: Some(lib),
                     })
                 }
@@ -153,10 +174,12 @@ unsafe impl Send for Instance {}
 
 impl Fmu {
     /// Loads the shared library at `path`.
-    pub fn load(path: &Path) -> Result<Arc<Fmu>, String> {
+    pub fn load(path: &Path) -> Result<Arc<Fmu>, LoadError> {
         // SAFETY: loading a unit's library runs its initializers; ours has none.
-        let lib = unsafe { Library::new(path) }
-            .map_err(|e| format!("cannot load {}: {e}", path.display()))?;
+        let lib = unsafe { Library::new(path) }.map_err(|source| LoadError::Library {
+            path: path.to_path_buf(),
+            source,
+        })?;
         Ok(Arc::new(Fmu {
             api: Api::load(lib)?,
         }))

@@ -4,6 +4,7 @@
 //! along the path, q the pitch rate (α̇ + κV), γ the flight-path angle θ(x),
 //! downrange the horizontal distance from the start of the path.
 
+use super::error::CliError;
 use rocket_guidance::guidance::Sample;
 use std::io::{self, Write};
 use std::path::Path;
@@ -29,8 +30,7 @@ pub fn write(w: &mut impl Write, samples: &[Sample]) -> io::Result<()> {
 }
 
 /// Writes the samples to the file `path`; the error names the file.
-pub fn write_file(path: &Path, samples: &[Sample]) -> Result<(), String> {
-    let mut f = std::fs::File::create(path)
-        .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
-    write(&mut f, samples).map_err(|e| format!("cannot write {}: {e}", path.display()))
+pub fn write_file(path: &Path, samples: &[Sample]) -> Result<(), CliError> {
+    let mut f = std::fs::File::create(path).map_err(CliError::create(path))?;
+    write(&mut f, samples).map_err(CliError::write(path))
 }

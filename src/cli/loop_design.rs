@@ -18,6 +18,7 @@
 //!
 //! Linear algebra by nalgebra (eigenvalues, matrix exponential).
 
+use super::error::CliError;
 use nalgebra::DMatrix;
 use rocket_guidance::guidance::steer::LineFeedback;
 use rocket_guidance::guidance::{Guidance, SolverOptions};
@@ -47,11 +48,10 @@ pub struct PitchMode {
 
 /// The pitch mode of the example rocket of thrust `thrust` at time `t`, on
 /// the nominal law's trajectory.
-pub fn pitch_mode(thrust: f64, t: f64) -> Result<PitchMode, String> {
-    let model = Arc::new(FlightModel::paper_example(thrust).map_err(|e| e.to_string())?);
-    let mut g =
-        Guidance::new(model.clone(), SolverOptions::default()).map_err(|e| e.to_string())?;
-    g.step_to(t, |_| {}).map_err(|e| e.to_string())?;
+pub fn pitch_mode(thrust: f64, t: f64) -> Result<PitchMode, CliError> {
+    let model = Arc::new(FlightModel::paper_example(thrust)?);
+    let mut g = Guidance::new(model.clone(), SolverOptions::default())?;
+    g.step_to(t, |_| {})?;
     let s = *g.current();
     let y = [s.downrange, s.h, s.v, s.gamma, s.gamma + s.alpha, s.q];
     let stage = model.vehicle.stage_at(t);
@@ -61,8 +61,8 @@ pub fn pitch_mode(thrust: f64, t: f64) -> Result<PitchMode, String> {
         let (mut up, mut down) = (y, y);
         up[j] += e;
         down[j] -= e;
-        let fu = derivatives(&model, stage, t, &up, s.beta, 1.0).map_err(|e| e.to_string())?;
-        let fd = derivatives(&model, stage, t, &down, s.beta, 1.0).map_err(|e| e.to_string())?;
+        let fu = derivatives(&model, stage, t, &up, s.beta, 1.0)?;
+        let fd = derivatives(&model, stage, t, &down, s.beta, 1.0)?;
         for i in 0..6 {
             jac[(i, j)] = (fu[i] - fd[i]) / (2.0 * e);
         }
@@ -72,11 +72,9 @@ pub fn pitch_mode(thrust: f64, t: f64) -> Result<PitchMode, String> {
         .iter()
         .copied()
         .max_by(|a, b| a.im.abs().total_cmp(&b.im.abs()))
-        .ok_or("no eigenvalues")?;
+        .ok_or(CliError::NoEigenvalues { thrust, t })?;
     let omega = pair.norm();
-    let k = model
-        .conditions(t, s.x, s.v, stage)
-        .map_err(|e| e.to_string())?;
+    let k = model.conditions(t, s.x, s.v, stage)?;
     let c = &k.aero;
     let omega_law = ((c.cla * c.cmb / c.clb - c.cma + k.t_star * c.cmb / c.clb) / k.j_star).sqrt();
     Ok(PitchMode {
@@ -139,7 +137,7 @@ pub fn loop_poles(
 }
 
 /// The report: a markdown text.
-pub fn report(design: &LineFeedback) -> Result<String, String> {
+pub fn report(design: &LineFeedback) -> Result<String, CliError> {
     let mut t = String::new();
     let g = design.gains();
     let _ = writeln!(

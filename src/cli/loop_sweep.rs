@@ -4,6 +4,7 @@
 //! under a Jacobi master of step H holding `beta_hold`
 //! ([`rocket_guidance_dispersion::closed_loop`]); on all cores.
 
+use super::error::CliError;
 use rayon::prelude::*;
 use rocket_guidance::guidance::steer::LineFeedback;
 use rocket_guidance::tables::{AeroTable, MassTable};
@@ -22,8 +23,8 @@ pub fn run(
     options: LoopOptions,
     threads: Option<usize>,
     out: &Path,
-) -> Result<String, String> {
-    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+) -> Result<String, CliError> {
+    std::fs::create_dir_all(out).map_err(CliError::create(out))?;
     let cases = spec.sample(n);
     let pool = super::sweep::pool(threads)?;
     let started = Instant::now();
@@ -55,10 +56,10 @@ pub fn run(
         );
     }
     let p = out.join("cases.csv");
-    std::fs::write(&p, csv).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+    std::fs::write(&p, csv).map_err(CliError::write(&p))?;
     let text = summary(&results, n, options, pool.current_num_threads(), elapsed);
     let p = out.join("summary.md");
-    std::fs::write(&p, &text).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+    std::fs::write(&p, &text).map_err(CliError::write(&p))?;
     Ok(text)
 }
 
@@ -113,7 +114,7 @@ pub fn design(
     bandwidth: f64,
     damping: f64,
     integral: f64,
-) -> Result<Option<LineFeedback>, String> {
+) -> Result<Option<LineFeedback>, CliError> {
     if !on {
         return Ok(None);
     }
@@ -122,6 +123,6 @@ pub fn design(
         damping,
         integral,
     };
-    f.validate().map_err(|e| e.to_string())?;
+    f.validate()?;
     Ok(Some(f))
 }

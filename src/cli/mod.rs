@@ -2,6 +2,7 @@
 //! the library's; `loop_design` linearises it (numerically) for the loop's report.
 
 pub mod csv_out;
+pub mod error;
 pub mod loop_design;
 pub mod loop_sweep;
 pub mod params;

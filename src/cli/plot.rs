@@ -3,6 +3,7 @@
 //! vertical plane), as PNG and SVG. Angles are drawn in degrees (display
 //! units only).
 
+use super::error::CliError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use rocket_guidance::guidance::{Sample, Trajectory};
@@ -83,13 +84,13 @@ pub fn register_font() {
 
 /// Draws figures 6-10 into `dir` for the cases `(T0, trajectory)`; returns the
 /// files written.
-pub fn paper_figures(dir: &Path, cases: &[(f64, &Trajectory)]) -> Result<Vec<PathBuf>, String> {
+pub fn paper_figures(dir: &Path, cases: &[(f64, &Trajectory)]) -> Result<Vec<PathBuf>, CliError> {
     figures(dir, &FIGURES, cases)
 }
 
 /// The curved example's figures: α, β, γ over time and the path in the
 /// vertical plane.
-pub fn path_figures(dir: &Path, cases: &[(f64, &Trajectory)]) -> Result<Vec<PathBuf>, String> {
+pub fn path_figures(dir: &Path, cases: &[(f64, &Trajectory)]) -> Result<Vec<PathBuf>, CliError> {
     figures(dir, &PATH_FIGURES, cases)
 }
 
@@ -132,7 +133,7 @@ fn figures(
     dir: &Path,
     list: &[Figure],
     cases: &[(f64, &Trajectory)],
-) -> Result<Vec<PathBuf>, String> {
+) -> Result<Vec<PathBuf>, CliError> {
     register_font();
     let mut written = Vec::new();
     for fig in list {
@@ -140,15 +141,15 @@ fn figures(
         let svg = dir.join(format!("{}.svg", fig.stem));
         {
             let root = BitMapBackend::new(&png, SIZE).into_drawing_area();
-            draw(&root, fig, cases).map_err(|e| format!("{}: {e}", png.display()))?;
+            draw(&root, fig, cases).map_err(|e| CliError::figure(&png)(e.to_string()))?;
             root.present()
-                .map_err(|e| format!("{}: {e}", png.display()))?;
+                .map_err(|e| CliError::figure(&png)(e.to_string()))?;
         }
         {
             let root = SVGBackend::new(&svg, SIZE).into_drawing_area();
-            draw(&root, fig, cases).map_err(|e| format!("{}: {e}", svg.display()))?;
+            draw(&root, fig, cases).map_err(|e| CliError::figure(&svg)(e.to_string()))?;
             root.present()
-                .map_err(|e| format!("{}: {e}", svg.display()))?;
+                .map_err(|e| CliError::figure(&svg)(e.to_string()))?;
         }
         written.push(png);
         written.push(svg);

@@ -1,5 +1,6 @@
 //! `rocket-guidance sweep`: a dispersion study on all cores, its files and plots.
 
+use super::error::CliError;
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
 use rayon::prelude::*;
@@ -17,8 +18,8 @@ pub fn run(
     n: usize,
     threads: Option<usize>,
     out: &Path,
-) -> Result<String, String> {
-    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+) -> Result<String, CliError> {
+    std::fs::create_dir_all(out).map_err(CliError::create(out))?;
     let cases = spec.sample(n);
     write(out, "samples.csv", &samples_csv(&cases))?;
     let bar = ProgressBar::new(n as u64);
@@ -43,7 +44,8 @@ pub fn run(
     write(out, "cases.csv", &cases_csv(&cases, &results))?;
     let summary = summarize(&cases, &results);
     let mut text = summary_md(&summary, n, pool.current_num_threads(), elapsed);
-    plots(out, &cases, &results, &summary).map_err(|e| format!("plots: {e}"))?;
+    plots(out, &cases, &results, &summary)
+        .map_err(|e| CliError::figure(out.join("plots"))(e.to_string()))?;
     write(out, "summary.md", &text)?;
     let _ = writeln!(
         text,
@@ -54,16 +56,16 @@ pub fn run(
 }
 
 /// A thread pool of `threads` workers (default: one per core).
-pub fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, String> {
+pub fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads.unwrap_or(0))
         .build()
-        .map_err(|e| format!("thread pool: {e}"))
+        .map_err(CliError::from)
 }
 
-fn write(out: &Path, name: &str, text: &str) -> Result<(), String> {
+fn write(out: &Path, name: &str, text: &str) -> Result<(), CliError> {
     let p = out.join(name);
-    std::fs::write(&p, text).map_err(|e| format!("cannot write {}: {e}", p.display()))
+    std::fs::write(&p, text).map_err(CliError::write(&p))
 }
 
 fn samples_csv(cases: &[Case]) -> String {

@@ -17,6 +17,7 @@
 //! The tools are looked for in `ROCKET_CROSS_TOOLS` (default `.cross/`) and
 //! under `ROCKET_WIN64_PREFIX` (default `/usr`, Debian's layout).
 
+use crate::error::TaskError;
 use crate::workspace::{root, run};
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
@@ -87,14 +88,12 @@ enum Policy {
 }
 
 /// `ROCKET_CROSS`'s value (`None`: unset) as a policy.
-fn policy(value: Option<&str>) -> Result<Policy, String> {
+fn policy(value: Option<&str>) -> Result<Policy, TaskError> {
     match value {
         None | Some("") | Some("auto") => Ok(Policy::Auto),
         Some("off") => Ok(Policy::Off),
         Some("required") => Ok(Policy::Required),
-        Some(other) => Err(format!(
-            "ROCKET_CROSS = '{other}': expected auto, off or required"
-        )),
+        Some(other) => Err(TaskError::Policy(other.to_string())),
     }
 }
 
@@ -137,7 +136,7 @@ fn linux_glibc217(
     target: &str,
     dir: &str,
     packages: &[&str],
-) -> Result<Binaries, String> {
+) -> Result<Binaries, TaskError> {
     let dir = target_dir(dir);
     let mut path = OsString::from(tools().join("venv/bin"));
     path.push(":");
@@ -179,7 +178,8 @@ struct DebianRust {
     rustc: PathBuf,
 }
 
-fn win64_missing() -> Result<DebianRust, String> {
+/// Debian's toolchain, if its packages are installed, and else why not.
+fn win64_tools() -> (Option<DebianRust>, String) {
     let prefix = std::env::var_os("ROCKET_WIN64_PREFIX")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from("/usr"));
@@ -197,19 +197,19 @@ fn win64_missing() -> Result<DebianRust, String> {
     .filter(|(there, _)| !there)
     .map(|(_, package)| *package)
     .collect();
-    if missing.is_empty() {
-        Ok(DebianRust { cargo, rustc })
-    } else {
-        Err(format!(
-            "Debian packages missing under {}: {}",
-            prefix.display(),
-            missing.join(" ")
-        ))
-    }
+    let why = format!(
+        "Debian packages missing under {}: {}",
+        prefix.display(),
+        missing.join(" ")
+    );
+    (
+        missing.is_empty().then_some(DebianRust { cargo, rustc }),
+        why,
+    )
 }
 
 /// win64 with Debian's rustc and the standard library built from source.
-fn win64(debian: DebianRust, packages: &[&str]) -> Result<Binaries, String> {
+fn win64(debian: DebianRust, packages: &[&str]) -> Result<Binaries, TaskError> {
     const TARGET: &str = "x86_64-pc-windows-gnu";
     let dir = target_dir("cross-win64");
     let mut cmd = Command::new(&debian.cargo);
@@ -247,12 +247,16 @@ fn win64(debian: DebianRust, packages: &[&str]) -> Result<Binaries, String> {
 /// The binaries of every platform to package: linux64 always (the 2.17
 /// build, or the native one in `native`), win64 when it can be built. What was
 /// skipped is said on stderr.
-pub fn build(packages: &[&str], native: &Path) -> Result<Vec<Binaries>, String> {
+pub fn build(packages: &[&str], native: &Path) -> Result<Vec<Binaries>, TaskError> {
     let policy = policy(std::env::var("ROCKET_CROSS").ok().as_deref())?;
-    let skip = |platform: &str, why: String| -> Result<(), String> {
+    let skip = |platform: &str, why: String| -> Result<(), TaskError> {
         let fix = "scripts/cross-tools.sh installs the cross tools";
         match policy {
-            Policy::Required => Err(format!("{platform}: {why} (ROCKET_CROSS=required; {fix})")),
+            Policy::Required => Err(TaskError::CrossRequired {
+                platform: platform.to_string(),
+                why,
+                fix,
+            }),
             _ => {
                 eprintln!("xtask: {platform} skipped: {why}; {fix}");
                 Ok(())
@@ -293,9 +297,9 @@ pub fn build(packages: &[&str], native: &Path) -> Result<Vec<Binaries>, String> 
         )?),
         Some(why) => skip("aarch64-linux (FMI 3.0 only)", why)?,
     }
-    match win64_missing() {
-        Ok(debian) => out.push(win64(debian, packages)?),
-        Err(why) => skip("win64", why)?,
+    match win64_tools() {
+        (Some(debian), _) => out.push(win64(debian, packages)?),
+        (None, why) => skip("win64", why)?,
     }
     Ok(out)
 }
@@ -324,12 +328,12 @@ mod tests {
 
     #[test]
     fn rocket_cross_values() {
-        assert_eq!(policy(None), Ok(Policy::Auto));
-        assert_eq!(policy(Some("")), Ok(Policy::Auto));
-        assert_eq!(policy(Some("auto")), Ok(Policy::Auto));
-        assert_eq!(policy(Some("off")), Ok(Policy::Off));
-        assert_eq!(policy(Some("required")), Ok(Policy::Required));
-        let e = policy(Some("yes")).unwrap_err();
+        assert_eq!(policy(None).unwrap(), Policy::Auto);
+        assert_eq!(policy(Some("")).unwrap(), Policy::Auto);
+        assert_eq!(policy(Some("auto")).unwrap(), Policy::Auto);
+        assert_eq!(policy(Some("off")).unwrap(), Policy::Off);
+        assert_eq!(policy(Some("required")).unwrap(), Policy::Required);
+        let e = policy(Some("yes")).unwrap_err().to_string();
         assert!(
             e.contains("'yes'") && e.contains("auto, off or required"),
             "{e}"

@@ -10,6 +10,7 @@
 //! two units, each exporting the FMI symbols, into one binary is a
 //! duplicate-symbol error as soon as the linker keeps both.)
 
+use crate::error::TaskError;
 use pulldown_cmark::{Event as Md, Options, Parser, Tag, TagEnd};
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
@@ -34,11 +35,13 @@ impl Var {
 }
 
 /// An element's attributes, unescaped, by name.
-fn attributes(e: &BytesStart) -> Result<BTreeMap<String, String>, String> {
+fn attributes(e: &BytesStart) -> Result<BTreeMap<String, String>, TaskError> {
     let mut attrs = BTreeMap::new();
     for a in e.attributes() {
-        let a = a.map_err(|e| e.to_string())?;
-        let v = a.unescape_value().map_err(|e| e.to_string())?;
+        let a = a.map_err(|e| TaskError::description("modelDescription.xml", e.to_string()))?;
+        let v = a
+            .unescape_value()
+            .map_err(|e| TaskError::description("modelDescription.xml", e.to_string()))?;
         attrs.insert(
             String::from_utf8_lossy(a.key.as_ref()).into_owned(),
             v.into_owned(),
@@ -48,11 +51,14 @@ fn attributes(e: &BytesStart) -> Result<BTreeMap<String, String>, String> {
 }
 
 /// The variables of a modelDescription, in their order.
-fn variables(xml: &str) -> Result<Vec<Var>, String> {
+fn variables(xml: &str) -> Result<Vec<Var>, TaskError> {
     let mut r = Reader::from_str(xml);
     let (mut inside, mut out, mut open) = (false, Vec::new(), None::<Var>);
     loop {
-        match r.read_event().map_err(|e| e.to_string())? {
+        match r
+            .read_event()
+            .map_err(|e| TaskError::description("modelDescription.xml", e.to_string()))?
+        {
             Event::Start(e) | Event::Empty(e) if inside => {
                 let tag = String::from_utf8_lossy(e.name().as_ref()).into_owned();
                 let attrs = attributes(&e)?;
@@ -81,7 +87,12 @@ fn variables(xml: &str) -> Result<Vec<Var>, String> {
                 out.extend(open.take());
                 return Ok(out);
             }
-            Event::Eof => return Err("no </ModelVariables>".into()),
+            Event::Eof => {
+                return Err(TaskError::description(
+                    "modelDescription.xml",
+                    "no </ModelVariables>",
+                ));
+            }
             _ => {}
         }
     }
@@ -98,11 +109,14 @@ struct Head {
     enums: Vec<(String, Vec<[String; 3]>)>,
 }
 
-fn head(xml: &str) -> Result<Head, String> {
+fn head(xml: &str) -> Result<Head, TaskError> {
     let mut r = Reader::from_str(xml);
     let mut h = Head::default();
     loop {
-        let e = match r.read_event().map_err(|e| e.to_string())? {
+        let e = match r
+            .read_event()
+            .map_err(|e| TaskError::description("modelDescription.xml", e.to_string()))?
+        {
             Event::Start(e) | Event::Empty(e) => e,
             Event::Eof => return Ok(h),
             _ => continue,
@@ -120,7 +134,12 @@ fn head(xml: &str) -> Result<Head, String> {
                 let item = [get("name"), get("value"), get("description")];
                 h.enums
                     .last_mut()
-                    .ok_or("an Item outside an EnumerationType")?
+                    .ok_or_else(|| {
+                        TaskError::description(
+                            "modelDescription.xml",
+                            "an Item outside an EnumerationType",
+                        )
+                    })?
                     .1
                     .push(item);
             }
@@ -158,7 +177,7 @@ fn only_in_first<'a>(a: &'a [Var], b: &[Var]) -> Option<&'a str> {
 
 /// One unit's section: a table of both versions' variables, then the
 /// enumerations.
-fn section(xml2: &str, xml3: &str) -> Result<String, String> {
+fn section(xml2: &str, xml3: &str) -> Result<String, TaskError> {
     let v2 = variables(xml2)?;
     let v3 = variables(xml3)?;
     let info = head(xml3)?;
@@ -166,9 +185,9 @@ fn section(xml2: &str, xml3: &str) -> Result<String, String> {
     // Every 2.0 variable is a 3.0 one (3.0 adds `time`, the structural
     // parameter and the arrays): the table's rows are the 3.0 ones.
     if let Some(name) = only_in_first(&v2, &v3) {
-        return Err(format!(
-            "{}: {name} is in the 2.0 description only",
-            info.id
+        return Err(TaskError::description(
+            info.id.clone(),
+            format!("{name} is in the 2.0 description only"),
         ));
     }
     let names: BTreeMap<&str, &str> = v3
@@ -250,10 +269,9 @@ fn section(xml2: &str, xml3: &str) -> Result<String, String> {
 const UNITS: [&str; 2] = ["RocketGuidance", "RocketPlant"];
 
 /// A unit's committed FMI 2.0 and FMI 3.0 descriptions.
-fn descriptions(unit: &str) -> Result<[String; 2], String> {
+fn descriptions(unit: &str) -> Result<[String; 2], TaskError> {
     let dir = crate::workspace::root().join("modelDescription");
-    let read =
-        |p: PathBuf| std::fs::read_to_string(&p).map_err(|e| format!("{}: {e}", p.display()));
+    let read = |p: PathBuf| std::fs::read_to_string(&p).map_err(TaskError::io(&p));
     Ok([
         read(dir.join(format!("{unit}.xml")))?,
         read(dir.join("fmi3").join(format!("{unit}.xml")))?,
@@ -261,7 +279,7 @@ fn descriptions(unit: &str) -> Result<[String; 2], String> {
 }
 
 /// The whole page.
-pub fn variables_page() -> Result<String, String> {
+pub fn variables_page() -> Result<String, TaskError> {
     let mut page = String::from(
         "# The variables of the units\n\n\
          Generated by `cargo xtask docs` from the committed `modelDescription.xml` of each unit\n\
@@ -314,15 +332,15 @@ fn page_html(markdown: &str) -> String {
 /// A unit's `documentation/index.html`: what the binary says of itself
 /// (its description, method and variables, from the same tables), then the
 /// example's β(t) and the user's guide (docs/guide.md).
-pub fn documentation(id: &str, from_binary: &str) -> Result<String, String> {
+pub fn documentation(id: &str, from_binary: &str) -> Result<String, TaskError> {
     if id == "NullUnit" {
         return Ok(from_binary.to_string());
     }
     let path = crate::workspace::root().join("docs").join("guide.md");
-    let guide = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let guide = std::fs::read_to_string(&path).map_err(TaskError::io(&path))?;
     let end = from_binary
         .rfind("</body>")
-        .ok_or("the binary's documentation has no </body>")?;
+        .ok_or_else(|| TaskError::description(id, "the binary's documentation has no </body>"))?;
     Ok(format!(
         "{}<h2>The example's command law</h2>\n<p><img src=\"fig10_beta.png\" alt=\"beta(t) of the paper's example for three thrusts\" style=\"max-width:100%\"></p>\n{}{}",
         &from_binary[..end],
@@ -337,13 +355,13 @@ pub fn variables_path() -> PathBuf {
 }
 
 /// Writes `docs/variables.md`.
-pub fn write() -> Result<Vec<PathBuf>, String> {
+pub fn write() -> Result<Vec<PathBuf>, TaskError> {
     write_to(variables_path())
 }
 
 /// Writes the variables page to `path`.
-fn write_to(path: PathBuf) -> Result<Vec<PathBuf>, String> {
-    std::fs::write(&path, variables_page()?).map_err(|e| format!("{}: {e}", path.display()))?;
+fn write_to(path: PathBuf) -> Result<Vec<PathBuf>, TaskError> {
+    std::fs::write(&path, variables_page()?).map_err(TaskError::io(&path))?;
     Ok(vec![path])
 }
 

@@ -14,6 +14,7 @@
 
 mod cross;
 mod docs;
+mod error;
 mod package;
 mod workspace;
 
@@ -29,7 +30,7 @@ fn main() -> ExitCode {
         Some("fmu") => match &args[1..] {
             [] => package::fmu(None).map(wrote),
             [flag, dir] if flag == "--out" => package::fmu(Some(dir.into())).map(wrote),
-            _ => Err("usage: cargo xtask fmu [--out DIR]".into()),
+            _ => Err(error::TaskError::Usage("cargo xtask fmu [--out DIR]")),
         },
         Some("model-description") => package::write_model_description().map(wrote),
         Some("docs") => docs::write().map(wrote),
@@ -45,10 +46,9 @@ fn main() -> ExitCode {
                     "figures",
                 ])
             }),
-        _ => Err(
-            "usage: cargo xtask fmu [--out DIR] | model-description | docs | example | bench"
-                .into(),
-        ),
+        _ => Err(error::TaskError::Usage(
+            "cargo xtask fmu [--out DIR] | model-description | docs | example | bench",
+        )),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

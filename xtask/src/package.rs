@@ -1,6 +1,7 @@
 //! Building, packaging and running the FMU.
 
 use crate::cross::{self, Binaries, Version};
+use crate::error::TaskError;
 use crate::workspace::{cargo, root, target_dir};
 use std::ffi::{CStr, c_char};
 use std::io::Write;
@@ -48,15 +49,19 @@ struct Texts {
 /// The two XML files and the documentation, read from the built binary
 /// itself (its non-standard exports `fmi2slaveModelDescription`,
 /// `fmi3slaveModelDescription` and `fmi2slaveDocumentation`).
-fn texts(so: &Path) -> Result<Texts, String> {
+fn texts(so: &Path) -> Result<Texts, TaskError> {
     // SAFETY: our own cdylib; the two functions take nothing and return
     // static NUL-terminated strings.
     unsafe {
-        let lib = libloading::Library::new(so).map_err(|e| format!("{}: {e}", so.display()))?;
-        let get = |name: &[u8]| -> Result<String, String> {
+        let library = |source| TaskError::Library {
+            path: so.to_path_buf(),
+            source,
+        };
+        let lib = libloading::Library::new(so).map_err(library)?;
+        let get = |name: &[u8]| -> Result<String, TaskError> {
             let f = lib
                 .get::<unsafe extern "C" fn() -> *const c_char>(name)
-                .map_err(|e| format!("{}: {e}", so.display()))?;
+                .map_err(library)?;
             Ok(CStr::from_ptr(f()).to_string_lossy().into_owned())
         };
         Ok(Texts {
@@ -70,7 +75,7 @@ fn texts(so: &Path) -> Result<Texts, String> {
 /// Regenerates `modelDescription/<Unit>.xml` (FMI 2.0) and
 /// `modelDescription/fmi3/<Unit>.xml` (FMI 3.0) for every unit; gives the
 /// paths, two per unit.
-pub fn write_model_description() -> Result<Vec<PathBuf>, String> {
+pub fn write_model_description() -> Result<Vec<PathBuf>, TaskError> {
     let mut paths = Vec::new();
     for (u, so) in build()? {
         let t = texts(&so)?;
@@ -79,15 +84,16 @@ pub fn write_model_description() -> Result<Vec<PathBuf>, String> {
                 .join("modelDescription")
                 .join(dir)
                 .join(format!("{}.xml", u.id));
-            std::fs::create_dir_all(p.parent().unwrap()).map_err(|e| e.to_string())?;
-            std::fs::write(&p, xml).map_err(|e| format!("{}: {e}", p.display()))?;
+            std::fs::create_dir_all(p.parent().unwrap())
+                .map_err(TaskError::io(p.parent().unwrap()))?;
+            std::fs::write(&p, xml).map_err(TaskError::io(&p))?;
             paths.push(p);
         }
     }
     Ok(paths)
 }
 
-fn build() -> Result<Vec<(&'static Unit, PathBuf)>, String> {
+fn build() -> Result<Vec<(&'static Unit, PathBuf)>, TaskError> {
     let mut args = vec!["build", "--release", "--lib"];
     for u in &UNITS {
         args.extend(["--package", u.package]);
@@ -109,7 +115,7 @@ fn build() -> Result<Vec<(&'static Unit, PathBuf)>, String> {
 /// Builds and packages `<out>/<Unit>.fmu` for every unit (`out` defaults to
 /// `target/fmu`), with a binary for each platform [`cross::build`] can build;
 /// returns their paths.
-pub fn fmu(out: Option<PathBuf>) -> Result<Vec<PathBuf>, String> {
+pub fn fmu(out: Option<PathBuf>) -> Result<Vec<PathBuf>, TaskError> {
     let out_dir = out.unwrap_or_else(|| target_dir().join("fmu"));
     let md = write_model_description()?;
     let native = build()?;
@@ -125,7 +131,7 @@ pub fn fmu(out: Option<PathBuf>) -> Result<Vec<PathBuf>, String> {
             (Version::Fmi2, &xml_paths[0]),
             (Version::Fmi3, &xml_paths[1]),
         ] {
-            let xml = std::fs::read(xml_path).map_err(|e| e.to_string())?;
+            let xml = std::fs::read(xml_path).map_err(TaskError::io(xml_path))?;
             let out = match version {
                 Version::Fmi2 => out_dir.join(format!("{}.fmu", u.id)),
                 Version::Fmi3 => out_dir.join("fmi3").join(format!("{}.fmu", u.id)),
@@ -147,15 +153,15 @@ fn write_fmu(
     xml: &[u8],
     doc: &str,
     platforms: &[Binaries],
-) -> Result<(), String> {
-    std::fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
-    let file = std::fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
+) -> Result<(), TaskError> {
+    std::fs::create_dir_all(out.parent().unwrap()).map_err(TaskError::io(out.parent().unwrap()))?;
+    let file = std::fs::File::create(out).map_err(TaskError::io(out))?;
     let mut z = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated);
-    let mut add = |name: &str, data: &[u8]| -> Result<(), String> {
-        z.start_file(name, opts).map_err(|e| e.to_string())?;
-        z.write_all(data).map_err(|e| e.to_string())
+    let mut add = |name: &str, data: &[u8]| -> Result<(), TaskError> {
+        z.start_file(name, opts).map_err(TaskError::zip(out))?;
+        z.write_all(data).map_err(TaskError::io(out))
     };
     add("modelDescription.xml", xml)?;
     // Each platform's cdylib, renamed to the model identifier.
@@ -164,7 +170,7 @@ fn write_fmu(
             continue;
         };
         let built = dir.join(platform.built_file(u.lib));
-        let binary = std::fs::read(&built).map_err(|e| format!("{}: {e}", built.display()))?;
+        let binary = std::fs::read(&built).map_err(TaskError::io(&built))?;
         add(
             &format!("binaries/{folder}/{}", platform.packaged_file(u.id)),
             &binary,
@@ -189,58 +195,65 @@ fn write_fmu(
             ),
         ] {
             let path = crate::workspace::root().join(file);
-            add(
-                name,
-                &std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?,
-            )?;
+            add(name, &std::fs::read(&path).map_err(TaskError::io(&path))?)?;
         }
     }
-    z.finish().map_err(|e| e.to_string())?;
+    z.finish().map_err(TaskError::zip(out))?;
     Ok(())
 }
 
 /// A variable's value reference and the GUID, read from a modelDescription.
-fn attribute(xml: &str, name: &str) -> Result<String, String> {
+fn attribute(xml: &str, name: &str) -> Result<String, TaskError> {
     let key = format!("{name}=\"");
     let i = xml
         .find(&key)
-        .ok_or_else(|| format!("no {name} in the modelDescription"))?
+        .ok_or_else(|| TaskError::description("modelDescription.xml", format!("no {name}")))?
         + key.len();
     Ok(xml[i..].split('"').next().unwrap_or_default().to_string())
 }
 
-fn value_reference(xml: &str, var: &str) -> Result<u32, String> {
+fn value_reference(xml: &str, var: &str) -> Result<u32, TaskError> {
     let key = format!("name=\"{var}\" valueReference=\"");
-    let i = xml.find(&key).ok_or_else(|| format!("no variable {var}"))? + key.len();
+    let i = xml.find(&key).ok_or_else(|| {
+        TaskError::description("modelDescription.xml", format!("no variable {var}"))
+    })? + key.len();
     xml[i..]
         .split('"')
         .next()
         .unwrap_or_default()
         .parse()
-        .map_err(|_| format!("bad valueReference of {var}"))
+        .map_err(|_| {
+            TaskError::description(
+                "modelDescription.xml",
+                format!("bad valueReference of {var}"),
+            )
+        })
 }
 
 /// Unpacks `fmu` into a directory beside it and returns that directory.
-fn unpack(fmu: &Path) -> Result<PathBuf, String> {
+fn unpack(fmu: &Path) -> Result<PathBuf, TaskError> {
     let dir = fmu.with_extension("unpacked");
     let _ = std::fs::remove_dir_all(&dir);
-    let f = std::fs::File::open(fmu).map_err(|e| e.to_string())?;
-    let mut z = zip::ZipArchive::new(f).map_err(|e| e.to_string())?;
+    let f = std::fs::File::open(fmu).map_err(TaskError::io(fmu))?;
+    let mut z = zip::ZipArchive::new(f).map_err(TaskError::zip(fmu))?;
     for i in 0..z.len() {
-        let mut e = z.by_index(i).map_err(|e| e.to_string())?;
+        let mut e = z.by_index(i).map_err(TaskError::zip(fmu))?;
         let Some(name) = e.enclosed_name() else {
-            return Err(format!("unsafe entry name {}", e.name()));
+            return Err(TaskError::UnsafeEntry {
+                path: fmu.to_path_buf(),
+                name: e.name().to_string(),
+            });
         };
         let path = dir.join(name);
-        std::fs::create_dir_all(path.parent().unwrap()).map_err(|e| e.to_string())?;
-        let mut out = std::fs::File::create(&path).map_err(|e| e.to_string())?;
-        std::io::copy(&mut e, &mut out).map_err(|e| e.to_string())?;
+        std::fs::create_dir_all(path.parent().unwrap()).map_err(TaskError::io(&path))?;
+        let mut out = std::fs::File::create(&path).map_err(TaskError::io(&path))?;
+        std::io::copy(&mut e, &mut out).map_err(TaskError::io(&path))?;
     }
     Ok(dir)
 }
 
 /// The paper's example through the packaged FMU, compared with the CLI.
-pub fn example(fmu: &Path) -> Result<(), String> {
+pub fn example(fmu: &Path) -> Result<(), TaskError> {
     cargo(&[
         "run",
         "--release",
@@ -254,8 +267,8 @@ pub fn example(fmu: &Path) -> Result<(), String> {
     ])?;
     let dir = unpack(fmu)?;
     let unit = fmi2_import::Fmu::load(&dir.join("binaries/linux64/RocketGuidance.so"))?;
-    let xml =
-        std::fs::read_to_string(dir.join("modelDescription.xml")).map_err(|e| e.to_string())?;
+    let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
+        .map_err(TaskError::io(dir.join("modelDescription.xml")))?;
     let guid = attribute(&xml, "guid")?;
     let vr = |name: &str| value_reference(&xml, name);
     let outputs = [
@@ -265,7 +278,7 @@ pub fn example(fmu: &Path) -> Result<(), String> {
     .map(vr)
     .collect::<Result<Vec<u32>, _>>()?;
     let out = root().join("results").join("fmu");
-    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&out).map_err(TaskError::io(&out))?;
     println!(
         "the paper's example through {} (H = 1 ms), against the CLI's results/:",
         fmu.display()
@@ -279,14 +292,17 @@ pub fn example(fmu: &Path) -> Result<(), String> {
                 Some(&fmi2_import::file_uri(&dir.join("resources"))),
                 false,
             )
-            .map_err(|m| format!("fmi2Instantiate failed: {m:?}"))?;
+            .map_err(|m| TaskError::Fmi {
+                call: "fmi2Instantiate".into(),
+                why: format!("{m:?}"),
+            })?;
         inst.set_real(&[vr("T0")?], &[thrust]);
         let st = inst.initialize(0.0, Some(25.0));
         if st != ok {
-            return Err(format!(
-                "initialization failed: {st:?} {:?}",
-                inst.messages()
-            ));
+            return Err(TaskError::Fmi {
+                call: "the initialization".into(),
+                why: format!("{st:?} {:?}", inst.messages()),
+            });
         }
         let mut csv = String::from("t,x,h,V,mach,alpha,beta,q,thrust,mass\n");
         let mut rows = Vec::new();
@@ -295,21 +311,25 @@ pub fn example(fmu: &Path) -> Result<(), String> {
             if k > 0 {
                 let st = inst.do_step((k - 1) as f64 * 1e-3, 1e-3);
                 if st != ok {
-                    return Err(format!("fmi2DoStep at {t}: {st:?} {:?}", inst.messages()));
+                    return Err(TaskError::Fmi {
+                        call: format!("fmi2DoStep at {t}"),
+                        why: format!("{st:?} {:?}", inst.messages()),
+                    });
                 }
             }
-            let v = inst
-                .get_real(&outputs)
-                .map_err(|s| format!("fmi2GetReal: {s:?}"))?;
+            let v = inst.get_real(&outputs).map_err(|s| TaskError::Fmi {
+                call: "fmi2GetReal".into(),
+                why: format!("{s:?}"),
+            })?;
             let cells: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
             csv.push_str(&format!("{t:?},{}\n", cells.join(",")));
             rows.push(v);
         }
         let name = format!("T{thrust:.0}.csv");
-        std::fs::write(out.join(&name), csv).map_err(|e| e.to_string())?;
+        std::fs::write(out.join(&name), csv).map_err(TaskError::io(out.join(&name)))?;
         // alpha, beta, V against the CLI at the same times.
-        let cli = std::fs::read_to_string(root().join("results").join(&name))
-            .map_err(|e| e.to_string())?;
+        let cli_path = root().join("results").join(&name);
+        let cli = std::fs::read_to_string(&cli_path).map_err(TaskError::io(&cli_path))?;
         let mut worst = [0.0f64; 3];
         for (line, v) in cli.lines().skip(1).zip(&rows) {
             let c: Vec<f64> = line

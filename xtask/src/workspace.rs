@@ -1,5 +1,6 @@
 //! The workspace's folders and the commands the tasks run in it.
 
+use crate::error::TaskError;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -19,20 +20,26 @@ pub fn target_dir() -> PathBuf {
 }
 
 /// Runs `cmd` in the workspace root; `what` names it in the error.
-pub fn run(mut cmd: Command, what: &str) -> Result<(), String> {
+pub fn run(mut cmd: Command, what: &str) -> Result<(), TaskError> {
     let st = cmd
         .current_dir(root())
         .status()
-        .map_err(|e| format!("{what}: cannot start: {e}"))?;
+        .map_err(|source| TaskError::Start {
+            what: what.to_string(),
+            source,
+        })?;
     if st.success() {
         Ok(())
     } else {
-        Err(format!("{what} failed ({st})"))
+        Err(TaskError::Failed {
+            what: what.to_string(),
+            status: st,
+        })
     }
 }
 
 /// Runs cargo (the one running this task) with `args`.
-pub fn cargo(args: &[&str]) -> Result<(), String> {
+pub fn cargo(args: &[&str]) -> Result<(), TaskError> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(&cargo);
     cmd.args(args);

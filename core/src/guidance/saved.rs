@@ -91,7 +91,9 @@ impl SavedState {
             .any(|w| w[0] <= w[1] || w[1].is_nan())
             || self.hist_alpha[..k].iter().any(|a| !a.is_finite())
         {
-            return Err(bad("the α history is not a strictly ordered set of finite points".into()));
+            return Err(bad(
+                "the α history is not a strictly ordered set of finite points".into(),
+            ));
         }
         if self.count <= 2 && self.hist_t[k - 1] != self.t0 {
             return Err(bad("the startup history does not begin at t0".into()));
