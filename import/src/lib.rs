@@ -105,7 +105,7 @@ struct Sink {
 }
 
 unsafe extern "C" {
-    /// The C logger (host/c/logger.c): formats with vsnprintf, then calls
+    /// The C logger (import/c/logger.c): formats with vsnprintf, then calls
     /// [`fmi2_host_sink`].
     fn fmi2_host_logger(
         env: fmi2ComponentEnvironment,

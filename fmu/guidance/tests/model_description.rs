@@ -382,3 +382,77 @@ fn the_check_covers_the_arrays() {
             .contains("aero.n starts outside")
     );
 }
+
+/// The units' variable names, of both versions, from the committed
+/// descriptions (`modelDescription/`, kept equal to the tables above).
+fn names_of_every_unit() -> Vec<(String, String)> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription");
+    let mut out = Vec::new();
+    for unit in ["RocketGuidance", "RocketPlant", "NullUnit"] {
+        for file in [
+            dir.join(format!("{unit}.xml")),
+            dir.join(format!("fmi3/{unit}.xml")),
+        ] {
+            let xml = std::fs::read_to_string(&file).expect("the committed description");
+            let body = &xml[xml.find("<ModelVariables>").expect("variables")..];
+            for piece in body.split(" name=\"").skip(1) {
+                out.push((
+                    unit.to_string(),
+                    piece[..piece.find('"').unwrap()].to_string(),
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// The naming rule of the units' variables (docs/guide.md, "Names"): a
+/// quantity of the equations keeps its symbol, with a subscript after an
+/// underscore only after a one-letter symbol or a Greek letter's name
+/// (`t_a`, `m_f`, `beta_hold`, `kappa_loop`); `<output>_in` is an input that
+/// carries a measurement of that output (`x_in`, `deviation_in`); `aero.` a
+/// column of FMI 3.0's aerodynamic arrays; every other name is one word or
+/// lowerCamelCase words (`alphaTolerance`, `holdStep`, `pathDistance`).
+fn follows_the_naming_rule(name: &str, outputs: &[&str]) -> bool {
+    const GREEK: [&str; 7] = ["alpha", "beta", "gamma", "kappa", "theta", "eps", "xi"];
+    let word = |w: &str| {
+        w.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+            && w.chars().all(|c| c.is_ascii_alphanumeric())
+    };
+    if let Some(column) = name.strip_prefix("aero.") {
+        return word(column);
+    }
+    match name.split_once('_') {
+        None => word(name),
+        Some((stem, "in")) => outputs.contains(&stem),
+        Some((stem, sub)) => {
+            sub.chars().all(|c| c.is_ascii_lowercase())
+                && !sub.is_empty()
+                && (stem.len() == 1 || GREEK.contains(&stem))
+        }
+    }
+}
+
+#[test]
+fn every_variable_name_follows_the_one_naming_rule() {
+    let names = names_of_every_unit();
+    let outputs = ["x", "V", "deviation", "gamma", "beta", "alpha", "h", "q"];
+    let broken: Vec<_> = names
+        .iter()
+        .filter(|(_, n)| !follows_the_naming_rule(n, &outputs))
+        .collect();
+    assert!(broken.is_empty(), "names against the rule: {broken:?}");
+    assert!(names.len() > 150, "{} names read", names.len());
+    // The rule refuses what it must.
+    for bad in [
+        "hold_step",
+        "x_In",
+        "foo_in",
+        "aero_n",
+        "beta_",
+        "2x",
+        "line-feedback",
+    ] {
+        assert!(!follows_the_naming_rule(bad, &outputs), "{bad}");
+    }
+}
