@@ -96,6 +96,9 @@ pub struct Outputs {
     /// Signed normal distance from the path, positive to the left of the
     /// direction of flight (above a climbing path), m.
     pub deviation: f64,
+    /// Mach number V/a(h), with the model's atmosphere (NaN outside its
+    /// altitude range).
+    pub mach: f64,
 }
 
 /// The rocket flown by classical RK4 with steps no larger than `dt`, landing
@@ -185,6 +188,11 @@ impl Plant {
             alpha: theta - gamma,
             q,
             deviation,
+            mach: self
+                .model
+                .atmosphere
+                .at(z)
+                .map_or(f64::NAN, |air| v / air.a),
         }
     }
 

@@ -133,6 +133,27 @@ fmi_unit::declare! {
         ),
         |p| p.output_or(|o| o.downrange, |l| l.x0 * l.theta.cos()),
     );
+    MACH = 39 => Declared::real(
+        output(
+            "mach",
+            Kind::Real {
+                start: None,
+                unit: None,
+                display_unit: None,
+            },
+            "Mach number: speed over the speed of sound at the altitude, in the atmosphere model",
+        ),
+        |p| match &p.run {
+            Some(r) => r.plant.outputs().mach,
+            // At the launch, as h before the end of initialization.
+            None => {
+                let params = &p.settings.rocket.params;
+                let l = params.launch;
+                let h = l.h0 + l.x0 * l.theta.sin();
+                params.atmosphere.at(h).map_or(f64::NAN, |air| l.v0 / air.a)
+            }
+        },
+    );
 }
 
 const PARAMETERS: [Variable; parameter_count(Scope::Both)] = parameters(Scope::Both);

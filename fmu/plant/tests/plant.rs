@@ -254,6 +254,7 @@ fn published_value_references_are_kept() {
         ("l", 13),
         ("g", 14),
         ("dt", 15),
+        ("mach", 39),
         ("cd0Factor", 40),
         ("claFactor", 41),
         ("clbFactor", 42),
@@ -345,4 +346,28 @@ fn input_derivatives_make_beta_follow_their_polynomial() {
     assert_eq!(i.do_step(0.02, 0.01), fmi2OK);
     lib.step_to(0.03, b).unwrap();
     assert_eq!(i.get_real(&[vr::X]).unwrap(), [lib.outputs().x]);
+}
+
+/// RocketPlant's Mach number against the U.S. Standard Atmosphere 1976's
+/// speed of sound at 1 000 m, 336.43 m/s (the standard's table, to its
+/// 0.01 m/s), at the launch (V0 = 900 m/s, h0 = 1 000 m): from the
+/// parameters before the end of initialization, from the flown state after.
+#[test]
+fn mach_is_the_speed_over_the_standards_speed_of_sound() {
+    use fmi_export::Model;
+    let expected = 900.0 / 336.43;
+    let close = |m: f64| (m / expected - 1.0).abs() < 5e-5;
+    let mut m = rocket_plant_fmu::RocketPlant::new();
+    let isa76 = rocket_guidance::atmosphere::Atmosphere::Isa76.number();
+    m.set_integer(vr::ATMOSPHERE, isa76);
+    assert!(close(m.get_real(vr::MACH)), "{}", m.get_real(vr::MACH));
+    let i = instance(false);
+    assert_eq!(i.set_integer(&[vr::ATMOSPHERE], &[isa76]), fmi2OK);
+    assert_eq!(i.initialize(0.0, Some(25.0)), fmi2OK, "{:?}", i.messages());
+    let flown = i.get_real(&[vr::MACH]).unwrap()[0];
+    assert!(close(flown), "{flown}");
+    // The paper's atmosphere has its own law: another number.
+    let paper = instance(false);
+    assert_eq!(paper.initialize(0.0, Some(25.0)), fmi2OK);
+    assert!(!close(paper.get_real(&[vr::MACH]).unwrap()[0]));
 }
