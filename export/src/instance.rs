@@ -9,7 +9,7 @@
 //! `fmi3::instance`, as inherent methods of `Instance<Fmi2, M>` and
 //! `Instance<Fmi3, M>`.
 
-use fmi_unit::description::{Causality, LOG_ERROR, LOG_WARNING, Variability, Variable};
+use fmi_unit::description::{Causality, LOG_ERROR, LOG_WARNING, Variable};
 use fmi_unit::machine::Machine;
 use fmi_unit::model::{Log, Model, START_VALUES_FILE, StartValue, Status, StepOutcome};
 use fmi_unit::snapshot::Envelope;
@@ -267,25 +267,24 @@ impl<V: Version, M: Model> Instance<V, M> {
     /// Whether `v` may be set in the current state, by its causality (the
     /// rule both versions share; each adds its own before it): outputs
     /// never; inputs in every state that allows a set (more lenient than
-    /// 2.0's table, which allows them from initialization mode on); fixed
-    /// parameters only before ExitInitializationMode; tunable ones always.
+    /// 2.0's table, which allows them from initialization mode on);
+    /// parameters only before ExitInitializationMode (every parameter is
+    /// fixed: [`fmi_unit::ModelInfo::check`] refuses another).
     pub fn causality_allows(&self, v: &Variable) -> Result<(), Refusal> {
         let s = self.data.state;
         match v.causality {
             Causality::Output => Err(Refusal::Output(v.name)),
             Causality::Input => Ok(()),
-            Causality::Parameter if v.variability == Variability::Fixed => {
-                if s == <V::State as Machine>::INSTANTIATED || s == V::INITIALIZATION {
-                    Ok(())
-                } else {
-                    Err(Refusal::Fixed {
-                        name: v.name,
-                        until: V::EXIT_INITIALIZATION,
-                        state: s.name(),
-                    })
-                }
+            Causality::Parameter
+                if s == <V::State as Machine>::INSTANTIATED || s == V::INITIALIZATION =>
+            {
+                Ok(())
             }
-            Causality::Parameter => Ok(()),
+            Causality::Parameter => Err(Refusal::Fixed {
+                name: v.name,
+                until: V::EXIT_INITIALIZATION,
+                state: s.name(),
+            }),
         }
     }
 

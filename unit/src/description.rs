@@ -391,6 +391,13 @@ impl ModelInfo {
                 }
             }
         }
+        if let Some(v) = self
+            .variables
+            .iter()
+            .find(|v| v.causality == Causality::Parameter && v.variability != Variability::Fixed)
+        {
+            return Err(E::TunableParameter { unit, name: v.name });
+        }
         for vr in self.intermediate_update {
             if !self
                 .variables

@@ -27,6 +27,17 @@ pub enum DescriptionError {
         /// Their value reference.
         vr: u32,
     },
+    /// A parameter that is not fixed: the layers set parameters only before
+    /// ExitInitializationMode, and FMI has no discrete or continuous one.
+    #[error(
+        "{unit}: the parameter {name} is not fixed (the layers set parameters only before ExitInitializationMode)"
+    )]
+    TunableParameter {
+        /// The unit.
+        unit: &'static str,
+        /// The parameter.
+        name: &'static str,
+    },
     /// An intermediate-update value reference that is no input.
     #[error("{unit}: value reference {vr} is set in intermediate updates but is no input")]
     IntermediateNotInput {

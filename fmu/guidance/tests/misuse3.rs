@@ -346,3 +346,80 @@ fn every_function_in_every_state_with_every_fault() {
     }
     assert_eq!(calls, 70 * 6 * 2);
 }
+
+/// A handle of another kind or of the other version is refused, not read
+/// as one of this version's boxes: a 3.0 instance given as its own state,
+/// a 2.0 state given to fmi3SetFMUState, a 2.0 instance given to a 3.0
+/// function (the boxes' cookies differ by kind and by version). The 3.0
+/// instance stays usable.
+#[test]
+fn handles_of_another_kind_or_version_are_refused() {
+    use fmi_export::ffi::{fmi2 as f2, fmi3 as f3};
+    use fmi_export::fmi2::types::{FMI2_COSIMULATION, fmi2CallbackFunctions, fmi2Status};
+    let c3 = instantiate();
+    LOG.lock().unwrap().clear();
+    assert_eq!(
+        unsafe { f3::fmi3SetFMUState::<RocketGuidance>(c3, c3) },
+        fmi3Status::fmi3Error
+    );
+    assert!(
+        LOG.lock()
+            .unwrap()
+            .iter()
+            .any(|(_, m)| m.contains("not a state of this unit")),
+        "{:?}",
+        LOG.lock().unwrap()
+    );
+    let callbacks = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let guid = token();
+    let c2 = unsafe {
+        f2::fmi2Instantiate::<RocketGuidance>(
+            c"two".as_ptr(),
+            FMI2_COSIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        )
+    };
+    assert!(!c2.is_null());
+    let mut s2 = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { f2::fmi2GetFMUstate::<RocketGuidance>(c2, &mut s2) },
+        fmi2Status::fmi2OK
+    );
+    LOG.lock().unwrap().clear();
+    assert_eq!(
+        unsafe { f3::fmi3SetFMUState::<RocketGuidance>(c3, s2) },
+        fmi3Status::fmi3Error
+    );
+    assert!(
+        LOG.lock()
+            .unwrap()
+            .iter()
+            .any(|(_, m)| m.contains("not a state of this unit"))
+    );
+    assert_eq!(
+        unsafe { f3::fmi3Reset::<RocketGuidance>(c2) },
+        fmi3Status::fmi3Error
+    );
+    assert_eq!(
+        unsafe { f3::fmi3Reset::<RocketGuidance>(c3) },
+        fmi3Status::fmi3OK
+    );
+    assert_eq!(
+        unsafe { f2::fmi2FreeFMUstate::<RocketGuidance>(c2, &mut s2) },
+        fmi2Status::fmi2OK
+    );
+    unsafe {
+        f2::fmi2FreeInstance::<RocketGuidance>(c2);
+        f3::fmi3FreeInstance::<RocketGuidance>(c3);
+    }
+}

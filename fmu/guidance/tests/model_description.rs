@@ -117,6 +117,14 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
             .to_string()
             .contains("logStatusDiscard")
     );
+    // A parameter that is not fixed.
+    let vars: &'static mut [fmi_export::fmi2::description::Variable] =
+        Box::leak(INFO.variables.to_vec().into_boxed_slice());
+    vars[0].variability = fmi_export::fmi2::description::Variability::Discrete;
+    let mut tunable = INFO.clone();
+    tunable.variables = vars;
+    let e = tunable.check().unwrap_err().to_string();
+    assert!(e.contains("the parameter theta is not fixed"), "{e}");
     let vars: &'static mut [fmi_export::fmi2::description::Variable] =
         Box::leak(INFO.variables.to_vec().into_boxed_slice());
     vars[1].vr = vars[0].vr;
