@@ -39,13 +39,16 @@ fn snap_cookie<V: Version>() -> u64 {
     u64::from_be_bytes(*V::MAGIC)
 }
 
-/// The box behind the instance pointer.
+/// The box behind the instance pointer (the cookie first: it is what a
+/// pointer of another kind is told by).
+#[repr(C)]
 struct Boxed<V: Version, M: Model> {
     cookie: u64,
     inst: Instance<V, M>,
 }
 
-/// The box behind a snapshot pointer.
+/// The box behind a snapshot pointer (the cookie first, as above).
+#[repr(C)]
 struct Snapshot<V: Version, M: Model> {
     cookie: u64,
     data: Data<V::State, M>,

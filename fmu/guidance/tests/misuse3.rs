@@ -423,3 +423,35 @@ fn handles_of_another_kind_or_version_are_refused() {
         f3::fmi3FreeInstance::<RocketGuidance>(c3);
     }
 }
+
+/// A pointer to memory that is no box of this unit (every word 0, 1 or all
+/// ones: what a stale or foreign pointer may hold) is refused as an instance
+/// and as a state, in both versions, by its cookie alone.
+#[test]
+fn foreign_memory_is_refused_as_an_instance_and_as_a_state() {
+    use fmi_export::ffi::{fmi2 as f2, fmi3 as f3};
+    use fmi_export::fmi2::types::fmi2Status;
+    let c3 = instantiate();
+    for fill in [0u64, 1, u64::MAX] {
+        let mut block = vec![fill; 8192];
+        let p = block.as_mut_ptr() as *mut c_void;
+        assert_eq!(
+            unsafe { f3::fmi3Reset::<RocketGuidance>(p) },
+            fmi3Status::fmi3Error
+        );
+        assert_eq!(
+            unsafe { f2::fmi2Reset::<RocketGuidance>(p) },
+            fmi2Status::fmi2Error
+        );
+        assert_eq!(
+            unsafe { f3::fmi3SetFMUState::<RocketGuidance>(c3, p) },
+            fmi3Status::fmi3Error
+        );
+        assert!(block.iter().all(|w| *w == fill), "nothing written");
+    }
+    assert_eq!(
+        unsafe { f3::fmi3Reset::<RocketGuidance>(c3) },
+        fmi3Status::fmi3OK
+    );
+    unsafe { f3::fmi3FreeInstance::<RocketGuidance>(c3) };
+}
