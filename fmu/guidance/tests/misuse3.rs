@@ -20,7 +20,7 @@ use rocket_guidance_fmu::RocketGuidance;
 use std::ffi::{CStr, c_char, c_void};
 use std::sync::Mutex;
 
-/// The log of the instance under test (one test thread touches it).
+/// The log of the instance under test (one test at a time touches it: [`serial`]).
 static LOG: Mutex<Vec<(i32, String)>> = Mutex::new(Vec::new());
 
 unsafe extern "C" fn logger(
@@ -156,13 +156,26 @@ fn token() -> std::ffi::CString {
     std::ffi::CString::new(rocket_guidance_fmu::INFO.guid()).unwrap()
 }
 
+/// The bundled tables in a resources folder, written once per process (the
+/// tests run in threads: a table rewritten while another test's unit reads
+/// it would be read truncated).
 fn resources() -> std::ffi::CString {
-    let d = std::env::temp_dir().join(format!("rg-misuse3-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    for (n, t) in rocket_guidance_fmu::bundled_tables() {
-        std::fs::write(d.join(n), t).unwrap();
-    }
-    std::ffi::CString::new(format!("{}/", d.display())).unwrap()
+    static DIR: std::sync::OnceLock<std::ffi::CString> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let d = std::env::temp_dir().join(format!("rg-misuse3-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        for (n, t) in rocket_guidance_fmu::bundled_tables() {
+            std::fs::write(d.join(n), t).unwrap();
+        }
+        std::ffi::CString::new(format!("{}/", d.display())).unwrap()
+    })
+    .clone()
+}
+
+/// One test at a time: they share [`LOG`].
+fn serial() -> std::sync::MutexGuard<'static, ()> {
+    static SERIAL: Mutex<()> = Mutex::new(());
+    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
 }
 
 fn instantiate() -> fmi3Instance {
@@ -270,6 +283,7 @@ fn fly(c: fmi3Instance) -> f64 {
 
 #[test]
 fn every_function_in_every_state_with_every_fault() {
+    let _serial = serial();
     let states = [
         MachineState::Instantiated,
         MachineState::ConfigurationMode,
@@ -354,6 +368,7 @@ fn every_function_in_every_state_with_every_fault() {
 /// instance stays usable.
 #[test]
 fn handles_of_another_kind_or_version_are_refused() {
+    let _serial = serial();
     use fmi_export::ffi::{fmi2 as f2, fmi3 as f3};
     use fmi_export::fmi2::types::{FMI2_COSIMULATION, fmi2CallbackFunctions, fmi2Status};
     let c3 = instantiate();
@@ -429,6 +444,7 @@ fn handles_of_another_kind_or_version_are_refused() {
 /// and as a state, in both versions, by its cookie alone.
 #[test]
 fn foreign_memory_is_refused_as_an_instance_and_as_a_state() {
+    let _serial = serial();
     use fmi_export::ffi::{fmi2 as f2, fmi3 as f3};
     use fmi_export::fmi2::types::fmi2Status;
     let c3 = instantiate();
