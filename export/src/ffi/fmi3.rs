@@ -204,41 +204,12 @@ super::instance_functions! {
     fmi3Reset => reset;
 }
 
-pub unsafe fn fmi3GetFloat64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n: usize,
-    values: *mut f64,
-    n_values: usize,
-) -> fmi3Status {
-    let f = entry!(mask_of, "fmi3GetFloat64");
-    // SAFETY: the importer's arguments, checked inside.
-    unsafe {
-        super::getter::<Fmi3, M, f64>(c, f, vr, n, values, n_values, |inst, f, vrs, out| {
-            inst.get_float64(f, vrs, out)
-        })
-    }
-}
-
-pub unsafe fn fmi3SetFloat64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n: usize,
-    values: *const f64,
-    n_values: usize,
-) -> fmi3Status {
-    let f = entry!(mask_of, "fmi3SetFloat64");
-    // SAFETY: the importer's arguments, checked inside.
-    unsafe {
-        super::setter::<Fmi3, M, f64>(c, f, vr, n, values, n_values, |inst, f, vrs, v| {
-            inst.set_float64(f, vrs, v)
-        })
-    }
-}
-
-/// fmi3GetInt32 (integers) and fmi3GetInt64 (enumerations).
-macro_rules! get_integers {
-    ($($name:ident($ty:ty, $type3:ident);)*) => {
+/// The typed getters of the types the unit has variables of: each reads
+/// `n` value references into `n_values` values through the instance method
+/// named (Float64 with `time` and the arrays, Int32 integers, Int64
+/// enumerations, UInt64 the array lengths).
+macro_rules! getters {
+    ($($name:ident($ty:ty) => |$inst:ident, $f:ident, $vrs:ident, $out:ident| $body:expr;)*) => {
         $(
             pub unsafe fn $name<M: Model>(
                 c: fmi3Instance,
@@ -250,24 +221,24 @@ macro_rules! get_integers {
                 let f = entry!(mask_of, stringify!($name));
                 // SAFETY: the importer's arguments, checked inside.
                 unsafe {
-                    super::getter::<Fmi3, M, $ty>(c, f, vr, n, values, n_values, |inst, f, vrs, out| {
-                        inst.get_integers(f, Type3::$type3, vrs, out)
-                    })
+                    super::getter::<Fmi3, M, $ty>(c, f, vr, n, values, n_values, |$inst, $f, $vrs, $out| $body)
                 }
             }
         )*
     };
 }
 
-get_integers! {
-    fmi3GetInt32(i32, Int32);
-    fmi3GetInt64(i64, Int64);
+getters! {
+    fmi3GetFloat64(f64) => |inst, f, vrs, out| inst.get_float64(f, vrs, out);
+    fmi3GetInt32(i32) => |inst, f, vrs, out| inst.get_integers(f, Type3::Int32, vrs, out);
+    fmi3GetInt64(i64) => |inst, f, vrs, out| inst.get_integers(f, Type3::Int64, vrs, out);
+    fmi3GetUInt64(u64) => |inst, f, vrs, out| inst.get_uint64(f, vrs, out);
 }
 
-/// fmi3SetInt32 (integers) and fmi3SetInt64 (enumerations), widened to
-/// `i64` for the checks.
-macro_rules! set_integers {
-    ($($name:ident($ty:ty, $type3:ident);)*) => {
+/// The typed setters, as the getters (integers widened to `i64` for the
+/// checks).
+macro_rules! setters {
+    ($($name:ident($ty:ty) => |$inst:ident, $f:ident, $vrs:ident, $v:ident| $body:expr;)*) => {
         $(
             pub unsafe fn $name<M: Model>(
                 c: fmi3Instance,
@@ -279,51 +250,23 @@ macro_rules! set_integers {
                 let f = entry!(mask_of, stringify!($name));
                 // SAFETY: the importer's arguments, checked inside.
                 unsafe {
-                    super::setter::<Fmi3, M, $ty>(c, f, vr, n, values, n_values, |inst, f, vrs, v| {
-                        let wide: Vec<i64> = v.iter().map(|x| i64::from(*x)).collect();
-                        inst.set_integers(f, Type3::$type3, vrs, &wide)
-                    })
+                    super::setter::<Fmi3, M, $ty>(c, f, vr, n, values, n_values, |$inst, $f, $vrs, $v| $body)
                 }
             }
         )*
     };
 }
 
-set_integers! {
-    fmi3SetInt32(i32, Int32);
-    fmi3SetInt64(i64, Int64);
+/// `i64`s of the importer's integers, for the checks of a set.
+fn wide<T: Copy + Into<i64>>(v: &[T]) -> Vec<i64> {
+    v.iter().map(|x| (*x).into()).collect()
 }
 
-pub unsafe fn fmi3GetUInt64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n: usize,
-    values: *mut u64,
-    n_values: usize,
-) -> fmi3Status {
-    let f = entry!(mask_of, "fmi3GetUInt64");
-    // SAFETY: the importer's arguments, checked inside.
-    unsafe {
-        super::getter::<Fmi3, M, u64>(c, f, vr, n, values, n_values, |inst, f, vrs, out| {
-            inst.get_uint64(f, vrs, out)
-        })
-    }
-}
-
-pub unsafe fn fmi3SetUInt64<M: Model>(
-    c: fmi3Instance,
-    vr: *const fmi3ValueReference,
-    n: usize,
-    values: *const u64,
-    n_values: usize,
-) -> fmi3Status {
-    let f = entry!(mask_of, "fmi3SetUInt64");
-    // SAFETY: the importer's arguments, checked inside.
-    unsafe {
-        super::setter::<Fmi3, M, u64>(c, f, vr, n, values, n_values, |inst, f, vrs, v| {
-            inst.set_uint64(f, vrs, v)
-        })
-    }
+setters! {
+    fmi3SetFloat64(f64) => |inst, f, vrs, v| inst.set_float64(f, vrs, v);
+    fmi3SetInt32(i32) => |inst, f, vrs, v| inst.set_integers(f, Type3::Int32, vrs, &wide(v));
+    fmi3SetInt64(i64) => |inst, f, vrs, v| inst.set_integers(f, Type3::Int64, vrs, &wide(v));
+    fmi3SetUInt64(u64) => |inst, f, vrs, v| inst.set_uint64(f, vrs, v);
 }
 
 pub unsafe fn fmi3GetString<M: Model>(
