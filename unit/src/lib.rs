@@ -2,9 +2,9 @@
 //!
 //! The contract of a Co-Simulation unit, independent of the FMI version. A
 //! unit is a [`Model`] with its [`ModelInfo`] (the variables, units,
-//! enumerations, log categories and capability flags, as data); the FMI 2.0
-//! layer (`fmi2-slave`) and the FMI 3.0 layer (`fmi3-slave`) each turn that
-//! into their standard's C functions and `modelDescription.xml`. A unit
+//! enumerations, log categories and capability flags, as data); the
+//! exporter (`fmi-export`, its `fmi2` and `fmi3` modules) turns that into
+//! each standard's C functions and `modelDescription.xml`. A unit
 //! written against this crate is exported in both versions by two macro
 //! calls, from one binary. Its own variables are declared once each, with
 //! [`declare!`] ([`access`]).
