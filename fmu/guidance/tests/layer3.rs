@@ -165,6 +165,11 @@ unsafe extern "C" fn update(
 }
 
 fn instance(with_update: bool) -> *mut c_void {
+    instance_until(with_update, None)
+}
+
+/// An instance in step mode at t = 0, with the stop time `stop` if given.
+fn instance_until(with_update: bool, stop: Option<f64>) -> *mut c_void {
     let t = CString::new(INFO.guid()).unwrap();
     let dir = CString::new(format!("{}/", std::env::temp_dir().display())).unwrap();
     let c = unsafe {
@@ -186,7 +191,14 @@ fn instance(with_update: bool) -> *mut c_void {
     assert!(!c.is_null());
     unsafe {
         assert_eq!(
-            f3::fmi3EnterInitializationMode::<Fake>(c, 0, 0.0, 0.0, 0, 0.0),
+            f3::fmi3EnterInitializationMode::<Fake>(
+                c,
+                0,
+                0.0,
+                0.0,
+                u8::from(stop.is_some()),
+                stop.unwrap_or(0.0)
+            ),
             fmi3OK
         );
         assert_eq!(f3::fmi3ExitInitializationMode::<Fake>(c), fmi3OK);
@@ -327,37 +339,6 @@ fn the_packager_reads_the_description_the_writer_writes() {
     assert_eq!(text2(true), info.documentation());
 }
 
-/// An instance in step mode at t = 0 with the stop time `stop`.
-fn instance_with_stop(stop: f64) -> *mut c_void {
-    let t = CString::new(INFO.guid()).unwrap();
-    let dir = CString::new(format!("{}/", std::env::temp_dir().display())).unwrap();
-    let c = unsafe {
-        f3::fmi3InstantiateCoSimulation::<Fake>(
-            c"fake".as_ptr(),
-            t.as_ptr(),
-            dir.as_ptr(),
-            0,
-            1,
-            0,
-            0,
-            std::ptr::null(),
-            0,
-            std::ptr::null_mut(),
-            Some(logger),
-            None,
-        )
-    };
-    assert!(!c.is_null());
-    unsafe {
-        assert_eq!(
-            f3::fmi3EnterInitializationMode::<Fake>(c, 0, 0.0, 0.0, 1, stop),
-            fmi3OK
-        );
-        assert_eq!(f3::fmi3ExitInitializationMode::<Fake>(c), fmi3OK);
-    }
-    c
-}
-
 /// The step's checks on their edges (both versions share them): the
 /// communication point is taken within a relative 1e-9 of the unit's time,
 /// edge included, and a step may end up to a relative 1e-9 past the stop
@@ -368,7 +349,7 @@ fn the_step_checks_take_their_edges() {
     let _serial = serial();
     let stop = 1.0;
     // The time: exactly the slack away is taken, twice it is not.
-    let c = instance_with_stop(stop);
+    let c = instance_until(false, Some(stop));
     assert_eq!(step(c, 2.0 * TIME_SLACK, 0.25).0, fmi3Error);
     assert_eq!(step(c, -2.0 * TIME_SLACK, 0.25).0, fmi3Error);
     assert_eq!(step(c, TIME_SLACK, 0.25), (fmi3OK, TIME_SLACK + 0.25));
@@ -376,7 +357,7 @@ fn the_step_checks_take_their_edges() {
     // The stop time: a step to exactly stop + slack is taken, one a slack
     // further is not.
     let limit = stop + TIME_SLACK * stop;
-    let c = instance_with_stop(stop);
+    let c = instance_until(false, Some(stop));
     assert_eq!(step(c, 0.0, limit + TIME_SLACK).0, fmi3Error);
     assert_eq!(get(c, 2), (fmi3OK, 0.0));
     assert_eq!(step(c, 0.0, limit), (fmi3OK, limit));
