@@ -348,6 +348,24 @@ fn iteration_failures_are_errors_not_nan() {
     ));
 }
 
+/// A startup state (two points: the differences still use t0) whose
+/// history does not begin at t0 is refused.
+#[test]
+fn a_startup_state_must_begin_at_t0() {
+    let model = example_model(23_000.0, 1.0);
+    let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
+    g.step_to(1e-3, |_| {}).unwrap();
+    let good = g.save();
+    assert_eq!(good.count, 2);
+    g.restore(good).unwrap();
+    let mut bad = good;
+    bad.hist_t[1] = 0.5 * (good.hist_t[0] + good.hist_t[1]);
+    assert!(matches!(
+        g.restore(bad),
+        Err(GuidanceError::BadState { .. })
+    ));
+}
+
 #[test]
 fn a_bad_state_is_refused_and_the_solver_is_unchanged() {
     let model = example_model(23_000.0, 1.0);
@@ -388,6 +406,18 @@ fn a_bad_state_is_refused_and_the_solver_is_unchanged() {
         {
             let mut s = good;
             s.format = rocket_guidance::guidance::saved::FORMAT + 1;
+            s
+        },
+        {
+            // A history that ends at t, but before the start.
+            let mut s = good;
+            s.t0 = s.t + 1.0;
+            s
+        },
+        {
+            // The carried cosine alone off.
+            let mut s = good;
+            s.sin_cos[1] += 1e-6;
             s
         },
     ] {
