@@ -17,8 +17,32 @@ use fmi_unit::{Categories, ModelInfo, Refusal, SnapshotError};
 use std::ffi::{CStr, CString, c_char};
 use std::path::{Path, PathBuf};
 
-/// Relative slack when comparing communication times, s per s.
+/// Relative slack when comparing communication times, s per s: a step's
+/// `t` farther than this from the unit's clock is refused.
 pub const TIME_SLACK: f64 = 1e-9;
+
+/// Relative slack within which a step's `t` is the unit's own clock (the
+/// anchor rule of [`Instance::check_step`]), s per s: a hundredth of
+/// [`TIME_SLACK`], and more than the sum of the steps of a 25-s flight
+/// drifts from `k·H` (at most 3e-13 at H = 1 ms, 1.8e-12 at 0.1 ms).
+pub const ANCHOR_SLACK: f64 = 1e-11;
+
+/// A step [`Instance::check_step`] accepted: from `from` (the unit's clock,
+/// or the importer's time where the anchor rule does not apply) over `h`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    /// Where the step starts, s.
+    pub from: f64,
+    /// Its size, s (the importer's, as given).
+    pub h: f64,
+}
+
+impl Step {
+    /// Where it ends, `from + h`: the same sum the model makes.
+    pub fn end(&self) -> f64 {
+        self.from + self.h
+    }
+}
 
 /// One FMI version, as the shared code sees it: its status type, its
 /// machine, what it adds to an instance, and the names its messages use.
@@ -310,8 +334,20 @@ impl<V: Version, M: Model> Instance<V, M> {
 
     /// A DoStep's arguments: `t` must be the current time (to a relative
     /// [`TIME_SLACK`]), `h` finite and positive, and the step must not pass
-    /// the stop time. Gives the end of the step, or why not.
-    pub fn check_step(&self, t: f64, h: f64) -> Result<f64, StepRefusal> {
+    /// the stop time. Gives the step, or why not.
+    ///
+    /// **The anchor rule**: a `t` within [`ANCHOR_SLACK`] of the unit's
+    /// clock means the clock: the step starts there, not at `t`, and ends
+    /// at `clock + h`. A loop that computes `t = k·H`, or sums H in another
+    /// order, lands a few ulp off the unit's own sum, and taken as it comes
+    /// that `t` would move every step's end by those ulp; anchored, the
+    /// unit's grid is its own sums of the steps asked for, and a model that
+    /// prepared the next step (RocketGuidance's look-ahead for `beta_hold`,
+    /// to `clock + H`) finds its end again. A `t` farther off (but within
+    /// [`TIME_SLACK`]) is taken as it comes: so the clock never drifts from
+    /// the importer's by more than [`ANCHOR_SLACK`], however long the run.
+    /// After a state restore the clock is the snapshot's.
+    pub fn check_step(&self, t: f64, h: f64) -> Result<Step, StepRefusal> {
         let now = self.data.time;
         let slack = TIME_SLACK * now.abs().max(1.0);
         if !(h.is_finite() && h > 0.0) {
@@ -323,7 +359,13 @@ impl<V: Version, M: Model> Instance<V, M> {
                 was: t,
             });
         }
-        let end = t + h;
+        let from = if (t - now).abs() <= ANCHOR_SLACK * now.abs().max(1.0) {
+            now
+        } else {
+            t
+        };
+        let step = Step { from, h };
+        let end = step.end();
         if let Some(stop) = self.data.stop_time
             && end > stop + TIME_SLACK * stop.abs().max(1.0)
         {
@@ -333,7 +375,7 @@ impl<V: Version, M: Model> Instance<V, M> {
                 set_by: V::SETS_EXPERIMENT,
             });
         }
-        Ok(end)
+        Ok(step)
     }
 
     /// The model and the logger, borrowed apart (for a step: the model's
@@ -347,9 +389,21 @@ impl<V: Version, M: Model> Instance<V, M> {
         )
     }
 
-    /// The model from the current time to `to`; on success the instance is
-    /// at `to`.
-    pub fn advance(&mut self, to: f64) -> StepOutcome {
+    /// The model over a step [`Instance::check_step`] accepted; on success
+    /// the instance is at its end.
+    pub fn advance(&mut self, step: Step) -> StepOutcome {
+        let (model, log) = self.model_and_log();
+        let outcome = model.do_step(step.from, step.h, &log);
+        if outcome == StepOutcome::Done {
+            self.data.time = step.end();
+            self.data.last_successful_time = step.end();
+        }
+        outcome
+    }
+
+    /// The model from the current time to the inner point `to` of a step
+    /// taken in pieces (FMI 3.0's intermediate updates): over `to − now`.
+    pub fn advance_to(&mut self, to: f64) -> StepOutcome {
         let now = self.data.time;
         let (model, log) = self.model_and_log();
         let outcome = model.do_step(now, to - now, &log);

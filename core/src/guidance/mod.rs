@@ -412,13 +412,19 @@ impl Guidance {
         Ok(())
     }
 
-    /// Looks `h` seconds ahead without moving: the command's [`Impulse`]
-    /// over `[t, t + h]` and the solver at its end (a clone stepped there,
-    /// the same numbers as stepping this one).
+    /// Looks `h` seconds ahead without moving: [`Guidance::look_ahead_to`]
+    /// the time `t + h`.
     pub fn look_ahead(&self, h: f64) -> Result<(Impulse, Guidance), GuidanceError> {
+        self.look_ahead_to(self.state.t + h)
+    }
+
+    /// Looks ahead to `target` (s) without moving: the command's
+    /// [`Impulse`] over `[t, target]` and the solver there (a clone stepped
+    /// there, the same numbers as stepping this one to `target`).
+    pub fn look_ahead_to(&self, target: f64) -> Result<(Impulse, Guidance), GuidanceError> {
         let mut ahead = self.clone();
         let mut meter = ImpulseMeter::new(self.state.t, self.state.sample.beta);
-        ahead.step_to(self.state.t + h, |s| meter.add(s.t, s.beta))?;
+        ahead.step_to(target, |s| meter.add(s.t, s.beta))?;
         Ok((meter.finish(), ahead))
     }
 

@@ -30,7 +30,7 @@ use crate::fmi2::state::MachineState;
 use crate::fmi2::types::*;
 use std::path::PathBuf;
 
-pub use crate::instance::TIME_SLACK;
+pub use crate::instance::{ANCHOR_SLACK, Step, TIME_SLACK};
 
 impl<M: Model> Instance<M> {
     /// fmi2SetupExperiment: the start and the optional stop time.
@@ -52,13 +52,13 @@ impl<M: Model> Instance<M> {
     /// stepFailed state.
     pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
         const F: &str = "fmi2DoStep";
-        let end = match self.check_step(t, h) {
-            Ok(end) => end,
+        let step = match self.check_step(t, h) {
+            Ok(step) => step,
             Err(e) => return self.error(F, e),
         };
-        let now = self.data.time;
+        let end = step.end();
         let (model, log) = self.model_and_log();
-        match model.do_step(now, end - now, &log) {
+        match model.do_step(step.from, step.h, &log) {
             StepOutcome::Done => {
                 self.data.time = end;
                 self.data.last_successful_time = end;

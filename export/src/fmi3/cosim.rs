@@ -34,7 +34,7 @@ use fmi_unit::Log;
 use fmi_unit::description::LOG_DISCARD;
 use std::path::PathBuf;
 
-pub use crate::instance::TIME_SLACK;
+pub use crate::instance::{ANCHOR_SLACK, Step, TIME_SLACK};
 
 /// What fmi3DoStep writes through its out-arguments.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -99,9 +99,9 @@ impl<M: Model> Instance<M> {
     pub fn do_step(&mut self, t: f64, h: f64) -> (fmi3Status, StepReport) {
         match self.begin_step(t, h) {
             Err(refused) => refused,
-            Ok(end) => {
-                let outcome = self.advance(end);
-                self.finish_step(t, end, outcome)
+            Ok(step) => {
+                let outcome = self.advance(step);
+                self.finish_step(t, step.end(), outcome)
             }
         }
     }
@@ -116,12 +116,12 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// fmi3DoStep's checks; gives the end of the step, or the refusal with
+    /// fmi3DoStep's checks; gives the step, or the refusal with
     /// its report. An accepted step takes the model's checkpoint, for a
     /// discard to put back.
-    pub fn begin_step(&mut self, t: f64, h: f64) -> Result<f64, (fmi3Status, StepReport)> {
-        let end = match self.check_step(t, h) {
-            Ok(end) => end,
+    pub fn begin_step(&mut self, t: f64, h: f64) -> Result<Step, (fmi3Status, StepReport)> {
+        let step = match self.check_step(t, h) {
+            Ok(step) => step,
             Err(e) => {
                 let now = self.data.time;
                 return Err((self.error("fmi3DoStep", e), Self::report(now)));
@@ -133,7 +133,7 @@ impl<M: Model> Instance<M> {
             time: now,
             last_successful_time: self.data.last_successful_time,
         });
-        Ok(end)
+        Ok(step)
     }
 
     /// The status and report of a step from `t` to `end` that ended with
@@ -253,20 +253,21 @@ pub fn do_step<M: Model>(
         if let Some(what) = null_out {
             return inst.error(F, format!("{what} is NULL"));
         }
-        let end = match inst.begin_step(t, h) {
-            Ok(end) => end,
+        let step = match inst.begin_step(t, h) {
+            Ok(step) => step,
             Err((s, r)) => {
                 report = Some(r);
                 return s;
             }
         };
+        let end = step.end();
         match (inst.intermediate_plan(end), inst.extra.update) {
             (Some(points), Some(callback)) => {
                 plan = Some((points, end, callback));
                 fmi3Status::fmi3OK
             }
             _ => {
-                let outcome = inst.advance(end);
+                let outcome = inst.advance(step);
                 let (s, r) = inst.finish_step(t, end, outcome);
                 report = Some(r);
                 s
@@ -279,7 +280,7 @@ pub fn do_step<M: Model>(
     for tau in points.iter().copied().chain([end]) {
         let mut piece = None;
         let s = unit.enter(F, STEP, |inst| {
-            let outcome = inst.advance(tau);
+            let outcome = inst.advance_to(tau);
             if outcome == StepOutcome::Done && tau < end {
                 inst.data.state = MachineState::IntermediateUpdateMode;
                 return fmi3Status::fmi3OK;

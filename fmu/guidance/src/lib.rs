@@ -38,6 +38,7 @@ use rocket_guidance::guidance::hold::Hold;
 use rocket_guidance::guidance::steer::{LineFeedback, Measurement};
 use rocket_guidance::guidance::{Guidance, Impulse, ImpulseMeter, SavedState};
 use serde::{Deserialize, Serialize};
+use std::cell::{Cell, OnceCell};
 use std::path::Path;
 use std::sync::Arc;
 use variables::DECLARED;
@@ -146,13 +147,76 @@ struct Run {
     start_time: f64,
     /// Mach-clamp points already reported.
     clamps_reported: u64,
-    /// `beta_hold`: the mean of β over the next communication step, plus
-    /// what the holds so far owe ([`Hold`]).
+    /// What the holds so far owe, and the value held over the last step
+    /// ([`Hold`]).
     hold: Hold,
-    /// The solver at the end of that step, as the look-ahead left it: the
-    /// next `fmi2DoStep` to exactly there (internal state) takes it instead
-    /// of computing the same points again.
-    ahead: Option<(f64, Impulse, Guidance)>,
+    /// FMU time of the current point: the end of the last step as the FMI
+    /// layer computed it (`t + h`), where the next step starts (the layer's
+    /// anchor rule, `fmi_export::instance::Instance::check_step`).
+    time: f64,
+    /// The step `beta_hold` assumes: holdStep, or the last step's size.
+    next_h: f64,
+    /// `beta_hold`'s look-ahead over `next_h` from the current point,
+    /// computed when something asks for it ([`Run::ahead`]).
+    ahead: OnceCell<Ahead>,
+    /// The look-ahead passes computed so far (a diagnostic:
+    /// [`RocketGuidance::look_aheads`]).
+    look_aheads: Cell<u64>,
+}
+
+/// `beta_hold` at the current point, from the solver's look-ahead.
+#[derive(Debug, Clone)]
+struct Ahead {
+    /// The value to hold over the next step.
+    value: f64,
+    /// The end of the look-ahead (solver time), the command's impulse to
+    /// there and the solver there: the next step to exactly that end from
+    /// this state (internal state, no loop) takes it instead of computing
+    /// the same points again. `None`: the solver cannot get there (the next
+    /// step will be a discard), and the command itself is held.
+    reached: Option<(f64, Impulse, Guidance)>,
+}
+
+impl Run {
+    /// Where the look-ahead ends, solver time: the point `next_h` after
+    /// this one on the FMI layer's clock.
+    fn end_ahead(&self) -> f64 {
+        self.time + self.next_h - self.start_time
+    }
+
+    /// `beta_hold`'s look-ahead, computed on the first call at a point: a
+    /// read of `beta_hold` or of its derivatives, a serialized state, or
+    /// the next step when that step cannot fly its points.
+    ///
+    /// **Lazy**, so that a step costs one solver pass where it can: a step
+    /// on the grid the look-ahead assumes (internal state, no loop) flies
+    /// exactly the look-ahead's points, so it reuses a look-ahead already
+    /// computed (`beta_hold` was read), or computes beta_hold from its own
+    /// points (nobody asked: the same numbers). The value is a function of
+    /// the unit's state alone, never of which outputs were read. With the
+    /// measured state or the loop on, a step starts elsewhere and the
+    /// look-ahead is a pass of its own (two a step, as before).
+    fn ahead(&self) -> &Ahead {
+        self.ahead.get_or_init(|| {
+            self.look_aheads.set(self.look_aheads.get() + 1);
+            let now = self.solver.current();
+            let end = self.end_ahead();
+            match self.solver.look_ahead_to(end) {
+                Ok((impulse, solver)) => {
+                    let mut hold = self.hold;
+                    hold.set_next(impulse.mean(now.beta), self.next_h);
+                    Ahead {
+                        value: hold.value,
+                        reached: Some((end, impulse, solver)),
+                    }
+                }
+                Err(_) => Ahead {
+                    value: now.beta,
+                    reached: None,
+                },
+            }
+        })
+    }
 }
 
 /// What a step changes ([`Model::checkpoint`]): the run.
@@ -195,12 +259,25 @@ struct SavedRun {
     start_time: f64,
     clamps_reported: u64,
     hold: Hold,
+    time: f64,
+    next_h: f64,
+    /// Whether `beta_hold` was asked for at this point (the restored unit
+    /// computes its look-ahead again: the same numbers).
+    asked: bool,
 }
 
 impl RocketGuidance {
     /// The solver, once initialized.
     pub fn solver(&self) -> Option<&Guidance> {
         self.run.as_ref().map(|r| &r.solver)
+    }
+
+    /// How many look-ahead passes for `beta_hold` the unit has computed
+    /// since initialization (or since its state was restored from bytes):
+    /// a diagnostic of the cost, a solver pass each; none on the grid when
+    /// nothing reads `beta_hold` ([`Run::ahead`]).
+    pub fn look_aheads(&self) -> u64 {
+        self.run.as_ref().map_or(0, |r| r.look_aheads.get())
     }
 
     /// The solver on the parameters and the given tables.
@@ -241,7 +318,7 @@ impl RocketGuidance {
     fn hold_rates(&self) -> Option<[f64; 2]> {
         let run = self.run.as_ref()?;
         let d = run.solver.output_rates().beta;
-        Some(match &run.ahead {
+        Some(match &run.ahead().reached {
             Some((end, _, ahead)) => {
                 let h = end - run.solver.current().t;
                 let (b0, b1) = (run.solver.current().beta, ahead.current().beta);
@@ -253,23 +330,34 @@ impl RocketGuidance {
 
     fn build(&self, start_time: f64, resources: Option<&Path>) -> Result<Run, RocketError> {
         let tables = self.settings.rocket.load(resources)?;
-        let mut run = Run {
+        Ok(Run {
             solver: self.new_solver(&tables)?,
             tables: Arc::new(tables),
             start_time,
             clamps_reported: 0,
             hold: Hold::default(),
-            ahead: None,
-        };
-        // Before the first step its size is unknown: holdStep, or the
-        // default experiment's step.
-        let h = if self.settings.hold_step > 0.0 {
+            time: start_time,
+            // Before the first step its size is unknown: holdStep, or the
+            // default experiment's step.
+            next_h: self.hold_step_or(INFO.default_experiment.2),
+            ahead: OnceCell::new(),
+            look_aheads: Cell::new(0),
+        })
+    }
+
+    /// The step `beta_hold` assumes after a step of size `h`.
+    fn hold_step_or(&self, h: f64) -> f64 {
+        if self.settings.hold_step > 0.0 {
             self.settings.hold_step
         } else {
-            INFO.default_experiment.2
-        };
-        look_ahead(&mut run, h);
-        Ok(run)
+            h
+        }
+    }
+
+    /// `beta_hold`: the look-ahead's value (computed now if nobody asked
+    /// before at this point), 0 before initialization.
+    fn beta_hold(&self) -> f64 {
+        self.run.as_ref().map_or(0.0, |r| r.ahead().value)
     }
 
     fn measured(&self) -> bool {
@@ -334,24 +422,6 @@ fn discarded(run: &Run, e: rocket_guidance::GuidanceError, deviation: Option<f64
     StepOutcome::Discard {
         reached: run.solver.current().t + run.start_time,
         reason,
-    }
-}
-
-/// `beta_hold` for the next `h` seconds from the solver's current point,
-/// and the look-ahead kept for the next step: `(end time, impulse, solver
-/// there)`. Where the solver cannot get there (the next step will be a
-/// discard), the command itself is held.
-fn look_ahead(run: &mut Run, h: f64) {
-    match run.solver.look_ahead(h) {
-        Ok((impulse, ahead)) => {
-            run.hold
-                .set_next(impulse.mean(run.solver.current().beta), h);
-            run.ahead = Some((run.solver.current().t + h, impulse, ahead));
-        }
-        Err(_) => {
-            run.hold.value = run.solver.current().beta;
-            run.ahead = None;
-        }
     }
 }
 
@@ -494,6 +564,17 @@ impl Model for RocketGuidance {
                 reason: format!("line feedback: measurement refused: {e}"),
             };
         }
+        let target = t + h - run.start_time;
+        // This step flies exactly the look-ahead's points if it goes to its
+        // end from this state (internal state only: a measured x and V, or
+        // the loop's command, change the start). Otherwise beta_hold, what
+        // the master held over this step, is the look-ahead's from the
+        // point before the measurement moves it: computed now if nobody
+        // asked before.
+        let own = !measured && !steering && target == run.end_ahead();
+        if !own {
+            run.ahead();
+        }
         if measured && let Err(e) = run.solver.set_position_speed(x_in, v_in) {
             return StepOutcome::Discard {
                 reached: t,
@@ -506,21 +587,22 @@ impl Model for RocketGuidance {
                 reason: format!("line feedback: measurement refused: {e}"),
             };
         }
-        let target = t + h - run.start_time;
-        // The look-ahead computed these very points if it went to exactly
-        // this target from this state (internal state only: a measured x and
-        // V change the start).
-        // The command's impulse over the step, for what beta_hold owes.
+        // The command's impulse over the step, for what beta_hold owes, and
+        // the value the master held (`None`: not computed, and this step's
+        // own points are the look-ahead's).
         let (t_from, beta_from) = (run.solver.current().t, run.solver.current().beta);
-        let (result, impulse) = match run.ahead.take() {
-            Some((end, impulse, ahead)) if !measured && !steering && end == target => {
+        let (result, impulse, held) = match run.ahead.take() {
+            Some(Ahead {
+                value,
+                reached: Some((_, impulse, ahead)),
+            }) if own => {
                 run.solver = ahead;
-                (Ok(()), impulse)
+                (Ok(()), impulse, Some(value))
             }
-            _ => {
+            asked => {
                 let mut meter = ImpulseMeter::new(t_from, beta_from);
                 let r = run.solver.step_to(target, |s| meter.add(s.t, s.beta));
-                (r, meter.finish())
+                (r, meter.finish(), asked.map(|a| a.value))
             }
         };
         let d = &run.solver.diagnostics();
@@ -533,17 +615,37 @@ impl Model for RocketGuidance {
         }
         match result {
             Ok(()) => {
-                // The master held the beta_hold given before this step.
+                // The master held the beta_hold of the point before this
+                // step (not computed: the look-ahead's, from this step's
+                // own points, the same numbers).
+                run.hold.value = match held {
+                    Some(value) => value,
+                    None => {
+                        let mut hold = run.hold;
+                        hold.set_next(impulse.mean(beta_from), run.next_h);
+                        hold.value
+                    }
+                };
                 run.hold.record(&impulse);
-                let next = if self.settings.hold_step > 0.0 {
+                run.time = t + h;
+                run.next_h = if self.settings.hold_step > 0.0 {
                     self.settings.hold_step
                 } else {
                     h
                 };
-                look_ahead(run, next);
                 StepOutcome::Done
             }
-            Err(e) => discarded(run, e, steering.then_some(fb.deviation_in)),
+            Err(e) => {
+                let outcome = discarded(run, e, steering.then_some(fb.deviation_in));
+                // The unit stays at the last good point: the command itself
+                // is held from there (the next step would be refused).
+                run.time = run.solver.current().t + run.start_time;
+                let _ = run.ahead.set(Ahead {
+                    value: run.solver.current().beta,
+                    reached: None,
+                });
+                outcome
+            }
         }
     }
 
@@ -573,6 +675,9 @@ impl Model for RocketGuidance {
                 start_time: r.start_time,
                 clamps_reported: r.clamps_reported,
                 hold: r.hold,
+                time: r.time,
+                next_h: r.next_h,
+                asked: r.ahead.get().is_some(),
             }),
         };
         encode(&saved)
@@ -592,20 +697,30 @@ impl Model for RocketGuidance {
                 .new_solver(&tables)
                 .map_err(|e| RocketError::SavedParameters(Box::new(e)))?;
             solver.restore(r.state).map_err(RocketError::SavedState)?;
-            m.run = Some(Run {
+            let run = Run {
                 solver,
                 tables: Arc::new(tables),
                 start_time: r.start_time,
                 clamps_reported: r.clamps_reported,
                 hold: r.hold,
-                // Not saved: the next step computes its points afresh (the
-                // same numbers).
-                ahead: None,
-            });
+                time: r.time,
+                next_h: r.next_h,
+                // Not saved: computed again from the restored state (the
+                // same numbers), if it was asked for.
+                ahead: OnceCell::new(),
+                look_aheads: Cell::new(0),
+            };
+            if r.asked {
+                run.ahead();
+            }
+            m.run = Some(run);
         }
         Ok(m)
     }
 }
+
+#[cfg(test)]
+mod tests;
 
 fmi_export::export_fmi2!(crate::RocketGuidance);
 fmi_export::export_fmi3!(crate::RocketGuidance);

@@ -223,7 +223,7 @@ fmi_unit::declare! {
             of_unit(None, SiUnit::Rad),
             "For masters that hold inputs over a step: the mean of the command beta over the next communication step (of size holdStep, or the last step's), from the solver's own look-ahead; hold this at the plant",
         ),
-        |g| g.run.as_ref().map_or(0.0, |r| r.hold.value),
+        RocketGuidance::beta_hold,
     )
     .rates(RocketGuidance::hold_rates);
     HOLD_STEP = 19 => Declared::real(

@@ -73,6 +73,10 @@ fn a_c_importer_built_on_the_official_headers_runs_the_unit() {
         );
     }
     assert_eq!(field("stage"), 1.0);
-    assert_eq!(field("last"), t);
+    // The unit's clock: its own sum of the steps (the anchor rule), within
+    // a few ulp of the C side's k·1e-3.
+    let clock = (0..1000).fold(0.0, |c, _| c + 1e-3);
+    assert_eq!(field("last"), clock);
+    assert!((clock - t).abs() < 1e-14);
     std::fs::remove_file(exe).ok();
 }

@@ -222,9 +222,12 @@ fn steps_report_their_end_and_refusals_change_nothing() {
     assert!(last_error().contains("'time' is the independent variable"));
     // An input: accepted.
     assert_eq!(set::<G>(c, &[vr::X_IN], &[1.0]), fmi3OK);
-    // Within the slack of the current time: accepted.
+    // Within the slack of the current time: accepted, and within the
+    // anchor's the unit's clock (layer3.rs has the edges).
     let (s, _, last) = step::<G>(c, 0.25 + 1e-12, 0.25);
-    assert_eq!((s, last), (fmi3OK, 0.25 + 1e-12 + 0.25));
+    assert_eq!((s, last), (fmi3OK, 0.5));
+    let (s, _, last) = step::<G>(c, 0.5 + 1e-10, 0.25);
+    assert_eq!((s, last), (fmi3OK, 0.5 + 1e-10 + 0.25));
     unsafe { f3::fmi3FreeInstance::<G>(c) };
 }
 
@@ -806,7 +809,8 @@ fn states_roll_back_and_travel_between_instances() {
         );
         assert_eq!(f3::fmi3SetFMUState::<G>(other, r), fmi3OK);
     }
-    assert_eq!(get::<G>(other, &[0]), [1.0]);
+    // The clock: the sum of the hundred steps (the anchor rule).
+    assert_eq!(get::<G>(other, &[0]), [(0..100).fold(0.0, |t, _| t + 1e-2)]);
     for k in 100..200 {
         step::<G>(other, k as f64 * 1e-2, 1e-2);
     }
@@ -913,10 +917,13 @@ fn plant_flight(callback: Update, beta: Option<f64>) -> (Vec<f64>, Vec<f64>, Vec
     }));
     init::<P>(c, None);
     assert_eq!(set::<P>(c, &[rocket_plant_fmu::vr::BETA], &[0.02]), fmi3OK);
+    let mut clock = 0.0;
     for k in 0..100 {
         let (s, flags, last) = step::<P>(c, k as f64 * 1e-2, 1e-2);
         assert_eq!((s, flags), (fmi3OK, [false; 3]));
-        assert_eq!(last, k as f64 * 1e-2 + 1e-2);
+        // The unit's clock (the anchor rule).
+        clock += 1e-2;
+        assert_eq!(last, clock);
     }
     let out = get::<P>(c, &[rocket_plant_fmu::vr::X, rocket_plant_fmu::vr::ALPHA]);
     unsafe { f3::fmi3FreeInstance::<P>(c) };

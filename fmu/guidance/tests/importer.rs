@@ -598,9 +598,10 @@ fn time_counts_from_ignition_at_the_start_time() {
         );
     }
     assert_eq!(b.get_integer(&[vr::STAGE]).unwrap(), vec![2]); // t = 3 s after ignition: the left limit of the tail-off
+    // The unit's clock is its own sum of the steps (the anchor rule).
     assert_eq!(
         b.last_successful_time().unwrap(),
-        100.0 + 2999.0 * 1e-3 + 1e-3
+        (0..3000).fold(100.0, |c, _| c + 1e-3)
     );
 }
 
@@ -772,11 +773,14 @@ fn beta_hold_delivers_the_commands_impulse() {
     // Owed [∫ (β − b), ∫∫ (β − b)] for b = beta_hold and for b = beta.
     let (mut hold, mut plain) = ([0.0f64; 2], [0.0f64; 2]);
     let (mut worst_hold, mut worst_plain) = ([0.0f64; 2], [0.0f64; 2]);
+    // The units step on their clocks, sums of h (the anchor rule).
+    let mut clock = 0.0;
     for k in 0..300 {
         let t = k as f64 * h;
         let from = *lib.current();
         let mut m = ImpulseMeter::new(from.t, from.beta);
-        lib.step_to(t + h, |s| m.add(s.t, s.beta)).unwrap();
+        clock += h;
+        lib.step_to(clock, |s| m.add(s.t, s.beta)).unwrap();
         let imp = m.finish();
         let v = a.get_real(&out).unwrap();
         assert_eq!(v[0], from.beta);
@@ -838,10 +842,13 @@ fn output_derivatives_are_the_solvers() {
     let mut lib = library(23_000.0);
     let inst = instance("derivatives");
     assert_eq!(inst.initialize(0.0, None), fmi2OK);
+    let mut clock = 0.0;
     for k in 0..40 {
         let t = k as f64 * 0.05;
         assert_eq!(inst.do_step(t, 0.05), fmi2OK);
-        lib.step_to(t + 0.05, |_| {}).unwrap();
+        // The unit's clock: its sum of the steps (the anchor rule).
+        clock += 0.05;
+        lib.step_to(clock, |_| {}).unwrap();
     }
     let r = lib.output_rates();
     let vrs = [

@@ -339,6 +339,42 @@ fn the_packager_reads_the_description_the_writer_writes() {
     assert_eq!(text2(true), info.documentation());
 }
 
+/// The anchor rule on its edges: a communication point within a relative
+/// [`ANCHOR_SLACK`] of the unit's clock is the clock (the step ends at
+/// `clock + h`, where a model's look-ahead ended); one just
+/// beyond is taken as it comes (`t + h`), so the clock follows an importer
+/// that drifts; after a state restore the rule anchors on the restored
+/// clock. The model sees the same start and end as the report.
+///
+/// [`ANCHOR_SLACK`]: fmi_export::instance::ANCHOR_SLACK
+#[test]
+fn the_step_anchors_on_the_units_clock_within_the_grid_tolerance() {
+    use fmi_export::instance::ANCHOR_SLACK;
+    let _serial = serial();
+    let c = instance_until(false, None);
+    assert_eq!(step(c, 0.0, 0.25), (fmi3OK, 0.25));
+    // Within (at the edge): the clock's sum, not the importer's.
+    let within = 0.25 + 0.99 * ANCHOR_SLACK;
+    assert_ne!(within + 0.25, 0.5);
+    assert_eq!(step(c, within, 0.25), (fmi3OK, 0.5));
+    // Just outside: the importer's time, as it comes.
+    let outside = 0.5 - 1.01 * ANCHOR_SLACK;
+    assert_eq!(step(c, outside, 0.25), (fmi3OK, outside + 0.25));
+    let clock = outside + 0.25;
+    // After a rollback to a saved state: the saved clock anchors.
+    let mut saved = std::ptr::null_mut();
+    unsafe { assert_eq!(f3::fmi3GetFMUState::<Fake>(c, &mut saved), fmi3OK) };
+    assert_eq!(step(c, clock, 0.1), (fmi3OK, clock + 0.1));
+    unsafe { assert_eq!(f3::fmi3SetFMUState::<Fake>(c, saved), fmi3OK) };
+    let near = clock - 0.5 * ANCHOR_SLACK;
+    assert_ne!(near + 0.125, clock + 0.125);
+    assert_eq!(step(c, near, 0.125), (fmi3OK, clock + 0.125));
+    unsafe {
+        assert_eq!(f3::fmi3FreeFMUState::<Fake>(c, &mut saved), fmi3OK);
+        f3::fmi3FreeInstance::<Fake>(c);
+    }
+}
+
 /// The step's checks on their edges (both versions share them): the
 /// communication point is taken within a relative 1e-9 of the unit's time,
 /// edge included, and a step may end up to a relative 1e-9 past the stop
