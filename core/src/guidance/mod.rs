@@ -156,7 +156,7 @@ impl From<&SavedState> for State {
 pub const REANCHOR_STEPS: u64 = 64;
 
 /// The solver: a shared model and its own state.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Guidance {
     model: Arc<FlightModel>,
     options: SolverOptions,
@@ -166,6 +166,31 @@ pub struct Guidance {
     last: Option<Conditions>,
     /// Table-interval hints of the last look-ups (change no value).
     hints: Hints,
+}
+
+impl Clone for Guidance {
+    fn clone(&self) -> Self {
+        Guidance {
+            model: self.model.clone(),
+            options: self.options,
+            state: self.state,
+            last: self.last,
+            hints: self.hints,
+        }
+    }
+
+    /// In place: one copy of the state, no new value moved in, and the
+    /// model's count left alone when both share it (two atomic operations
+    /// fewer): a look-ahead into a solver kept for it allocates nothing.
+    fn clone_from(&mut self, source: &Self) {
+        if !Arc::ptr_eq(&self.model, &source.model) {
+            self.model = source.model.clone();
+        }
+        self.options = source.options;
+        self.state = source.state;
+        self.last = source.last;
+        self.hints = source.hints;
+    }
 }
 
 impl Guidance {

@@ -38,7 +38,7 @@ use rocket_guidance::guidance::hold::Hold;
 use rocket_guidance::guidance::steer::{LineFeedback, Measurement};
 use rocket_guidance::guidance::{Guidance, Impulse, ImpulseMeter, SavedState};
 use serde::{Deserialize, Serialize};
-use std::cell::{Cell, OnceCell};
+use std::cell::{Cell, RefCell};
 use std::path::Path;
 use std::sync::Arc;
 use variables::DECLARED;
@@ -139,9 +139,11 @@ struct Feedback {
 }
 
 /// The solver once initialized, with the tables it was built on.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 struct Run {
-    solver: Guidance,
+    /// Boxed, as [`Run::spare`]: the step that reuses a look-ahead swaps
+    /// the two pointers, not two 896-byte states.
+    solver: Box<Guidance>,
     tables: Arc<Tables>,
     /// FMU time of ignition (the experiment's start), s.
     start_time: f64,
@@ -157,24 +159,68 @@ struct Run {
     /// The step `beta_hold` assumes: holdStep, or the last step's size.
     next_h: f64,
     /// `beta_hold`'s look-ahead over `next_h` from the current point,
-    /// computed when something asks for it ([`Run::ahead`]).
-    ahead: OnceCell<Ahead>,
+    /// once something asked for it ([`Run::ahead`]).
+    ahead: Cell<Option<Ahead>>,
+    /// The solver the look-ahead stepped, allocated once at
+    /// initialization: a look-ahead is one copy of the state into it, and
+    /// its reuse a swap of the boxes.
+    spare: RefCell<Box<Guidance>>,
     /// The look-ahead passes computed so far (a diagnostic:
     /// [`RocketGuidance::look_aheads`]).
     look_aheads: Cell<u64>,
 }
 
+impl Clone for Run {
+    /// A copy with boxes of its own (GetFMUState, initialization; a step's
+    /// checkpoint is a [`Checkpoint`], which allocates nothing).
+    fn clone(&self) -> Self {
+        Run {
+            solver: self.solver.clone(),
+            tables: self.tables.clone(),
+            start_time: self.start_time,
+            clamps_reported: self.clamps_reported,
+            hold: self.hold,
+            time: self.time,
+            next_h: self.next_h,
+            ahead: self.ahead.clone(),
+            spare: self.spare.clone(),
+            look_aheads: self.look_aheads.clone(),
+        }
+    }
+}
+
+/// What a step changes ([`Model::checkpoint`]), by value: the solver, the
+/// look-ahead's solver where it holds, and the run's small state. Taken at
+/// every FMI 3.0 step, so it allocates nothing.
+#[derive(Debug)]
+pub struct Checkpoint(Option<RunCheckpoint>);
+
+#[derive(Debug)]
+struct RunCheckpoint {
+    solver: Guidance,
+    /// Only where the look-ahead holds: no copy of a solver nobody will use.
+    spare: Option<Guidance>,
+    clamps_reported: u64,
+    hold: Hold,
+    time: f64,
+    next_h: f64,
+    ahead: Option<Ahead>,
+    look_aheads: u64,
+}
+
 /// `beta_hold` at the current point, from the solver's look-ahead.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 struct Ahead {
     /// The value to hold over the next step.
     value: f64,
-    /// The end of the look-ahead (solver time), the command's impulse to
-    /// there and the solver there: the next step to exactly that end from
-    /// this state (internal state, no loop) takes it instead of computing
-    /// the same points again. `None`: the solver cannot get there (the next
-    /// step will be a discard), and the command itself is held.
-    reached: Option<(f64, Impulse, Guidance)>,
+    /// Whether the look-ahead got to its end ([`Run::spare`] is the
+    /// solver there): the next step to exactly that end from this state
+    /// (internal state, no loop) takes it instead of computing the same
+    /// points again. Not: the solver cannot get there (the next step will
+    /// be a discard), and the command itself is held.
+    reached: bool,
+    /// The command's impulse over the look-ahead.
+    impulse: Impulse,
 }
 
 impl Run {
@@ -196,32 +242,35 @@ impl Run {
     /// the unit's state alone, never of which outputs were read. With the
     /// measured state or the loop on, a step starts elsewhere and the
     /// look-ahead is a pass of its own (two a step, as before).
-    fn ahead(&self) -> &Ahead {
-        self.ahead.get_or_init(|| {
-            self.look_aheads.set(self.look_aheads.get() + 1);
-            let now = self.solver.current();
-            let end = self.end_ahead();
-            match self.solver.look_ahead_to(end) {
-                Ok((impulse, solver)) => {
-                    let mut hold = self.hold;
-                    hold.set_next(impulse.mean(now.beta), self.next_h);
-                    Ahead {
-                        value: hold.value,
-                        reached: Some((end, impulse, solver)),
-                    }
+    fn ahead(&self) -> Ahead {
+        if let Some(a) = self.ahead.get() {
+            return a;
+        }
+        self.look_aheads.set(self.look_aheads.get() + 1);
+        let now = self.solver.current();
+        let mut into = self.spare.borrow_mut();
+        (**into).clone_from(&self.solver);
+        let (result, impulse) = fly(&mut into, self.end_ahead());
+        let a = match result {
+            Ok(()) => {
+                let mut hold = self.hold;
+                hold.set_next(impulse.mean(now.beta), self.next_h);
+                Ahead {
+                    value: hold.value,
+                    reached: true,
+                    impulse,
                 }
-                Err(_) => Ahead {
-                    value: now.beta,
-                    reached: None,
-                },
             }
-        })
+            Err(_) => Ahead {
+                value: now.beta,
+                reached: false,
+                impulse: Impulse::default(),
+            },
+        };
+        self.ahead.set(Some(a));
+        a
     }
 }
-
-/// What a step changes ([`Model::checkpoint`]): the run.
-#[derive(Debug)]
-pub struct Checkpoint(Option<Run>);
 
 /// What the importer sets: the parameters and the inputs (the variables'
 /// values, [`variables`]; serialized as they are in a snapshot).
@@ -269,7 +318,7 @@ struct SavedRun {
 impl RocketGuidance {
     /// The solver, once initialized.
     pub fn solver(&self) -> Option<&Guidance> {
-        self.run.as_ref().map(|r| &r.solver)
+        self.run.as_ref().map(|r| &*r.solver)
     }
 
     /// How many look-ahead passes for `beta_hold` the unit has computed
@@ -318,9 +367,11 @@ impl RocketGuidance {
     fn hold_rates(&self) -> Option<[f64; 2]> {
         let run = self.run.as_ref()?;
         let d = run.solver.output_rates().beta;
-        Some(match &run.ahead().reached {
-            Some((end, _, ahead)) => {
-                let h = end - run.solver.current().t;
+        let reached = run.ahead().reached;
+        let spare = run.spare.borrow();
+        Some(match Some(&**spare).filter(|_| reached) {
+            Some(ahead) => {
+                let h = run.end_ahead() - run.solver.current().t;
                 let (b0, b1) = (run.solver.current().beta, ahead.current().beta);
                 [(b1 - b0) / h, (ahead.output_rates().beta[0] - d[0]) / h]
             }
@@ -330,8 +381,10 @@ impl RocketGuidance {
 
     fn build(&self, start_time: f64, resources: Option<&Path>) -> Result<Run, RocketError> {
         let tables = self.settings.rocket.load(resources)?;
+        let solver = Box::new(self.new_solver(&tables)?);
         Ok(Run {
-            solver: self.new_solver(&tables)?,
+            spare: RefCell::new(solver.clone()),
+            solver,
             tables: Arc::new(tables),
             start_time,
             clamps_reported: 0,
@@ -340,7 +393,7 @@ impl RocketGuidance {
             // Before the first step its size is unknown: holdStep, or the
             // default experiment's step.
             next_h: self.hold_step_or(INFO.default_experiment.2),
-            ahead: OnceCell::new(),
+            ahead: Cell::new(None),
             look_aheads: Cell::new(0),
         })
     }
@@ -367,6 +420,20 @@ impl RocketGuidance {
     fn steering(&self) -> bool {
         self.settings.feedback.mode == LineFeedbackMode::On
     }
+}
+
+/// The solver to `target`, and the command's impulse on the way. One copy
+/// of the stepping code for the step and the look-ahead (`inline(never)`):
+/// whichever runs, the other finds it in the caches.
+#[inline(never)]
+fn fly(
+    solver: &mut Guidance,
+    target: f64,
+) -> (Result<(), rocket_guidance::GuidanceError>, Impulse) {
+    let s = solver.current();
+    let mut meter = ImpulseMeter::new(s.t, s.beta);
+    let r = solver.step_to(target, |s| meter.add(s.t, s.beta));
+    (r, meter.finish())
 }
 
 // The rare paths of a step, out of line (`#[cold]`): the common one stays
@@ -590,19 +657,15 @@ impl Model for RocketGuidance {
         // The command's impulse over the step, for what beta_hold owes, and
         // the value the master held (`None`: not computed, and this step's
         // own points are the look-ahead's).
-        let (t_from, beta_from) = (run.solver.current().t, run.solver.current().beta);
+        let beta_from = run.solver.current().beta;
         let (result, impulse, held) = match run.ahead.take() {
-            Some(Ahead {
-                value,
-                reached: Some((_, impulse, ahead)),
-            }) if own => {
-                run.solver = ahead;
-                (Ok(()), impulse, Some(value))
+            Some(a) if own && a.reached => {
+                std::mem::swap(&mut run.solver, run.spare.get_mut());
+                (Ok(()), a.impulse, Some(a.value))
             }
             asked => {
-                let mut meter = ImpulseMeter::new(t_from, beta_from);
-                let r = run.solver.step_to(target, |s| meter.add(s.t, s.beta));
-                (r, meter.finish(), asked.map(|a| a.value))
+                let (r, impulse) = fly(&mut run.solver, target);
+                (r, impulse, asked.map(|a| a.value))
             }
         };
         let d = &run.solver.diagnostics();
@@ -640,10 +703,11 @@ impl Model for RocketGuidance {
                 // The unit stays at the last good point: the command itself
                 // is held from there (the next step would be refused).
                 run.time = run.solver.current().t + run.start_time;
-                let _ = run.ahead.set(Ahead {
+                run.ahead.set(Some(Ahead {
                     value: run.solver.current().beta,
-                    reached: None,
-                });
+                    reached: false,
+                    impulse: Impulse::default(),
+                }));
                 outcome
             }
         }
@@ -659,11 +723,43 @@ impl Model for RocketGuidance {
     type Checkpoint = Checkpoint;
 
     fn checkpoint(&self) -> Checkpoint {
-        Checkpoint(self.run.clone())
+        Checkpoint(self.run.as_ref().map(|r| {
+            let ahead = r.ahead.get();
+            RunCheckpoint {
+                solver: (*r.solver).clone(),
+                spare: ahead
+                    .filter(|a| a.reached)
+                    .map(|_| (**r.spare.borrow()).clone()),
+                clamps_reported: r.clamps_reported,
+                hold: r.hold,
+                time: r.time,
+                next_h: r.next_h,
+                ahead,
+                look_aheads: r.look_aheads.get(),
+            }
+        }))
     }
 
+    /// Back into the boxes the run has (a step neither builds nor drops
+    /// the run: there is one at both ends, or none).
     fn rollback(&mut self, c: Checkpoint) {
-        self.run = c.0;
+        let Some(c) = c.0 else {
+            self.run = None;
+            return;
+        };
+        let Some(run) = self.run.as_mut() else {
+            return;
+        };
+        (*run.solver).clone_from(&c.solver);
+        if let Some(spare) = &c.spare {
+            (**run.spare.get_mut()).clone_from(spare);
+        }
+        run.clamps_reported = c.clamps_reported;
+        run.hold = c.hold;
+        run.time = c.time;
+        run.next_h = c.next_h;
+        run.ahead.set(c.ahead);
+        run.look_aheads.set(c.look_aheads);
     }
 
     fn to_bytes(&self) -> Vec<u8> {
@@ -697,7 +793,9 @@ impl Model for RocketGuidance {
                 .new_solver(&tables)
                 .map_err(|e| RocketError::SavedParameters(Box::new(e)))?;
             solver.restore(r.state).map_err(RocketError::SavedState)?;
+            let solver = Box::new(solver);
             let run = Run {
+                spare: RefCell::new(solver.clone()),
                 solver,
                 tables: Arc::new(tables),
                 start_time: r.start_time,
@@ -707,7 +805,7 @@ impl Model for RocketGuidance {
                 next_h: r.next_h,
                 // Not saved: computed again from the restored state (the
                 // same numbers), if it was asked for.
-                ahead: OnceCell::new(),
+                ahead: Cell::new(None),
                 look_aheads: Cell::new(0),
             };
             if r.asked {

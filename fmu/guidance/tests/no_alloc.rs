@@ -1,5 +1,7 @@
 //! fmi2DoStep (and fmi2GetReal) allocate nothing: a counting global allocator
-//! around 25 000 steps of the paper's example, called in-process.
+//! around whole 25-s flights of the paper's example, called in-process,
+//! through FMI 2.0 and 3.0, reading `beta_hold` (its look-ahead) and as a
+//! closed loop calls the unit (the measured state and the loop on).
 // The raw calls of an importer: each keeps the standard's contract (valid
 // instance, arrays of the given length), which is what these tests check the
 // unit against.
@@ -114,9 +116,10 @@ fn do_step_and_get_real_allocate_nothing() {
     assert!(ALLOCATIONS.load(Ordering::SeqCst) > 0);
 }
 
-/// The same through the FMI 3.0 functions (called in-process): fmi3DoStep,
-/// fmi3GetFloat64 of three outputs and fmi3GetInt32/Int64 of the two
-/// integer outputs allocate nothing.
+/// The same through the FMI 3.0 functions (called in-process): fmi3DoStep
+/// (which takes a checkpoint each step), fmi3GetFloat64 of four outputs
+/// (`beta_hold` among them: its look-ahead each step) and
+/// fmi3GetInt32/Int64 of the two integer outputs allocate nothing.
 #[test]
 fn fmi3_do_step_and_gets_allocate_nothing() {
     use fmi_export::ffi::fmi3 as f3;
@@ -148,9 +151,9 @@ fn fmi3_do_step_and_gets_allocate_nothing() {
         );
         assert_eq!(f3::fmi3ExitInitializationMode::<G>(c), fmi3OK);
     }
-    let vrs = [vr::ALPHA, vr::BETA, vr::V];
+    let vrs = [vr::ALPHA, vr::BETA, vr::V, vr::BETA_HOLD];
     let (iterations, stage) = (vr::ITERATIONS, vr::STAGE);
-    let mut out = [0.0; 3];
+    let mut out = [0.0; 4];
     let (mut n, mut st) = (0i32, 0i64);
     let (mut e, mut t, mut r, mut last) = (false, false, false, 0.0);
     ALLOCATIONS.store(0, Ordering::SeqCst);
@@ -169,7 +172,7 @@ fn fmi3_do_step_and_gets_allocate_nothing() {
                     &mut r,
                     &mut last,
                 ),
-                f3::fmi3GetFloat64::<G>(c, vrs.as_ptr(), 3, out.as_mut_ptr(), 3),
+                f3::fmi3GetFloat64::<G>(c, vrs.as_ptr(), 4, out.as_mut_ptr(), 4),
                 f3::fmi3GetInt32::<G>(c, &iterations, 1, &mut n, 1),
                 f3::fmi3GetInt64::<G>(c, &stage, 1, &mut st, 1),
             ]
@@ -197,4 +200,63 @@ fn fmi3_do_step_and_gets_allocate_nothing() {
     assert_eq!(s, fmi3OK);
     assert!(ALLOCATIONS.load(Ordering::SeqCst) > 0);
     unsafe { f3::fmi3FreeInstance::<G>(c) };
+}
+
+/// `beta_hold`'s look-ahead (read at every point, with its derivatives) and
+/// a closed loop's calls (the measured state and the loop on, the four
+/// inputs set before each step, 10 ms) allocate nothing over whole flights.
+#[test]
+fn the_look_ahead_and_the_loop_allocate_nothing() {
+    use fmi_export::fmi2::types::fmi2Integer;
+    let unit = Fmu::from_api(in_process!(rocket_guidance_fmu));
+    for closed in [false, true] {
+        let i = unit
+            .instantiate(
+                "alloc",
+                &common::guid(),
+                Some(&fmi2_import::file_uri(&common::resources())),
+                false,
+            )
+            .unwrap();
+        if closed {
+            let modes: [fmi2Integer; 2] = [2, 2];
+            assert_eq!(
+                i.set_integer(&[vr::STATE_SOURCE, vr::LINE_FEEDBACK], &modes),
+                fmi2OK
+            );
+        }
+        assert_eq!(i.initialize(0.0, None), fmi2OK);
+        let a = i.api();
+        let h = if closed { 1e-2 } else { 1e-3 };
+        let reads = [vr::X, vr::V, vr::BETA_HOLD, vr::GAMMA];
+        let inputs = [vr::X_IN, vr::V_IN, vr::DEVIATION_IN, vr::GAMMA_IN];
+        let (hold, orders) = ([vr::BETA_HOLD; 2], [1, 2]);
+        let (mut out, mut rates) = ([0.0; 4], [0.0; 2]);
+        ALLOCATIONS.store(0, Ordering::SeqCst);
+        COUNTING.with(|c| c.set(true));
+        for k in 0..(25.0 / h) as usize {
+            // SAFETY: a live instance, arrays of the right length.
+            let s = unsafe {
+                let g = (a.fmi2GetReal)(i.c, reads.as_ptr(), 4, out.as_mut_ptr());
+                let d = (a.fmi2GetRealOutputDerivatives)(
+                    i.c,
+                    hold.as_ptr(),
+                    2,
+                    orders.as_ptr(),
+                    rates.as_mut_ptr(),
+                );
+                let set = [out[0], out[1], 1e-3, out[3]];
+                let p = (a.fmi2SetReal)(i.c, inputs.as_ptr(), 4, set.as_ptr());
+                [g, d, p, (a.fmi2DoStep)(i.c, k as f64 * h, h, 1)]
+            };
+            assert!(s.iter().all(|s| *s == fmi2OK), "{s:?} at step {k}");
+        }
+        COUNTING.with(|c| c.set(false));
+        assert_eq!(
+            ALLOCATIONS.load(Ordering::SeqCst),
+            0,
+            "allocations over a flight reading beta_hold, closed loop: {closed}"
+        );
+        assert!(out[2].is_finite() && rates[0].is_finite());
+    }
 }
