@@ -15,6 +15,10 @@
 # A CSV whose header gained columns (the curved path's gamma, kappa,
 # downrange, pathDistance) is compared on the base's columns, by name, each
 # cell byte for byte, and the added columns are listed.
+# FMU_TOLERANCE (a fraction; default: none, byte for byte): the FMU CSVs
+# (./fmu/) compared cell by cell within it of each column's largest
+# magnitude, each file's largest deviation printed (a change that moves the
+# FMUs' last bits on purpose, such as the anchor rule of the step's time).
 # Compared within 2 % (or INSTRUCTIONS_TOLERANCE, a fraction, when a change
 # adds work on purpose): the instructions of one 25-s run of the example
 # (valgrind callgrind on the one_run example, whole process).
@@ -63,6 +67,28 @@ files=$(cd "$work/base" && find . -name '*.csv' | sort)
 n=0
 for f in $files; do
     n=$((n + 1))
+    if [ -n "${FMU_TOLERANCE:-}" ] && [[ "$f" == ./fmu/* ]]; then
+        if ! python3 - "$work/base/$f" "$work/head/$f" "$FMU_TOLERANCE" <<'PY'; then
+import sys
+base, head = (open(p).read().splitlines() for p in sys.argv[1:3])
+tol = float(sys.argv[3])
+if len(base) != len(head) or base[0] != head[0]:
+    sys.exit(1)
+rows = [[list(map(float, l.split(","))) for l in f[1:]] for f in (base, head)]
+worst = (0.0, "")
+for j, name in enumerate(base[0].split(",")):
+    scale = max(abs(r[j]) for r in rows[0]) or 1.0
+    d = max(abs(a[j] - b[j]) for a, b in zip(*rows)) / scale
+    if d > worst[0]:
+        worst = (d, name)
+print(f"within {tol:g}: {sys.argv[1].split('/base/')[-1]}: largest deviation {worst[0]:.2e} of the column's range ({worst[1] or 'none'})")
+sys.exit(0 if worst[0] <= tol else 1)
+PY
+            echo "DIFFERENT: $f"
+            fail=1
+        fi
+        continue
+    fi
     if ! python3 - "$work/base/$f" "$work/head/$f" <<'PY'; then
 import sys
 base, head = (open(p).read().splitlines() for p in sys.argv[1:3])
@@ -85,7 +111,7 @@ PY
         fail=1
     fi
 done
-echo "$n CSV files compared byte for byte"
+echo "$n CSV files compared${FMU_TOLERANCE:+ (the FMU's within $FMU_TOLERANCE)}, the others byte for byte"
 ib=$(cat "$work/base/instructions")
 ih=$(cat "$work/head/instructions")
 python3 - "$ib" "$ih" "${INSTRUCTIONS_TOLERANCE:-0.02}" <<'PY' || fail=1
