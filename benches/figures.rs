@@ -3,9 +3,7 @@
 //! 1. one internal solver step, ns, in each stage (powered, transition, coast);
 //! 2. the whole example (25 s at Δt = 1 ms, T0 = 23 000 N) in-process, ms, and
 //!    through the CLI as a whole process, ms;
-//! 3. the FMU through a native importer (dlopen, `fmi2-import`): ns per
-//!    `fmi2DoStep` + `fmi2GetReal` of α, β, V at H = Δt = 1 ms, beside NullUnit
-//!    (a unit that does no work, on the same layer);
+//! 3. (and 6.) the FMU through a native importer: `benches/step.rs`;
 //! 4. the FMU through fmpy: µs per step of a raw `FMU2Slave` loop, beside
 //!    NullUnit (fmpy's floor), and `simulate_fmu` for the whole example;
 //! 5. accuracy per cost: max error of β and V against a very fine reference,
@@ -94,58 +92,6 @@ fn cli_process_ms() -> Option<f64> {
     Some(median(samples))
 }
 
-/// Figure 3: ns per doStep + getReal(3) through dlopen.
-fn native_fmu_ns(so: &Path, guid: &str, outputs: &[u32]) -> Option<f64> {
-    if !so.exists() {
-        return None;
-    }
-    let unit = fmi2_import::Fmu::load(so).unwrap();
-    let res = std::env::temp_dir().join(format!("rg-bench-res-{}", std::process::id()));
-    std::fs::create_dir_all(&res).unwrap();
-    std::fs::write(
-        res.join("aero.csv"),
-        rocket_guidance::model::EXAMPLE_AERO_CSV,
-    )
-    .unwrap();
-    std::fs::write(
-        res.join("mass.csv"),
-        rocket_guidance::model::EXAMPLE_MASS_CSV,
-    )
-    .unwrap();
-    let mut out = vec![0.0; outputs.len()];
-    let samples = (0..7)
-        .map(|_| {
-            let i = unit
-                .instantiate("bench", guid, Some(&fmi2_import::file_uri(&res)), false)
-                .unwrap();
-            assert_eq!(
-                i.initialize(0.0, None),
-                fmi_export::fmi2::types::fmi2Status::fmi2OK
-            );
-            let a = i.api();
-            let n = 25_000;
-            let t0 = Instant::now();
-            for k in 0..n {
-                // SAFETY: a live instance, arrays of the right length.
-                unsafe {
-                    (a.fmi2DoStep)(i.c, k as f64 * 1e-3, 1e-3, 1);
-                    (a.fmi2GetReal)(i.c, outputs.as_ptr(), outputs.len(), out.as_mut_ptr());
-                }
-                black_box(&out);
-            }
-            t0.elapsed().as_nanos() as f64 / n as f64
-        })
-        .collect();
-    Some(median(samples))
-}
-
-fn guid_of(xml: &Path) -> Option<String> {
-    let s = std::fs::read_to_string(xml).ok()?;
-    let i = s.find("guid=\"")? + 6;
-    Some(s[i..].split('"').next()?.to_string())
-}
-
-/// Max |Δβ|, |ΔV| of `run` against `reference` on the run's grid.
 fn errors(run: &Trajectory, reference: &Trajectory) -> (f64, f64) {
     let (mut eb, mut ev) = (0.0f64, 0.0f64);
     let mut j = 0;
@@ -166,7 +112,7 @@ fn errors(run: &Trajectory, reference: &Trajectory) -> (f64, f64) {
 
 fn main() {
     // `cargo bench` passes --bench; figure numbers after `--` choose figures
-    // (`cargo bench --bench figures -- 1 3`); none: all five.
+    // (`cargo bench --bench figures -- 1 4`); none: all four.
     let chosen: Vec<u32> = std::env::args()
         .skip(1)
         .filter_map(|a| a.parse().ok())
@@ -178,9 +124,6 @@ fn main() {
     }
     if want(2) {
         figure_2(&m);
-    }
-    if want(3) {
-        figure_3();
     }
     if want(4) {
         figure_4();
@@ -215,29 +158,6 @@ fn figure_2(m: &Arc<FlightModel>) {
         None => println!(
             "   CLI process: target/release/rocket-guidance not built (cargo build --release)"
         ),
-    }
-}
-
-fn figure_3() {
-    println!("== 3. the FMU through a native importer (dlopen), H = Δt = 1 ms");
-    let rel = root().join("target/release");
-    let g = guid_of(&root().join("modelDescription/RocketGuidance.xml"));
-    let n = guid_of(&root().join("modelDescription/NullUnit.xml"));
-    match (g, n) {
-        (Some(g), Some(n)) => {
-            let rg = native_fmu_ns(&rel.join("librocket_guidance_fmu.so"), &g, &[30, 31, 32]);
-            let nu = native_fmu_ns(&rel.join("libnull_fmu.so"), &n, &[2, 2, 2]);
-            if let (Some(rg), Some(nu)) = (rg, nu) {
-                println!("   RocketGuidance  doStep + getReal(alpha, beta, V) {rg:>7.0} ns");
-                println!(
-                    "   NullUnit        doStep + getReal(y, y, y)        {nu:>7.0} ns  (ratio {:.1}x)",
-                    rg / nu
-                );
-            } else {
-                println!("   cdylibs not built: run `cargo xtask fmu` first");
-            }
-        }
-        _ => println!("   modelDescription/ missing: run `cargo xtask fmu` first"),
     }
 }
 

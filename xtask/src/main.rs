@@ -6,8 +6,9 @@
 //!   `binaries/win64/<Unit>.dll`, see [`cross`]; `resources/`, `documentation/index.html`).
 //! * `model-description`: only regenerates `modelDescription/`.
 //! * `docs`: regenerates `docs/variables.md` (the units' variables, [`docs`]).
-//! * `bench`: `fmu`, the release CLI, then the benchmark figures
-//!   (`benches/figures.rs`).
+//! * `bench`: `fmu`, the release CLI, the unit of the commit before
+//!   `beta_hold` (in `target/bench-base`, the step's cost reference), then
+//!   the benchmark figures (`benches/figures.rs`, `benches/step.rs`).
 //! * `example`: `fmu`, then the paper's example through the packaged FMU (a
 //!   native importer: dlopen of the unpacked binary), written to
 //!   `results/fmu/T*.csv`, and compared with the CLI's `results/T*.csv`.
@@ -37,6 +38,7 @@ fn main() -> ExitCode {
         Some("example") => package::fmu(None).and_then(|ps| package::example(&ps[0])),
         Some("bench") => package::fmu(None)
             .and_then(|_| cargo(&["build", "--release", "--bin", "rocket-guidance"]))
+            .and_then(|_| package::bench_base())
             .and_then(|_| {
                 cargo(&[
                     "bench",
@@ -44,6 +46,15 @@ fn main() -> ExitCode {
                     "rocket-guidance-cli",
                     "--bench",
                     "figures",
+                ])
+            })
+            .and_then(|_| {
+                cargo(&[
+                    "bench",
+                    "--package",
+                    "rocket-guidance-cli",
+                    "--bench",
+                    "step",
                 ])
             }),
         _ => Err(error::TaskError::Usage(

@@ -355,3 +355,49 @@ pub fn example(fmu: &Path) -> Result<(), TaskError> {
     }
     Ok(())
 }
+
+/// The commit before `beta_hold` existed (its unit took one solver pass a
+/// step): `benches/step.rs` measures today's step against it. Keep in step
+/// with the bench's `BASE`.
+const BENCH_BASE: &str = "6f95302";
+
+/// Builds the unit of [`BENCH_BASE`] in its own worktree,
+/// `target/bench-base` (its cdylib in `target/bench-base/target/release`,
+/// its GUID in its committed `modelDescription/`).
+pub fn bench_base() -> Result<(), TaskError> {
+    let tree = target_dir().join("bench-base");
+    let mut git = std::process::Command::new("git");
+    if tree.join(".git").exists() {
+        git.arg("-C")
+            .arg(&tree)
+            .args(["checkout", "--quiet", "--detach", BENCH_BASE]);
+    } else {
+        git.args(["worktree", "add", "--detach"])
+            .arg(&tree)
+            .arg(BENCH_BASE);
+    }
+    crate::workspace::run(git, "git worktree of the bench's base")?;
+    let mut build = std::process::Command::new(std::env::var("CARGO").unwrap_or("cargo".into()));
+    build
+        .args([
+            "build",
+            "--quiet",
+            "--release",
+            "--package",
+            "rocket-guidance-fmu",
+        ])
+        .env("CARGO_TARGET_DIR", tree.join("target"))
+        .current_dir(&tree);
+    let st = build.status().map_err(|source| TaskError::Start {
+        what: "the bench's base unit".into(),
+        source,
+    })?;
+    if st.success() {
+        Ok(())
+    } else {
+        Err(TaskError::Failed {
+            what: "the bench's base unit".into(),
+            status: st,
+        })
+    }
+}
