@@ -88,8 +88,7 @@ fn do_step_and_get_real_allocate_nothing() {
     let a = i.api();
     let vrs = [vr::ALPHA, vr::BETA, vr::V];
     let mut out = [0.0; 3];
-    ALLOCATIONS.store(0, Ordering::SeqCst);
-    COUNTING.with(|c| c.set(true));
+    begin();
     for k in 0..25_000 {
         // SAFETY: a live instance, arrays of the right length.
         let (s1, s2) = unsafe {
@@ -100,9 +99,8 @@ fn do_step_and_get_real_allocate_nothing() {
         };
         assert!(s1 == fmi2OK && s2 == fmi2OK);
     }
-    COUNTING.with(|c| c.set(false));
     assert_eq!(
-        ALLOCATIONS.load(Ordering::SeqCst),
+        end(),
         0,
         "allocations during 25 000 fmi2DoStep + fmi2GetReal"
     );
@@ -156,8 +154,7 @@ fn fmi3_do_step_and_gets_allocate_nothing() {
     let mut out = [0.0; 4];
     let (mut n, mut st) = (0i32, 0i64);
     let (mut e, mut t, mut r, mut last) = (false, false, false, 0.0);
-    ALLOCATIONS.store(0, Ordering::SeqCst);
-    COUNTING.with(|c| c.set(true));
+    begin();
     for k in 0..25_000 {
         // SAFETY: a live instance, arrays and out-arguments of the right size.
         let s = unsafe {
@@ -179,12 +176,7 @@ fn fmi3_do_step_and_gets_allocate_nothing() {
         };
         assert!(s.iter().all(|s| *s == fmi3OK), "{s:?}");
     }
-    COUNTING.with(|c| c.set(false));
-    assert_eq!(
-        ALLOCATIONS.load(Ordering::SeqCst),
-        0,
-        "allocations during 25 000 fmi3DoStep + gets"
-    );
+    assert_eq!(end(), 0, "allocations during 25 000 fmi3DoStep + gets");
     assert!(out[1].is_finite() && st == 3 && n >= 1);
     // The counter has teeth here too: with the solver trace on, a step
     // allocates its message.
@@ -202,61 +194,216 @@ fn fmi3_do_step_and_gets_allocate_nothing() {
     unsafe { f3::fmi3FreeInstance::<G>(c) };
 }
 
-/// `beta_hold`'s look-ahead (read at every point, with its derivatives) and
-/// a closed loop's calls (the measured state and the loop on, the four
-/// inputs set before each step, 10 ms) allocate nothing over whole flights.
+/// `beta_hold`'s look-ahead (read at every point, with its derivatives)
+/// allocates nothing over a whole flight at 1 ms.
 #[test]
-fn the_look_ahead_and_the_loop_allocate_nothing() {
+fn the_look_ahead_allocates_nothing() {
+    fly_reading_beta_hold(false);
+}
+
+/// Nor do a closed loop's calls (the measured state and the loop on, the
+/// four inputs set before each step, 10 ms).
+#[test]
+fn the_closed_loop_allocates_nothing() {
+    fly_reading_beta_hold(true);
+}
+
+fn fly_reading_beta_hold(closed: bool) {
     use fmi_export::fmi2::types::fmi2Integer;
     let unit = Fmu::from_api(in_process!(rocket_guidance_fmu));
-    for closed in [false, true] {
-        let i = unit
-            .instantiate(
-                "alloc",
-                &common::guid(),
-                Some(&fmi2_import::file_uri(&common::resources())),
-                false,
-            )
-            .unwrap();
-        if closed {
-            let modes: [fmi2Integer; 2] = [2, 2];
+    let i = unit
+        .instantiate(
+            "alloc",
+            &common::guid(),
+            Some(&fmi2_import::file_uri(&common::resources())),
+            false,
+        )
+        .unwrap();
+    if closed {
+        let modes: [fmi2Integer; 2] = [2, 2];
+        assert_eq!(
+            i.set_integer(&[vr::STATE_SOURCE, vr::LINE_FEEDBACK], &modes),
+            fmi2OK
+        );
+    }
+    assert_eq!(i.initialize(0.0, None), fmi2OK);
+    let a = i.api();
+    let h = if closed { 1e-2 } else { 1e-3 };
+    let reads = [vr::X, vr::V, vr::BETA_HOLD, vr::GAMMA];
+    let inputs = [vr::X_IN, vr::V_IN, vr::DEVIATION_IN, vr::GAMMA_IN];
+    let (hold, orders) = ([vr::BETA_HOLD; 2], [1, 2]);
+    let (mut out, mut rates) = ([0.0; 4], [0.0; 2]);
+    begin();
+    for k in 0..(25.0 / h) as usize {
+        // SAFETY: a live instance, arrays of the right length.
+        let s = unsafe {
+            let g = (a.fmi2GetReal)(i.c, reads.as_ptr(), 4, out.as_mut_ptr());
+            let d = (a.fmi2GetRealOutputDerivatives)(
+                i.c,
+                hold.as_ptr(),
+                2,
+                orders.as_ptr(),
+                rates.as_mut_ptr(),
+            );
+            let set = [out[0], out[1], 1e-3, out[3]];
+            let p = (a.fmi2SetReal)(i.c, inputs.as_ptr(), 4, set.as_ptr());
+            [g, d, p, (a.fmi2DoStep)(i.c, k as f64 * h, h, 1)]
+        };
+        assert!(s.iter().all(|s| *s == fmi2OK), "{s:?} at step {k}");
+    }
+    assert_eq!(
+        end(),
+        0,
+        "allocations over a flight reading beta_hold, closed loop: {closed}"
+    );
+    assert!(out[2].is_finite() && rates[0].is_finite());
+}
+
+/// The counted region of each test above: [`begin`] to [`end`].
+const FLIGHTS: [&str; 4] = [
+    "do_step_and_get_real_allocate_nothing",
+    "fmi3_do_step_and_gets_allocate_nothing",
+    "the_look_ahead_allocates_nothing",
+    "the_closed_loop_allocates_nothing",
+];
+
+/// No step makes a system call: each test above runs again in a child
+/// process whose test thread, from [`begin`] to [`end`], may make none but
+/// `exit_group` (a seccomp filter that kills the process at any other);
+/// [`end`] reports and exits there. A failing assertion in a child shows as
+/// SIGSYS too (its panic writes): run the test alone to see it.
+#[cfg(target_os = "linux")]
+#[test]
+fn no_step_makes_a_system_call() {
+    use std::os::unix::process::ExitStatusExt;
+    for test in FLIGHTS {
+        let out = syscalls::child(test, "forbid");
+        assert_eq!(
+            out.status.code(),
+            Some(syscalls::FLOWN),
+            "{test}: {:?} (signal {:?}; {} = SIGSYS, a system call in a step)\n{}\n{}",
+            out.status,
+            out.status.signal(),
+            libc::SIGSYS,
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    // The filter has teeth: one system call where the steps are (getppid,
+    // which touches nothing) kills the child.
+    let out = syscalls::child(FLIGHTS[0], "probe");
+    assert_eq!(out.status.signal(), Some(libc::SIGSYS), "{:?}", out.status);
+}
+
+/// Starts counting this thread's allocations; in a child run of
+/// [`no_step_makes_a_system_call`], forbids the thread's system calls.
+fn begin() {
+    #[cfg(target_os = "linux")]
+    let child = syscalls::mode();
+    ALLOCATIONS.store(0, Ordering::SeqCst);
+    COUNTING.with(|c| c.set(true));
+    #[cfg(target_os = "linux")]
+    if let Some(probe) = child {
+        syscalls::forbid(probe);
+    }
+}
+
+/// Stops counting: the allocations since [`begin`]. In a child run, reports
+/// and exits here (the thread may make no other system call).
+fn end() -> u64 {
+    COUNTING.with(|c| c.set(false));
+    let n = ALLOCATIONS.load(Ordering::SeqCst);
+    #[cfg(target_os = "linux")]
+    syscalls::exit_if_forbidden(n);
+    n
+}
+
+/// The seccomp filter of [`no_step_makes_a_system_call`]'s children.
+#[cfg(target_os = "linux")]
+mod syscalls {
+    use std::cell::Cell;
+    use std::process::{Command, Output};
+
+    /// The child's mode: `forbid` (the flight under the filter) or `probe`
+    /// (the same, with one system call after the filter).
+    const CHILD: &str = "RG_NO_SYSCALL_CHILD";
+    /// A child's exit code when its flight ran under the filter to
+    /// [`super::end`] with no allocation (3: with some); not 0, which a
+    /// child that never got there would give.
+    pub const FLOWN: i32 = 77;
+
+    thread_local! {
+        static FORBIDDEN: Cell<bool> = const { Cell::new(false) };
+    }
+
+    /// This test binary running one test in a child process.
+    pub fn child(test: &str, mode: &str) -> Output {
+        Command::new(std::env::current_exe().unwrap())
+            .args([test, "--exact", "--nocapture", "--test-threads=1"])
+            .env(CHILD, mode)
+            .output()
+            .unwrap()
+    }
+
+    /// `Some(probe)` in a child run.
+    pub fn mode() -> Option<bool> {
+        std::env::var(CHILD).ok().map(|m| m == "probe")
+    }
+
+    /// From here on, any system call of this thread but `exit_group` kills
+    /// the process (SIGSYS); with `probe`, makes one.
+    pub fn forbid(probe: bool) {
+        #[cfg(target_arch = "x86_64")]
+        const ARCH: u32 = 0xC000_003E; // AUDIT_ARCH_X86_64
+        #[cfg(target_arch = "aarch64")]
+        const ARCH: u32 = 0xC000_00B7; // AUDIT_ARCH_AARCH64
+        // struct seccomp_data: the call's number at 0, the ABI at 4.
+        let (ld, jeq, ret) = (
+            (libc::BPF_LD | libc::BPF_W | libc::BPF_ABS) as u16,
+            (libc::BPF_JMP | libc::BPF_JEQ | libc::BPF_K) as u16,
+            (libc::BPF_RET | libc::BPF_K) as u16,
+        );
+        let f = |code, jt, jf, k| libc::sock_filter { code, jt, jf, k };
+        let filter = [
+            f(ld, 0, 0, 4),
+            f(jeq, 1, 0, ARCH),
+            f(ret, 0, 0, libc::SECCOMP_RET_KILL_PROCESS),
+            f(ld, 0, 0, 0),
+            f(jeq, 1, 0, libc::SYS_exit_group as u32),
+            f(ret, 0, 0, libc::SECCOMP_RET_KILL_PROCESS),
+            f(ret, 0, 0, libc::SECCOMP_RET_ALLOW),
+        ];
+        let prog = libc::sock_fprog {
+            len: filter.len() as u16,
+            filter: filter.as_ptr().cast_mut(),
+        };
+        // SAFETY: prctl with its documented arguments; the filter outlives
+        // the call (the kernel copies it).
+        unsafe {
+            assert_eq!(libc::prctl(libc::PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0), 0);
             assert_eq!(
-                i.set_integer(&[vr::STATE_SOURCE, vr::LINE_FEEDBACK], &modes),
-                fmi2OK
+                libc::prctl(
+                    libc::PR_SET_SECCOMP,
+                    libc::SECCOMP_MODE_FILTER,
+                    &raw const prog
+                ),
+                0,
+                "seccomp filter refused"
             );
         }
-        assert_eq!(i.initialize(0.0, None), fmi2OK);
-        let a = i.api();
-        let h = if closed { 1e-2 } else { 1e-3 };
-        let reads = [vr::X, vr::V, vr::BETA_HOLD, vr::GAMMA];
-        let inputs = [vr::X_IN, vr::V_IN, vr::DEVIATION_IN, vr::GAMMA_IN];
-        let (hold, orders) = ([vr::BETA_HOLD; 2], [1, 2]);
-        let (mut out, mut rates) = ([0.0; 4], [0.0; 2]);
-        ALLOCATIONS.store(0, Ordering::SeqCst);
-        COUNTING.with(|c| c.set(true));
-        for k in 0..(25.0 / h) as usize {
-            // SAFETY: a live instance, arrays of the right length.
-            let s = unsafe {
-                let g = (a.fmi2GetReal)(i.c, reads.as_ptr(), 4, out.as_mut_ptr());
-                let d = (a.fmi2GetRealOutputDerivatives)(
-                    i.c,
-                    hold.as_ptr(),
-                    2,
-                    orders.as_ptr(),
-                    rates.as_mut_ptr(),
-                );
-                let set = [out[0], out[1], 1e-3, out[3]];
-                let p = (a.fmi2SetReal)(i.c, inputs.as_ptr(), 4, set.as_ptr());
-                [g, d, p, (a.fmi2DoStep)(i.c, k as f64 * h, h, 1)]
-            };
-            assert!(s.iter().all(|s| *s == fmi2OK), "{s:?} at step {k}");
+        FORBIDDEN.with(|c| c.set(true));
+        if probe {
+            // SAFETY: no arguments, no memory.
+            unsafe { libc::getppid() };
         }
-        COUNTING.with(|c| c.set(false));
-        assert_eq!(
-            ALLOCATIONS.load(Ordering::SeqCst),
-            0,
-            "allocations over a flight reading beta_hold, closed loop: {closed}"
-        );
-        assert!(out[2].is_finite() && rates[0].is_finite());
+    }
+
+    /// In a child run, the exit, its code the report ([`FLOWN`]): the one
+    /// system call allowed.
+    pub fn exit_if_forbidden(allocations: u64) {
+        if FORBIDDEN.with(Cell::get) {
+            // SAFETY: exit_group, ending the process here.
+            unsafe { libc::_exit(if allocations == 0 { FLOWN } else { 3 }) };
+        }
     }
 }
