@@ -25,8 +25,11 @@ pub struct Envelope {
 /// carries sin α and cos α; 3: the models' part in postcard's encoding, the
 /// atmosphere as its enumeration, no resources folder; 6: the aerodynamic
 /// table's FMI 3.0 arrays in the models' part; 7: the solver's part its own
-/// versioned struct, `rocket_guidance::guidance::SavedState`).
-pub const SNAPSHOT_VERSION: u32 = 7;
+/// versioned struct, `rocket_guidance::guidance::SavedState`; 8:
+/// RocketGuidance's run carries its clock, the step `beta_hold` assumes and
+/// whether `beta_hold` was asked for, for the anchor rule and the lazy
+/// look-ahead).
+pub const SNAPSHOT_VERSION: u32 = 8;
 
 /// Serializes a snapshot: a self-describing envelope (`magic`, format
 /// version, model identifier, GUID, machine state, times), the model's bytes,
