@@ -407,16 +407,88 @@ fn figure_6(rg: &Unit, res: &Path) {
         }
         let mut order: Vec<usize> = (0..n).collect();
         order.sort_by(|a, b| per_step[*b].total_cmp(&per_step[*a]));
-        let worst: Vec<String> = order[..8]
-            .iter()
-            .map(|k| format!("{:.3} s {:.0}", *k as f64 * h, per_step[*k]))
-            .collect();
-        println!("     slowest steps by median: {}", worst.join(", "));
+        let what = events(&model, h, n);
+        println!("     slowest steps by median, and what happens in them:");
+        for k in &order[..8] {
+            println!(
+                "       {:>6.3} s {:>6.0} ns = {:.2}x p50  {}",
+                *k as f64 * h,
+                per_step[*k],
+                per_step[*k] / q[0],
+                what[*k]
+            );
+        }
         histograms.push((label, all));
     }
     let path = root().join("docs/perf/latency.png");
     plot(&histograms, &path);
     println!("   histogram: {}", path.display());
+}
+
+/// What happens in each step of the example flown at `h` by the library's
+/// solver in-process (the feed-forward flight: the closed loop's differs by
+/// millimetres): the startup of the backward differences (eq. 16, steps 1
+/// and 2), the fixed point's iterations when more than one, the breakpoints
+/// of the thrust and the mass table's knots stepped from, the Mach-table
+/// knots crossed (the interval search's hint moves) and the atmosphere's
+/// 1-km density bands crossed.
+fn events(model: &rocket_guidance::model::FlightModel, h: f64, n: usize) -> Vec<String> {
+    use rocket_guidance::guidance::{Guidance, SolverOptions};
+    let knots: Vec<f64> = rocket_guidance::model::EXAMPLE_AERO_CSV
+        .lines()
+        .filter_map(|l| l.split(',').next()?.trim().parse().ok())
+        .collect();
+    let mass_knots: Vec<f64> = rocket_guidance::model::EXAMPLE_MASS_CSV
+        .lines()
+        .filter_map(|l| l.split(',').next()?.trim().parse().ok())
+        .collect();
+    let [tail_off, burn_out] = model.vehicle.breakpoints();
+    let mut g = Guidance::new(Arc::new(model.clone()), SolverOptions::default()).unwrap();
+    (0..n)
+        .map(|k| {
+            let before = *g.current();
+            let mut internal = 0;
+            let mut iterations = 0;
+            let _ = g.step_to((k + 1) as f64 * h, |s| {
+                internal += 1;
+                iterations += s.iterations;
+            });
+            let after = g.current();
+            let mut e = Vec::new();
+            if k < 2 {
+                e.push("the differences' startup".to_string());
+            }
+            if iterations > internal {
+                e.push(format!(
+                    "{iterations} fixed-point iterations in {internal} steps"
+                ));
+            }
+            // A step that starts on a time (or passes it) looks up past it.
+            let from = |t: f64| before.t <= t && t < after.t;
+            for (name, t) in [("tail-off", tail_off), ("burn-out", burn_out)] {
+                if from(t) {
+                    e.push(format!("the {name} at {t} s"));
+                }
+            }
+            for t in mass_knots.iter().filter(|t| from(**t)) {
+                e.push(format!("mass-table knot {t} s"));
+            }
+            for m in knots
+                .iter()
+                .filter(|m| (before.mach - **m).signum() != (after.mach - **m).signum())
+            {
+                e.push(format!("Mach knot {m}"));
+            }
+            if (before.h / 1000.0).floor() != (after.h / 1000.0).floor() {
+                e.push(format!("density band {} km", (after.h / 1000.0).floor()));
+            }
+            if e.is_empty() {
+                "-".to_string()
+            } else {
+                e.join(", ")
+            }
+        })
+        .collect()
 }
 
 /// The histograms of the step times (log count against ns), one panel per
