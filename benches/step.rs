@@ -387,8 +387,9 @@ fn figure_6(rg: &Unit, res: &Path) {
             .map(|k| median(flights.iter().map(|f| f[k]).collect()))
             .collect();
         let q = summary("   each step's median over the 40 flights", &per_step);
-        // The step that contains t (the step from k·h to (k+1)·h).
-        let step_of = |t: f64| ((t / h).ceil() as usize).saturating_sub(1).min(n - 1);
+        // The step that starts at t (from k·h to (k+1)·h, k·h = t to
+        // rounding): the first one past a breakpoint.
+        let step_of = |t: f64| ((t / h + 1e-6).floor() as usize).min(n - 1);
         let named = [
             ("the first step", 0),
             ("the tail-off's start", step_of(tail_off)),
