@@ -16,8 +16,8 @@
 # downrange, pathDistance) is compared on the base's columns, by name, each
 # cell byte for byte, and the added columns are listed.
 # FMU_TOLERANCE (a fraction; default: none, byte for byte): the FMU CSVs
-# (./fmu/) compared cell by cell within it of each column's largest
-# magnitude, each file's largest deviation printed (a change that moves the
+# (./fmu/) compared cell by cell, on the base's columns by name, within it
+# of each column's largest magnitude, each file's largest deviation printed (a change that moves the
 # FMUs' last bits on purpose, such as the anchor rule of the step's time).
 # Compared within 2 % (or INSTRUCTIONS_TOLERANCE, a fraction, when a change
 # adds work on purpose): the instructions of one 25-s run of the example
@@ -72,16 +72,19 @@ for f in $files; do
 import sys
 base, head = (open(p).read().splitlines() for p in sys.argv[1:3])
 tol = float(sys.argv[3])
-if len(base) != len(head) or base[0] != head[0]:
+bh, hh = base[0].split(","), head[0].split(",")
+if len(base) != len(head) or not set(bh) <= set(hh):
     sys.exit(1)
 rows = [[list(map(float, l.split(","))) for l in f[1:]] for f in (base, head)]
 worst = (0.0, "")
-for j, name in enumerate(base[0].split(",")):
+for j, name in enumerate(bh):
+    k = hh.index(name)
     scale = max(abs(r[j]) for r in rows[0]) or 1.0
-    d = max(abs(a[j] - b[j]) for a, b in zip(*rows)) / scale
+    d = max(abs(a[j] - b[k]) for a, b in zip(*rows)) / scale
     if d > worst[0]:
         worst = (d, name)
-print(f"within {tol:g}: {sys.argv[1].split('/base/')[-1]}: largest deviation {worst[0]:.2e} of the column's range ({worst[1] or 'none'})")
+added = ",".join(c for c in hh if c not in bh)
+print(f"within {tol:g}: {sys.argv[1].split('/base/')[-1]}: largest deviation {worst[0]:.2e} of the column's range ({worst[1] or 'none'})" + (f" (added: {added})" if added else ""))
 sys.exit(0 if worst[0] <= tol else 1)
 PY
             echo "DIFFERENT: $f"
@@ -111,7 +114,7 @@ PY
         fail=1
     fi
 done
-echo "$n CSV files compared${FMU_TOLERANCE:+ (the FMU's within $FMU_TOLERANCE)}, the others byte for byte"
+echo "$n CSV files compared${FMU_TOLERANCE:+ (the FMU CSVs within $FMU_TOLERANCE)}, the others byte for byte"
 ib=$(cat "$work/base/instructions")
 ih=$(cat "$work/head/instructions")
 python3 - "$ib" "$ih" "${INSTRUCTIONS_TOLERANCE:-0.02}" <<'PY' || fail=1
