@@ -16,7 +16,11 @@ impl Log for Quiet {
 
 /// A unit on the bundled tables, initialized at t = 0 in the given modes.
 fn unit(source: StateSource, loop_on: bool) -> RocketGuidance {
-    let dir = std::env::temp_dir().join(format!("rg lookahead {}", std::process::id()));
+    // A folder per call: the tests run in parallel threads of one process,
+    // and one writing the tables while another reads them is a race.
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!("rg lookahead {} {n}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     for (name, text) in bundled_tables() {
         std::fs::write(dir.join(name), text).unwrap();
