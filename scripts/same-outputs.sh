@@ -26,6 +26,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 here="$(pwd)"
 base="${1:-ebd86ab}"
+# Resolved here: in the base tree, HEAD would be that tree's own.
+base="$(git rev-parse --verify "$base^{commit}")"
 work="$here/target/same-outputs"
 tree="$work/base-tree"
 mkdir -p "$work"
