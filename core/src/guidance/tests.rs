@@ -155,6 +155,28 @@ fn looking_ahead_equals_stepping() {
     assert!(imp.mean(0.0) > 0.0);
 }
 
+/// `clone_from` into a solver of another model takes the source's model
+/// and state: the two then fly the same points.
+#[test]
+fn clone_from_takes_the_sources_model_and_state() {
+    let a = Guidance::new(
+        Arc::new(FlightModel::paper_example(23_000.0).unwrap()),
+        SolverOptions::default(),
+    )
+    .unwrap();
+    let mut b = Guidance::new(
+        Arc::new(FlightModel::paper_example(50_000.0).unwrap()),
+        SolverOptions::default(),
+    )
+    .unwrap();
+    b.clone_from(&a);
+    assert!(Arc::ptr_eq(b.model(), a.model()));
+    let mut a = a;
+    a.step_to(0.5, |_| {}).unwrap();
+    b.step_to(0.5, |_| {}).unwrap();
+    assert_eq!(a.state, b.state);
+}
+
 /// [`Guidance::output_rates`] against central differences of the
 /// solver's own points at 1 ms on the example's curved path, with the
 /// loop closed on a measured deviation of 0.2 m (its share of γ, κ and

@@ -32,6 +32,7 @@ mod modes;
 mod variables;
 
 use fmi_unit::{Log, Model, Status, StepOutcome};
+pub use modes::{LineFeedbackMode, StateSource};
 pub use rocket_fmu_common::bundled_tables;
 use rocket_fmu_common::{Rocket, RocketError, SavedTables, Tables, decode, encode};
 use rocket_guidance::error::{InvalidParameter, ParameterValue};
@@ -43,7 +44,6 @@ use std::cell::{Cell, RefCell};
 use std::path::Path;
 use std::sync::Arc;
 use variables::DECLARED;
-pub use modes::{LineFeedbackMode, StateSource};
 pub use variables::{INFO, vr};
 
 /// The loop's settings and inputs.
@@ -202,6 +202,17 @@ struct Settings {
     feedback: Feedback,
 }
 
+impl Settings {
+    /// The step `beta_hold` assumes after a step of size `h`.
+    fn hold_step_or(&self, h: f64) -> f64 {
+        if self.hold_step > 0.0 {
+            self.hold_step
+        } else {
+            h
+        }
+    }
+}
+
 /// One RocketGuidance instance. (The resources folder is the instance's,
 /// not part of this state: it comes with each initialization.)
 #[derive(Debug, Clone)]
@@ -309,19 +320,10 @@ impl RocketGuidance {
             time: start_time,
             // Before the first step its size is unknown: holdStep, or the
             // default experiment's step.
-            next_h: self.hold_step_or(INFO.default_experiment.2),
+            next_h: self.settings.hold_step_or(INFO.default_experiment.2),
             ahead: Cell::new(None),
             look_aheads: Cell::new(0),
         })
-    }
-
-    /// The step `beta_hold` assumes after a step of size `h`.
-    fn hold_step_or(&self, h: f64) -> f64 {
-        if self.settings.hold_step > 0.0 {
-            self.settings.hold_step
-        } else {
-            h
-        }
     }
 
     /// `beta_hold`: the look-ahead's value (computed now if nobody asked
@@ -608,11 +610,7 @@ impl Model for RocketGuidance {
                 };
                 run.hold.record(&impulse);
                 run.time = t + h;
-                run.next_h = if self.settings.hold_step > 0.0 {
-                    self.settings.hold_step
-                } else {
-                    h
-                };
+                run.next_h = self.settings.hold_step_or(h);
                 StepOutcome::Done
             }
             Err(e) => {

@@ -148,3 +148,61 @@ fn a_restored_unit_continues_like_the_original() {
         );
     }
 }
+
+/// A unit at the experiment's start `start` (internal state, loop off),
+/// stepped `n` times by `h` on its clock, beta_hold read at every point.
+fn held_from(start: f64, hold_step: f64, n: usize, h: f64) -> (RocketGuidance, Vec<f64>) {
+    let mut g = unit(StateSource::Internal, false);
+    g.settings.hold_step = hold_step;
+    // Initialized again at `start` with the same tables.
+    let dir = std::env::temp_dir().join(format!("rg lookahead start {}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (name, text) in bundled_tables() {
+        let p = dir.join(name);
+        if !p.exists() {
+            std::fs::write(p, text).unwrap();
+        }
+    }
+    g.exit_initialization(start, Some(&dir), &Quiet).unwrap();
+    let mut held = Vec::new();
+    for _ in 0..n {
+        held.push(g.get_real(vr::BETA_HOLD));
+        let t = g.run.as_ref().unwrap().time;
+        assert_eq!(g.do_step(t, h, &Quiet), StepOutcome::Done);
+    }
+    (g, held)
+}
+
+/// beta_hold looks one step ahead in the solver's time whatever the
+/// experiment's start time: a unit started at 2 s holds what one started
+/// at 0 holds, to the rounding of the clock's larger numbers.
+#[test]
+fn the_look_ahead_is_in_solver_time() {
+    let (_, at_zero) = held_from(0.0, 0.0, 100, 1e-3);
+    let (g, at_two) = held_from(2.0, 0.0, 100, 1e-3);
+    for (k, (a, b)) in at_zero.iter().zip(&at_two).enumerate() {
+        assert!((a - b).abs() <= 1e-10 * a.abs(), "point {k}: {a} {b}");
+    }
+    assert_eq!(g.look_aheads(), 100);
+}
+
+/// holdStep sets the step beta_hold assumes: holdStep = h is the same as
+/// none (the last step's size), holdStep = 2h another value.
+#[test]
+fn hold_step_is_the_step_beta_hold_assumes() {
+    let h = 1e-3;
+    let (_, none) = held_from(0.0, 0.0, 5, h);
+    let (_, same) = held_from(0.0, h, 5, h);
+    let (_, double) = held_from(0.0, 2.0 * h, 5, h);
+    // At the first point the last step is unknown: the default
+    // experiment's step, 1 ms, is h.
+    assert_eq!(none, same);
+    for k in 0..5 {
+        assert!(
+            (double[k] - none[k]).abs() > 1e-9,
+            "point {k}: {} {}",
+            double[k],
+            none[k]
+        );
+    }
+}
