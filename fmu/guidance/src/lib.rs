@@ -85,6 +85,9 @@ struct Run {
     /// The look-ahead passes computed so far (a diagnostic:
     /// [`RocketGuidance::look_aheads`]).
     look_aheads: Cell<u64>,
+    /// The solver passes so far, look-aheads and steps' own
+    /// ([`RocketGuidance::solver_passes`]).
+    passes: Cell<u64>,
 }
 
 impl Clone for Run {
@@ -102,6 +105,7 @@ impl Clone for Run {
             ahead: self.ahead.clone(),
             spare: self.spare.clone(),
             look_aheads: self.look_aheads.clone(),
+            passes: self.passes.clone(),
         }
     }
 }
@@ -123,6 +127,7 @@ struct RunCheckpoint {
     next_h: f64,
     ahead: Option<Ahead>,
     look_aheads: u64,
+    passes: u64,
 }
 
 /// `beta_hold` at the current point, from the solver's look-ahead.
@@ -164,6 +169,7 @@ impl Run {
             return a;
         }
         self.look_aheads.set(self.look_aheads.get() + 1);
+        self.passes.set(self.passes.get() + 1);
         let now = self.solver.current();
         let mut into = self.spare.borrow_mut();
         (**into).clone_from(&self.solver);
@@ -257,6 +263,14 @@ impl RocketGuidance {
         self.run.as_ref().map_or(0, |r| r.look_aheads.get())
     }
 
+    /// How many solver passes the unit has computed since initialization
+    /// (or since its state was restored from bytes): the look-aheads and
+    /// the steps that did not reuse one (a diagnostic: one a step on the
+    /// grid, [`Run::ahead`]).
+    pub fn solver_passes(&self) -> u64 {
+        self.run.as_ref().map_or(0, |r| r.passes.get())
+    }
+
     /// The solver on the parameters and the given tables.
     fn new_solver(&self, tables: &Tables) -> Result<Guidance, RocketError> {
         let rocket = &self.settings.rocket;
@@ -323,6 +337,7 @@ impl RocketGuidance {
             next_h: self.settings.hold_step_or(INFO.default_experiment.2),
             ahead: Cell::new(None),
             look_aheads: Cell::new(0),
+            passes: Cell::new(0),
         })
     }
 
@@ -583,6 +598,7 @@ impl Model for RocketGuidance {
                 (Ok(()), a.impulse, Some(a.value))
             }
             asked => {
+                run.passes.set(run.passes.get() + 1);
                 let (r, impulse) = fly(&mut run.solver, target);
                 (r, impulse, asked.map(|a| a.value))
             }
@@ -651,6 +667,7 @@ impl Model for RocketGuidance {
                 next_h: r.next_h,
                 ahead,
                 look_aheads: r.look_aheads.get(),
+                passes: r.passes.get(),
             }
         }))
     }
@@ -675,6 +692,7 @@ impl Model for RocketGuidance {
         run.next_h = c.next_h;
         run.ahead.set(c.ahead);
         run.look_aheads.set(c.look_aheads);
+        run.passes.set(c.passes);
     }
 
     fn to_bytes(&self) -> Vec<u8> {
@@ -722,6 +740,7 @@ impl Model for RocketGuidance {
                 // same numbers), if it was asked for.
                 ahead: Cell::new(None),
                 look_aheads: Cell::new(0),
+                passes: Cell::new(0),
             };
             if r.asked {
                 run.ahead();

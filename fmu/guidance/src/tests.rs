@@ -70,27 +70,26 @@ fn fly(g: &mut RocketGuidance, n: usize, h: f64, read: bool) -> Vec<f64> {
 
 /// On the grid the look-ahead assumes, with the internal state and the
 /// loop off: no look-ahead at all when nothing reads beta_hold, one a
-/// step when it is read (and the next step reuses it: otherwise the count
-/// would not tell); with the measured state or the loop on, one a step
-/// whether it is read or not (the hold's bookkeeping needs the value the
-/// master held, from the point before the measurement moves the start).
+/// step when it is read, and the next step reuses it: one solver pass a
+/// step either way; with the measured state or the loop on, one look-ahead
+/// a step whether it is read or not (the hold's bookkeeping needs the value
+/// the master held, from the point before the measurement moves the
+/// start), and the step's own pass: two.
 #[test]
 fn a_step_on_the_grid_costs_one_solver_pass() {
     let n = 200;
-    for (source, loop_on, read, expected) in [
-        (StateSource::Internal, false, false, 0),
-        (StateSource::Internal, false, true, n),
-        (StateSource::Measured, false, false, n),
-        (StateSource::Internal, true, false, n),
-        (StateSource::Measured, true, true, n),
+    for (source, loop_on, read, look_aheads, passes) in [
+        (StateSource::Internal, false, false, 0, n),
+        (StateSource::Internal, false, true, n, n),
+        (StateSource::Measured, false, false, n, 2 * n),
+        (StateSource::Internal, true, false, n, 2 * n),
+        (StateSource::Measured, true, true, n, 2 * n),
     ] {
         let mut g = unit(source, loop_on);
         fly(&mut g, n as usize, 1e-3, read);
-        assert_eq!(
-            g.look_aheads(),
-            expected,
-            "{source:?}, loop {loop_on}, read {read}"
-        );
+        let what = format!("{source:?}, loop {loop_on}, read {read}");
+        assert_eq!(g.look_aheads(), look_aheads, "{what}");
+        assert_eq!(g.solver_passes(), passes, "{what}");
     }
 }
 
