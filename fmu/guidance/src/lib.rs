@@ -258,7 +258,7 @@ impl RocketGuidance {
     /// How many look-ahead passes for `beta_hold` the unit has computed
     /// since initialization (or since its state was restored from bytes):
     /// a diagnostic of the cost, a solver pass each; none on the grid when
-    /// nothing reads `beta_hold` ([`Run::ahead`]).
+    /// nothing reads `beta_hold`.
     pub fn look_aheads(&self) -> u64 {
         self.run.as_ref().map_or(0, |r| r.look_aheads.get())
     }
@@ -266,7 +266,7 @@ impl RocketGuidance {
     /// How many solver passes the unit has computed since initialization
     /// (or since its state was restored from bytes): the look-aheads and
     /// the steps that did not reuse one (a diagnostic: one a step on the
-    /// grid, [`Run::ahead`]).
+    /// grid).
     pub fn solver_passes(&self) -> u64 {
         self.run.as_ref().map_or(0, |r| r.passes.get())
     }
