@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{e5c57ae0-0215-f1fa-7d1e-bc0dad56d652}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{0ea6bcc3-12c3-4764-1f4f-0fab5f2f7999}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -38,6 +38,9 @@
     <Unit name="rad/m">
       <BaseUnit m="-1" rad="1"/>
       <DisplayUnit name="deg/km" factor="57295.77951308232"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>

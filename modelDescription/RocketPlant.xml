@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketPlant" guid="{e253e564-1ae7-dfce-33d1-852bcc23a4d1}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketPlant" guid="{cd687e3d-0dba-63aa-eda9-ee791c4139e6}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -38,6 +38,9 @@
     <Unit name="rad/m">
       <BaseUnit m="-1" rad="1"/>
       <DisplayUnit name="deg/km" factor="57295.77951308232"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -169,74 +172,138 @@
       <Real start="1.0"/>
     </ScalarVariable>
     <!-- index 29 -->
+    <ScalarVariable name="thrustScale" valueReference="60" description="Motor-to-motor thrust factor (&gt;= 0; 1 = nominal), multiplying thrustFactor: a dispersion&apos;s" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="servoFrequency" valueReference="61" description="Natural frequency of the canard servo, a second-order lag from the command beta to the deflection flown (&gt;= 0; 0 = ideal: the deflection is the command)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="servoDamping" valueReference="62" description="Damping ratio of the canard servo (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.7"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="servoRateLimit" valueReference="63" description="Largest deflection rate of the canard servo (&gt;= 0; 0 = none; needs servoFrequency &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="canardLimit" valueReference="64" description="Largest canard deflection, either side (&gt;= 0; 0 = none): the command is clipped there and the deflection stops there" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="gammaError0" valueReference="65" description="Launch error: the flight-path angle at t = 0 minus the path&apos;s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="pitchError0" valueReference="66" description="Launch error: the pitch attitude at t = 0 minus the law&apos;s (the path&apos;s angle plus its trimmed incidence)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="tipOffRate" valueReference="67" description="Launch error: the pitch rate at t = 0 added to q0 (tip-off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="thrustAngle" valueReference="68" description="Thrust misalignment in the plane of flight, positive towards the body&apos;s upper side (|thrustAngle| &lt; 90 deg): a nose-down moment nozzleArm T sin(thrustAngle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="nozzleArm" valueReference="69" description="Distance of the nozzle aft of the centre of mass, the misaligned thrust&apos;s arm" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="windTable" valueReference="204" description="Wind profile CSV (header h,w_x,w_z: altitude in m, strictly increasing, at least 4 rows; the wind&apos;s horizontal component along the downrange direction and its vertical one, m/s, positive downrange and upward; splined in h, the end rows held beyond), or empty for still air: a path, absolute or relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="w_x" valueReference="70" description="Wind added to windTable&apos;s, horizontal component along the downrange direction (gusts, turbulence from another unit): held over each communication step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="w_z" valueReference="71" description="Wind added to windTable&apos;s, vertical component (positive upward): held over each communication step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
     <ScalarVariable name="beta" valueReference="20" description="Canard deflection: held constant over each communication step, or, with its first and second derivatives set (FMI 2.0&apos;s input derivatives), the polynomial they give over that step; with FMI 3.0&apos;s intermediate update, also set at each internal substep" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 43 -->
     <ScalarVariable name="x" valueReference="30" description="Distance along the commanded path of the foot of the normal from the rocket (= pathDistance; the guidance&apos;s x_in)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 31 -->
-    <ScalarVariable name="V" valueReference="31" description="Speed" causality="output" variability="continuous" initial="calculated">
+    <!-- index 44 -->
+    <ScalarVariable name="V" valueReference="31" description="Ground speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 45 -->
     <ScalarVariable name="h" valueReference="32" description="Altitude" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 33 -->
-    <ScalarVariable name="gamma" valueReference="33" description="Flight-path angle above the horizontal" causality="output" variability="continuous" initial="calculated">
+    <!-- index 46 -->
+    <ScalarVariable name="gamma" valueReference="33" description="Ground flight-path angle above the horizontal" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="alpha" valueReference="34" description="Incidence: pitch attitude minus flight-path angle" causality="output" variability="continuous" initial="calculated">
+    <!-- index 47 -->
+    <ScalarVariable name="alpha" valueReference="34" description="Incidence to the air: pitch attitude minus the air-relative flight-path angle (minus gamma in still air)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 48 -->
     <ScalarVariable name="q" valueReference="35" description="Pitch rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 49 -->
     <ScalarVariable name="deviation" valueReference="36" description="Signed normal distance from the commanded path, positive to the left of the direction of flight (above a climbing path)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 50 -->
     <ScalarVariable name="pathDistance" valueReference="37" description="Arc length along the commanded path of the foot of the normal from the rocket" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 51 -->
     <ScalarVariable name="downrange" valueReference="38" description="Horizontal distance from the start of the path" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 39 -->
-    <ScalarVariable name="mach" valueReference="39" description="Mach number: speed over the speed of sound at the altitude, in the atmosphere model" causality="output" variability="continuous" initial="calculated">
+    <!-- index 52 -->
+    <ScalarVariable name="mach" valueReference="39" description="Mach number: airspeed over the speed of sound at the altitude, in the atmosphere model" causality="output" variability="continuous" initial="calculated">
       <Real/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="airspeed" valueReference="80" description="Airspeed: the speed relative to the air (V in still air)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="beta_actual" valueReference="81" description="Canard deflection flown: the servo&apos;s output (the command beta, clipped at canardLimit, with an ideal servo)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

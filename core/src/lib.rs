@@ -49,5 +49,6 @@ pub mod plant;
 pub mod spline;
 pub mod tables;
 pub mod vehicle;
+pub mod wind;
 
 pub use error::{GuidanceError, InvalidParameter, UnknownParameter};

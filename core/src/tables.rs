@@ -1,4 +1,4 @@
-//! Loading and validating the two input tables.
+//! Loading and validating the input tables.
 //!
 //! * The **aerodynamic table**: header exactly `mach,CD0,kD,CDfd,CLa,CLb,Cma,Cmb,Cmq`;
 //!   one row per Mach number, coefficients per radian, moments about the fixed
@@ -9,6 +9,10 @@
 //! * The **path table**: header exactly `s,theta`; arc length from the start
 //!   of the path (m, the first row at s = 0) and the path angle above the
 //!   horizontal (rad, −π/2 < θ < π/2); see [`crate::path`].
+//! * The **wind table**: header exactly `h,w_x,w_z`; altitude (m) and the
+//!   wind's horizontal component along the downrange direction and its
+//!   vertical component (m/s, positive downrange and upward); see
+//!   [`crate::wind`].
 //!
 //! Lines whose first character is `#` are comments; blank lines are skipped;
 //! cells may be padded with spaces; CRLF line ends and a UTF-8 byte-order mark
@@ -34,6 +38,8 @@ pub const AERO_HEADER: [&str; 9] = [
 pub const MASS_HEADER: [&str; 3] = ["t", "J", "xi"];
 /// Column names of the path table, in order.
 pub const PATH_HEADER: [&str; 2] = ["s", "theta"];
+/// Column names of the wind table, in order.
+pub const WIND_HEADER: [&str; 3] = ["h", "w_x", "w_z"];
 /// Fewest data rows a table may have (a not-a-knot spline needs four).
 pub const MIN_ROWS: usize = 4;
 /// Largest table file accepted, bytes.
@@ -164,6 +170,27 @@ fn path_rules(table: &PathTable, line: impl Fn(usize) -> Option<u64>) -> Result<
         ));
     }
     Ok(())
+}
+
+/// A wind profile, columns [`WIND_HEADER`].
+pub type WindTable = Table<3>;
+
+/// Parses a wind table from text; `source` names it in errors. Its rules
+/// are every table's: finite cells, altitude strictly increasing, at least
+/// [`MIN_ROWS`] rows.
+pub fn parse_wind(text: &str, source: &str) -> Result<WindTable, TableError> {
+    Ok(parse(text, source, &WIND_HEADER)?.table)
+}
+
+/// Checks a wind table that did not come from a file: the same rules as
+/// [`parse_wind`].
+pub fn check_wind(table: &WindTable) -> Result<(), TableError> {
+    validate(table, None, &WIND_HEADER)
+}
+
+/// Reads and parses a wind table file.
+pub fn load_wind(path: &Path) -> Result<WindTable, TableError> {
+    parse_wind(&read(path)?, &path.display().to_string())
 }
 
 /// Reads and parses a path table file.

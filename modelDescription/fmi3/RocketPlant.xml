@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RocketPlant" instantiationToken="{e253e564-1ae7-dfce-33d1-852bcc23a4d1}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RocketPlant" instantiationToken="{cd687e3d-0dba-63aa-eda9-ee791c4139e6}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RocketPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -38,6 +38,9 @@
     <Unit name="rad/m">
       <BaseUnit m="-1" rad="1"/>
       <DisplayUnit name="deg/km" factor="57295.77951308232"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -89,17 +92,34 @@
       <Start value=""/>
     </String>
     <Float64 name="thrustFactor" valueReference="16" description="Multiplicative thrust error of the real rocket (&gt;= 0; 1 = nominal)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="thrustScale" valueReference="60" description="Motor-to-motor thrust factor (&gt;= 0; 1 = nominal), multiplying thrustFactor: a dispersion&apos;s" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
+    <Float64 name="servoFrequency" valueReference="61" description="Natural frequency of the canard servo, a second-order lag from the command beta to the deflection flown (&gt;= 0; 0 = ideal: the deflection is the command)" causality="parameter" variability="fixed" initial="exact" unit="Hz" start="0.0"/>
+    <Float64 name="servoDamping" valueReference="62" description="Damping ratio of the canard servo (&gt; 0)" causality="parameter" variability="fixed" initial="exact" start="0.7"/>
+    <Float64 name="servoRateLimit" valueReference="63" description="Largest deflection rate of the canard servo (&gt;= 0; 0 = none; needs servoFrequency &gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="canardLimit" valueReference="64" description="Largest canard deflection, either side (&gt;= 0; 0 = none): the command is clipped there and the deflection stops there" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="gammaError0" valueReference="65" description="Launch error: the flight-path angle at t = 0 minus the path&apos;s" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="pitchError0" valueReference="66" description="Launch error: the pitch attitude at t = 0 minus the law&apos;s (the path&apos;s angle plus its trimmed incidence)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="tipOffRate" valueReference="67" description="Launch error: the pitch rate at t = 0 added to q0 (tip-off)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <Float64 name="thrustAngle" valueReference="68" description="Thrust misalignment in the plane of flight, positive towards the body&apos;s upper side (|thrustAngle| &lt; 90 deg): a nose-down moment nozzleArm T sin(thrustAngle)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
+    <Float64 name="nozzleArm" valueReference="69" description="Distance of the nozzle aft of the centre of mass, the misaligned thrust&apos;s arm" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
+    <String name="windTable" valueReference="204" description="Wind profile CSV (header h,w_x,w_z: altitude in m, strictly increasing, at least 4 rows; the wind&apos;s horizontal component along the downrange direction and its vertical one, m/s, positive downrange and upward; splined in h, the end rows held beyond), or empty for still air: a path, absolute or relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <Float64 name="w_x" valueReference="70" description="Wind added to windTable&apos;s, horizontal component along the downrange direction (gusts, turbulence from another unit): held over each communication step" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="w_z" valueReference="71" description="Wind added to windTable&apos;s, vertical component (positive upward): held over each communication step" causality="input" variability="continuous" unit="m/s" start="0.0"/>
     <Float64 name="beta" valueReference="20" description="Canard deflection: held constant over each communication step, or, with its first and second derivatives set (FMI 2.0&apos;s input derivatives), the polynomial they give over that step; with FMI 3.0&apos;s intermediate update, also set at each internal substep" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" displayUnit="deg" start="0.0"/>
     <Float64 name="x" valueReference="30" description="Distance along the commanded path of the foot of the normal from the rocket (= pathDistance; the guidance&apos;s x_in)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="V" valueReference="31" description="Speed" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="V" valueReference="31" description="Ground speed" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="h" valueReference="32" description="Altitude" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="gamma" valueReference="33" description="Flight-path angle above the horizontal" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="alpha" valueReference="34" description="Incidence: pitch attitude minus flight-path angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="gamma" valueReference="33" description="Ground flight-path angle above the horizontal" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="alpha" valueReference="34" description="Incidence to the air: pitch attitude minus the air-relative flight-path angle (minus gamma in still air)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="q" valueReference="35" description="Pitch rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="deviation" valueReference="36" description="Signed normal distance from the commanded path, positive to the left of the direction of flight (above a climbing path)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="pathDistance" valueReference="37" description="Arc length along the commanded path of the foot of the normal from the rocket" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="downrange" valueReference="38" description="Horizontal distance from the start of the path" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="mach" valueReference="39" description="Mach number: speed over the speed of sound at the altitude, in the atmosphere model" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="mach" valueReference="39" description="Mach number: airspeed over the speed of sound at the altitude, in the atmosphere model" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="airspeed" valueReference="80" description="Airspeed: the speed relative to the air (V in still air)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="beta_actual" valueReference="81" description="Canard deflection flown: the servo&apos;s output (the command beta, clipped at canardLimit, with an ideal servo)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <UInt64 name="aero.n" valueReference="300" description="Rows of the aerodynamic table given as the aero.* arrays (FMI 3.0, set in configuration mode)" causality="structuralParameter" variability="fixed" initial="exact" min="4" max="100000" start="29"/>
     <Float64 name="aero.mach" valueReference="301" description="Aerodynamic table as arrays: Mach number (strictly increasing, &gt;= 0)" causality="parameter" variability="fixed" initial="exact" start="0.3 0.4 0.5 0.6 0.7 0.8 0.85 0.9 0.95 1.0 1.05 1.1 1.15 1.2 1.25 1.4 1.6 1.8 2.0 2.25 2.5 2.75 3.0 3.25 3.5 3.75 4.0 4.25 4.5">
       <Dimension valueReference="300"/>
@@ -140,15 +160,19 @@
     <Output valueReference="37" dependencies=""/>
     <Output valueReference="38" dependencies=""/>
     <Output valueReference="39" dependencies=""/>
-    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 300 301 302 303 304 305 306 307 308 309"/>
+    <Output valueReference="80" dependencies=""/>
+    <Output valueReference="81" dependencies=""/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -28,7 +28,8 @@ pub struct Envelope {
 /// versioned struct, `rocket_guidance::guidance::SavedState`; 8:
 /// RocketGuidance's run carries its clock, the step `beta_hold` assumes and
 /// whether `beta_hold` was asked for, for the anchor rule and the lazy
-/// look-ahead).
+/// look-ahead; RocketPlant's its servo's state and its wind table, and its
+/// settings the real rocket's departures).
 pub const SNAPSHOT_VERSION: u32 = 8;
 
 /// Serializes a snapshot: a self-describing envelope (`magic`, format

@@ -29,6 +29,8 @@ pub enum SiUnit {
     RadPerS2,
     /// Radian per metre (a curvature).
     RadPerM,
+    /// Hertz (a frequency in cycles per second; its angular one is 2π times).
+    Hz,
 }
 
 /// Degrees per radian, 180/π: the display factor of the angles.
@@ -36,7 +38,7 @@ pub const DEG_PER_RAD: f64 = 57.295_779_513_082_32;
 
 impl SiUnit {
     /// Every unit with a symbol (all but [`SiUnit::One`]).
-    pub const ALL: [SiUnit; 11] = [
+    pub const ALL: [SiUnit; 12] = [
         SiUnit::M,
         SiUnit::M2,
         SiUnit::MPerS,
@@ -48,6 +50,7 @@ impl SiUnit {
         SiUnit::RadPerS,
         SiUnit::RadPerS2,
         SiUnit::RadPerM,
+        SiUnit::Hz,
     ];
 
     /// The symbol in ASCII, as FMI names units (`m/s2`); `None` when
@@ -66,6 +69,7 @@ impl SiUnit {
             SiUnit::RadPerS => "rad/s",
             SiUnit::RadPerS2 => "rad/s2",
             SiUnit::RadPerM => "rad/m",
+            SiUnit::Hz => "Hz",
         })
     }
 
@@ -84,6 +88,7 @@ impl SiUnit {
             SiUnit::RadPerS => [0, 0, -1, 1],
             SiUnit::RadPerS2 => [0, 0, -2, 1],
             SiUnit::RadPerM => [0, -1, 0, 1],
+            SiUnit::Hz => [0, 0, -1, 0],
         }
     }
 

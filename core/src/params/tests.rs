@@ -56,7 +56,8 @@ fn get_and_set_reach_the_named_field_and_only_it() {
 }
 
 /// The base exponents are those the symbol spells (parsed here: factors
-/// of kg, m, s, rad with optional powers, `/` before the denominator),
+/// of kg, m, s, rad, N and Hz with optional powers, `/` before the
+/// denominator),
 /// and only the angles display in degrees, 180/π of them.
 #[test]
 fn units_are_what_their_symbols_say() {
@@ -76,6 +77,11 @@ fn units_are_what_their_symbols_say() {
                     e[0] += sign;
                     e[1] += sign;
                     e[2] -= 2 * sign;
+                    continue;
+                }
+                "Hz" => {
+                    // Hz = 1 / s
+                    e[2] -= sign;
                     continue;
                 }
                 other => panic!("unknown base unit {other}"),
@@ -115,7 +121,7 @@ fn units_are_what_their_symbols_say() {
     assert_eq!(
         symbols,
         [
-            "m", "m2", "m/s", "m/s2", "s", "kg", "N", "rad", "rad/s", "rad/s2", "rad/m"
+            "m", "m2", "m/s", "m/s2", "s", "kg", "N", "rad", "rad/s", "rad/s2", "rad/m", "Hz"
         ]
     );
 }

@@ -621,6 +621,15 @@ pub fn path_in(t: (String, Vec<Vec<f64>>)) -> Result<PathTable, RocketError> {
     Ok(t)
 }
 
+/// The inverse of [`table_out`] for a wind table, checked as a file would be.
+pub fn wind_in(
+    t: (String, Vec<Vec<f64>>),
+) -> Result<rocket_guidance::tables::WindTable, RocketError> {
+    let t = table_in(t)?;
+    tables::check_wind(&t).map_err(saved("wind"))?;
+    Ok(t)
+}
+
 /// The inverse of [`table_out`] for a mass table, checked as a file would be.
 pub fn mass_in(t: (String, Vec<Vec<f64>>)) -> Result<MassTable, RocketError> {
     let t = table_in(t)?;

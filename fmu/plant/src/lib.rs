@@ -37,11 +37,13 @@ use fmi_unit::description::{Enumeration, GuidCache, Kind, ModelInfo, Variable};
 use fmi_unit::{Log, Model, Status, StepOutcome};
 use rocket_fmu_common::{
     ATMOSPHERE_ENUM, Rocket, RocketError, SavedTables, Tables, UNITS, concat, decode, encode,
-    input, of_unit, output, param, parameter_count, parameters, real,
+    input, of_unit, output, param, parameter_count, parameters, real, table_out, wind_in,
 };
 use rocket_guidance::guidance::Guidance;
 use rocket_guidance::params::{Scope, SiUnit};
-use rocket_guidance::plant::Plant;
+use rocket_guidance::plant::{Departures, Plant};
+use rocket_guidance::tables::{self, WindTable};
+use rocket_guidance::wind::WindProfile;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
@@ -63,6 +65,133 @@ fmi_unit::declare! {
         |p| p.settings.thrust_factor,
     )
     .set_real(|p, v| p.settings.thrust_factor = v);
+    // The real rocket's departures from the law's (60-69), the wind from
+    // outside (70-71), what it flies (80-81), the wind profile (204).
+    THRUST_SCALE = 60 => Declared::real(
+        param(
+            "thrustScale",
+            Kind::Real {
+                start: Some(1.0),
+                unit: None,
+                display_unit: None,
+            },
+            "Motor-to-motor thrust factor (>= 0; 1 = nominal), multiplying thrustFactor: a dispersion's",
+        ),
+        |p| p.settings.thrust_scale,
+    )
+    .set_real(|p, v| p.settings.thrust_scale = v);
+    SERVO_FREQUENCY = 61 => Declared::real(
+        param(
+            "servoFrequency",
+            of_unit(Some(0.0), SiUnit::Hz),
+            "Natural frequency of the canard servo, a second-order lag from the command beta to the deflection flown (>= 0; 0 = ideal: the deflection is the command)",
+        ),
+        |p| p.settings.departures.servo.frequency,
+    )
+    .set_real(|p, v| p.settings.departures.servo.frequency = v);
+    SERVO_DAMPING = 62 => Declared::real(
+        param(
+            "servoDamping",
+            Kind::Real {
+                start: Some(0.7),
+                unit: None,
+                display_unit: None,
+            },
+            "Damping ratio of the canard servo (> 0)",
+        ),
+        |p| p.settings.departures.servo.damping,
+    )
+    .set_real(|p, v| p.settings.departures.servo.damping = v);
+    SERVO_RATE_LIMIT = 63 => Declared::real(
+        param(
+            "servoRateLimit",
+            of_unit(Some(0.0), SiUnit::RadPerS),
+            "Largest deflection rate of the canard servo (>= 0; 0 = none; needs servoFrequency > 0)",
+        ),
+        |p| p.settings.departures.servo.rate_limit,
+    )
+    .set_real(|p, v| p.settings.departures.servo.rate_limit = v);
+    CANARD_LIMIT = 64 => Declared::real(
+        param(
+            "canardLimit",
+            of_unit(Some(0.0), SiUnit::Rad),
+            "Largest canard deflection, either side (>= 0; 0 = none): the command is clipped there and the deflection stops there",
+        ),
+        |p| p.settings.departures.servo.limit,
+    )
+    .set_real(|p, v| p.settings.departures.servo.limit = v);
+    GAMMA_ERROR0 = 65 => Declared::real(
+        param(
+            "gammaError0",
+            of_unit(Some(0.0), SiUnit::Rad),
+            "Launch error: the flight-path angle at t = 0 minus the path's",
+        ),
+        |p| p.settings.departures.launch.gamma,
+    )
+    .set_real(|p, v| p.settings.departures.launch.gamma = v);
+    PITCH_ERROR0 = 66 => Declared::real(
+        param(
+            "pitchError0",
+            of_unit(Some(0.0), SiUnit::Rad),
+            "Launch error: the pitch attitude at t = 0 minus the law's (the path's angle plus its trimmed incidence)",
+        ),
+        |p| p.settings.departures.launch.pitch,
+    )
+    .set_real(|p, v| p.settings.departures.launch.pitch = v);
+    TIP_OFF_RATE = 67 => Declared::real(
+        param(
+            "tipOffRate",
+            of_unit(Some(0.0), SiUnit::RadPerS),
+            "Launch error: the pitch rate at t = 0 added to q0 (tip-off)",
+        ),
+        |p| p.settings.departures.launch.rate,
+    )
+    .set_real(|p, v| p.settings.departures.launch.rate = v);
+    THRUST_ANGLE = 68 => Declared::real(
+        param(
+            "thrustAngle",
+            of_unit(Some(0.0), SiUnit::Rad),
+            "Thrust misalignment in the plane of flight, positive towards the body's upper side (|thrustAngle| < 90 deg): a nose-down moment nozzleArm T sin(thrustAngle)",
+        ),
+        |p| p.settings.departures.thrust_angle,
+    )
+    .set_real(|p, v| p.settings.departures.thrust_angle = v);
+    NOZZLE_ARM = 69 => Declared::real(
+        param(
+            "nozzleArm",
+            real(Some(0.0), "m"),
+            "Distance of the nozzle aft of the centre of mass, the misaligned thrust's arm",
+        ),
+        |p| p.settings.departures.nozzle_arm,
+    )
+    .set_real(|p, v| p.settings.departures.nozzle_arm = v);
+    WIND_TABLE = 204 => Declared::string(
+        param(
+            "windTable",
+            Kind::String { start: Some("") },
+            "Wind profile CSV (header h,w_x,w_z: altitude in m, strictly increasing, at least 4 rows; the wind's horizontal component along the downrange direction and its vertical one, m/s, positive downrange and upward; splined in h, the end rows held beyond), or empty for still air: a path, absolute or relative to the resources folder",
+        ),
+        |p| &p.settings.wind_table,
+    )
+    .set_string(|p, v| p.settings.wind_table = v.to_string());
+    W_X = 70 => Declared::real(
+        input(
+            "w_x",
+            real(Some(0.0), "m/s"),
+            "Wind added to windTable's, horizontal component along the downrange direction (gusts, turbulence from another unit): held over each communication step",
+        ),
+        |p| p.settings.gust[0],
+    )
+    .set_real(|p, v| p.settings.gust[0] = v);
+    W_Z = 71 => Declared::real(
+        input(
+            "w_z",
+            real(Some(0.0), "m/s"),
+            "Wind added to windTable's, vertical component (positive upward): held over each communication step",
+        ),
+        |p| p.settings.gust[1],
+    )
+    .set_real(|p, v| p.settings.gust[1] = v);
     BETA = 20 => Declared::real(
         input(
             "beta",
@@ -82,7 +211,7 @@ fmi_unit::declare! {
         |p| p.output_or(|o| o.x, |l| l.x0),
     );
     V = 31 => Declared::real(
-        output("V", real(None, "m/s"), "Speed"),
+        output("V", real(None, "m/s"), "Ground speed"),
         |p| p.output_or(|o| o.v, |l| l.v0),
     );
     H = 32 => Declared::real(
@@ -93,7 +222,7 @@ fmi_unit::declare! {
         output(
             "gamma",
             of_unit(None, SiUnit::Rad),
-            "Flight-path angle above the horizontal",
+            "Ground flight-path angle above the horizontal",
         ),
         |p| p.output_or(|o| o.gamma, |l| l.theta),
     );
@@ -101,7 +230,7 @@ fmi_unit::declare! {
         output(
             "alpha",
             of_unit(None, SiUnit::Rad),
-            "Incidence: pitch attitude minus flight-path angle",
+            "Incidence to the air: pitch attitude minus the air-relative flight-path angle (minus gamma in still air)",
         ),
         |p| p.output_or(|o| o.alpha, |_| 0.0),
     );
@@ -141,7 +270,7 @@ fmi_unit::declare! {
                 unit: None,
                 display_unit: None,
             },
-            "Mach number: speed over the speed of sound at the altitude, in the atmosphere model",
+            "Mach number: airspeed over the speed of sound at the altitude, in the atmosphere model",
         ),
         |p| match &p.run {
             Some(r) => r.plant.outputs().mach,
@@ -152,6 +281,25 @@ fmi_unit::declare! {
                 let h = l.h0 + l.x0 * l.theta.sin();
                 params.atmosphere.at(h).map_or(f64::NAN, |air| l.v0 / air.a)
             }
+        },
+    );
+    AIRSPEED = 80 => Declared::real(
+        output(
+            "airspeed",
+            real(None, "m/s"),
+            "Airspeed: the speed relative to the air (V in still air)",
+        ),
+        |p| p.output_or(|o| o.airspeed, |l| l.v0),
+    );
+    BETA_ACTUAL = 81 => Declared::real(
+        output(
+            "beta_actual",
+            of_unit(None, SiUnit::Rad),
+            "Canard deflection flown: the servo's output (the command beta, clipped at canardLimit, with an ideal servo)",
+        ),
+        |p| match &p.run {
+            Some(r) => r.plant.outputs().beta_actual,
+            None => p.settings.beta,
         },
     );
 }
@@ -210,6 +358,8 @@ Approximations: flat Earth, constant g, no jet damping, aerodynamics linear in a
 struct Run {
     plant: Plant,
     tables: Arc<Tables>,
+    /// The wind profile's table, if any.
+    wind: Option<Arc<WindTable>>,
     start_time: f64,
 }
 
@@ -219,6 +369,15 @@ struct Run {
 struct Settings {
     rocket: Rocket,
     thrust_factor: f64,
+    /// thrustScale, multiplying `thrust_factor`.
+    thrust_scale: f64,
+    /// The servo, the launch errors and the thrust's misalignment (its
+    /// thrust factor is set from the two above when the plant is built).
+    departures: Departures,
+    /// windTable ("": still air).
+    wind_table: String,
+    /// wind_x, wind_z.
+    gust: [f64; 2],
     beta: f64,
     /// β' and β'' for the next step (fmi2SetRealInputDerivatives).
     beta_rates: [f64; 2],
@@ -237,6 +396,7 @@ pub struct RocketPlant {
 pub struct Checkpoint {
     beta: f64,
     beta_rates: [f64; 2],
+    gust: [f64; 2],
     plant: Option<Plant>,
 }
 
@@ -249,8 +409,10 @@ struct Saved {
 #[derive(Serialize, Deserialize)]
 struct SavedRun {
     tables: SavedTables,
+    wind: Option<(String, Vec<Vec<f64>>)>,
     t: f64,
     y: [f64; 6],
+    servo: [f64; 2],
     start_time: f64,
 }
 
@@ -268,21 +430,54 @@ impl RocketPlant {
         }
     }
 
-    fn build(&self, tables: Tables, start_time: f64) -> Result<Run, RocketError> {
+    fn build(
+        &self,
+        tables: Tables,
+        wind: Option<WindTable>,
+        start_time: f64,
+    ) -> Result<Run, RocketError> {
         let params = self.settings.rocket.params;
         let model = Arc::new(self.settings.rocket.build(&tables)?);
-        // The nominal rocket's trimmed incidence at t = 0 (thrustFactor = 1).
-        let alpha0 = Guidance::new(model.clone(), params.solver)
+        // The nominal rocket's trimmed start at t = 0 (thrustFactor = 1,
+        // still air): the incidence and the deflection the law starts with.
+        let start = *Guidance::new(model.clone(), params.solver)
             .map_err(RocketError::InitialIncidence)?
-            .current()
-            .alpha;
-        let plant = Plant::new(model, self.settings.thrust_factor, params.solver.dt, alpha0)
-            .map_err(RocketError::Model)?;
+            .current();
+        let departures = Departures {
+            thrust_factor: self.settings.thrust_factor * self.settings.thrust_scale,
+            ..self.settings.departures
+        };
+        let profile = Arc::new(
+            wind.as_ref()
+                .map_or_else(WindProfile::still, WindProfile::new),
+        );
+        let mut plant = Plant::real(
+            model,
+            departures,
+            profile,
+            params.solver.dt,
+            [start.alpha, start.beta],
+        )
+        .map_err(RocketError::Model)?;
+        plant.set_gust(self.settings.gust);
         Ok(Run {
             plant,
             tables: Arc::new(tables),
+            wind: wind.map(Arc::new),
             start_time,
         })
+    }
+
+    /// windTable's table, if one is named.
+    fn load_wind(&self, resources: Option<&Path>) -> Result<Option<WindTable>, RocketError> {
+        let name = "windTable";
+        if self.settings.wind_table.is_empty() {
+            return Ok(None);
+        }
+        let path = rocket_fmu_common::resolve(resources, name, &self.settings.wind_table)?;
+        tables::load_wind(&path)
+            .map(Some)
+            .map_err(|source| RocketError::Table { name, source })
     }
 }
 
@@ -296,6 +491,10 @@ impl Model for RocketPlant {
             settings: Settings {
                 rocket: Rocket::default(),
                 thrust_factor: 1.0,
+                thrust_scale: 1.0,
+                departures: Departures::NONE,
+                wind_table: String::new(),
+                gust: [0.0; 2],
                 beta: 0.0,
                 beta_rates: [0.0; 2],
             },
@@ -315,7 +514,10 @@ impl Model for RocketPlant {
     }
 
     fn get_string(&self, r: u32) -> &str {
-        self.settings.rocket.get_string(r).unwrap_or("")
+        DECLARED
+            .get_string(self, r)
+            .or_else(|| self.settings.rocket.get_string(r))
+            .unwrap_or("")
     }
 
     fn set_real(&mut self, r: u32, v: f64) {
@@ -329,7 +531,9 @@ impl Model for RocketPlant {
     }
 
     fn set_string(&mut self, r: u32, v: &str) {
-        self.settings.rocket.set_string(r, v);
+        if !DECLARED.set_string(self, r, v) {
+            self.settings.rocket.set_string(r, v);
+        }
     }
 
     fn dimension(&self, r: u32) -> u64 {
@@ -355,7 +559,8 @@ impl Model for RocketPlant {
         _log: &impl Log,
     ) -> Result<(), RocketError> {
         let tables = self.settings.rocket.load(resources)?;
-        self.run = Some(self.build(tables, start_time)?);
+        let wind = self.load_wind(resources)?;
+        self.run = Some(self.build(tables, wind, start_time)?);
         Ok(())
     }
 
@@ -397,6 +602,14 @@ impl Model for RocketPlant {
                 reason: format!("input beta = {beta} is not finite"),
             };
         }
+        let gust = self.settings.gust;
+        if gust.iter().any(|w| !w.is_finite()) {
+            return StepOutcome::Discard {
+                reached: t,
+                reason: format!("input wind_x, wind_z = {gust:?} is not finite"),
+            };
+        }
+        run.plant.set_gust(gust);
         let target = t + h - run.start_time;
         let r = if b1 == 0.0 && b2 == 0.0 {
             run.plant.step_to(target, beta)
@@ -438,6 +651,7 @@ impl Model for RocketPlant {
         Checkpoint {
             beta: self.settings.beta,
             beta_rates: self.settings.beta_rates,
+            gust: self.settings.gust,
             plant: self.run.as_ref().map(|r| r.plant.clone()),
         }
     }
@@ -445,6 +659,7 @@ impl Model for RocketPlant {
     fn rollback(&mut self, c: Checkpoint) {
         self.settings.beta = c.beta;
         self.settings.beta_rates = c.beta_rates;
+        self.settings.gust = c.gust;
         if let (Some(run), Some(plant)) = (self.run.as_mut(), c.plant) {
             run.plant = plant;
         }
@@ -455,8 +670,10 @@ impl Model for RocketPlant {
             settings: self.settings.clone(),
             run: self.run.as_ref().map(|r| SavedRun {
                 tables: r.tables.save(),
+                wind: r.wind.as_deref().map(table_out),
                 t: r.plant.time(),
                 y: *r.plant.state(),
+                servo: r.plant.servo_state(),
                 start_time: r.start_time,
             }),
         };
@@ -472,9 +689,10 @@ impl Model for RocketPlant {
             run: None,
         };
         if let Some(r) = s.run {
-            let mut run = m.build(Tables::restore(r.tables)?, r.start_time)?;
+            let wind = r.wind.map(wind_in).transpose()?;
+            let mut run = m.build(Tables::restore(r.tables)?, wind, r.start_time)?;
             run.plant
-                .restore(r.t, r.y)
+                .restore(r.t, r.y, r.servo)
                 .map_err(RocketError::SavedState)?;
             m.run = Some(run);
         }

@@ -278,6 +278,21 @@ fn published_value_references_are_kept() {
         ("deviation", 36),
         ("pathDistance", 37),
         ("downrange", 38),
+        ("thrustScale", 60),
+        ("servoFrequency", 61),
+        ("servoDamping", 62),
+        ("servoRateLimit", 63),
+        ("canardLimit", 64),
+        ("gammaError0", 65),
+        ("pitchError0", 66),
+        ("tipOffRate", 67),
+        ("thrustAngle", 68),
+        ("nozzleArm", 69),
+        ("w_x", 70),
+        ("w_z", 71),
+        ("airspeed", 80),
+        ("beta_actual", 81),
+        ("windTable", 204),
     ];
     for (name, vr) in published {
         let v = INFO.variables.iter().find(|v| v.name == *name);
@@ -370,4 +385,156 @@ fn mach_is_the_speed_over_the_standards_speed_of_sound() {
     let paper = instance(false);
     assert_eq!(paper.initialize(0.0, Some(25.0)), fmi2OK);
     assert!(!close(paper.get_real(&[vr::MACH]).unwrap()[0]));
+}
+
+/// The real rocket through the unit: a wind profile (windTable) with a
+/// wind from outside (w_x, w_z, held over each step), a servo with its
+/// limits, launch errors, a misaligned thrust and a thrust scale give the
+/// library's `Plant::real` flight with the same departures, bit for bit; a
+/// state serialized mid-flight continues it bit for bit (the servo's state
+/// and the wind table with it); a bad servo is refused by name.
+#[test]
+fn the_real_rocket_is_the_librarys_and_its_state_carries_it() {
+    use rocket_guidance::plant::{Departures, LaunchErrors, Servo};
+    let dir = std::env::temp_dir().join(format!("rg plant wind {}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let wind_csv = dir.join("wind.csv");
+    let table = "h,w_x,w_z\n0,-2,0\n1000,-6,0.5\n2000,-10,1\n4000,-12,1\n";
+    std::fs::write(&wind_csv, table).unwrap();
+    let departures = Departures {
+        thrust_factor: 0.98,
+        thrust_angle: 0.002,
+        nozzle_arm: 1.5,
+        servo: Servo {
+            frequency: 15.0,
+            damping: 0.7,
+            rate_limit: 5.0,
+            limit: 0.2,
+        },
+        launch: LaunchErrors {
+            gamma: 0.004,
+            pitch: -0.003,
+            rate: 0.02,
+        },
+    };
+    let setup = |i: &fmi2_import::Instance| {
+        let d = &departures;
+        let (s, l) = (&d.servo, &d.launch);
+        let reals = [
+            (vr::THRUST_SCALE, d.thrust_factor),
+            (vr::THRUST_ANGLE, d.thrust_angle),
+            (vr::NOZZLE_ARM, d.nozzle_arm),
+            (vr::SERVO_FREQUENCY, s.frequency),
+            (vr::SERVO_DAMPING, s.damping),
+            (vr::SERVO_RATE_LIMIT, s.rate_limit),
+            (vr::CANARD_LIMIT, s.limit),
+            (vr::GAMMA_ERROR0, l.gamma),
+            (vr::PITCH_ERROR0, l.pitch),
+            (vr::TIP_OFF_RATE, l.rate),
+        ];
+        for (r, v) in reals {
+            assert_eq!(i.set_real(&[r], &[v]), fmi2OK, "{r}");
+        }
+        let path = wind_csv.to_str().unwrap();
+        assert_eq!(i.set_string(&[vr::WIND_TABLE], &[path]), fmi2OK);
+    };
+    let (aero, mass) = example_tables();
+    let model = Arc::new(
+        Parameters::paper_example(23_000.0)
+            .build(&aero, &mass)
+            .unwrap(),
+    );
+    let start = *Guidance::new(model.clone(), SolverOptions::default())
+        .unwrap()
+        .current();
+    let profile = rocket_guidance::wind::WindProfile::new(
+        &rocket_guidance::tables::parse_wind(table, "wind.csv").unwrap(),
+    );
+    let mut lib = rocket_guidance::plant::Plant::real(
+        model,
+        departures,
+        Arc::new(profile),
+        1e-3,
+        [start.alpha, start.beta],
+    )
+    .unwrap();
+    let i = instance(false);
+    setup(&i);
+    assert_eq!(i.initialize(0.0, None), fmi2OK, "{:?}", i.messages());
+    let out = [
+        vr::X,
+        vr::V,
+        vr::GAMMA,
+        vr::ALPHA,
+        vr::Q,
+        vr::DEVIATION,
+        vr::AIRSPEED,
+        vr::BETA_ACTUAL,
+    ];
+    let of = |o: rocket_guidance::plant::Outputs| {
+        vec![
+            o.x,
+            o.v,
+            o.gamma,
+            o.alpha,
+            o.q,
+            o.deviation,
+            o.airspeed,
+            o.beta_actual,
+        ]
+    };
+    let h = 0.01;
+    // A command that moves, and a gust from outside for a second.
+    let command = |k: usize| start.beta + 0.02 * (k as f64 * 0.3).sin();
+    let gust = |k: usize| {
+        if (100..200).contains(&k) {
+            [3.0, -4.0]
+        } else {
+            [0.0; 2]
+        }
+    };
+    let fly = |i: &fmi2_import::Instance, lib: &mut rocket_guidance::plant::Plant, k: usize| {
+        assert_eq!(
+            i.set_real(
+                &[vr::BETA, vr::W_X, vr::W_Z],
+                &[command(k), gust(k)[0], gust(k)[1]]
+            ),
+            fmi2OK
+        );
+        assert_eq!(i.do_step(k as f64 * h, h), fmi2OK, "{:?}", i.messages());
+        lib.set_gust(gust(k));
+        // The unit's clock, the sum of its steps (the anchor rule).
+        lib.step_to(lib.time() + h, command(k)).unwrap();
+        assert_eq!(i.get_real(&out).unwrap(), of(lib.outputs()), "step {k}");
+    };
+    for k in 0..150 {
+        fly(&i, &mut lib, k);
+    }
+    // The departures changed the flight: a servo lagging, a wind seen.
+    let o = lib.outputs();
+    assert!((o.airspeed - o.v).abs() > 1.0, "{o:?}");
+    assert_ne!(o.beta_actual, command(149));
+    // A state serialized here, restored into a fresh instance, continues
+    // the same flight bit for bit.
+    let s = i.get_state().unwrap();
+    let bytes = i.serialize(&s).unwrap();
+    let j = instance(false);
+    setup(&j);
+    assert_eq!(j.initialize(0.0, None), fmi2OK);
+    let restored = j.deserialize(&bytes).unwrap();
+    assert_eq!(j.set_state(&restored), fmi2OK, "{:?}", j.messages());
+    let mut copy = lib.clone();
+    for k in 150..250 {
+        fly(&i, &mut lib, k);
+        fly(&j, &mut copy, k);
+    }
+    // Refused by name: a servo without damping.
+    let bad = instance(true);
+    assert_eq!(
+        bad.set_real(&[vr::SERVO_FREQUENCY, vr::SERVO_DAMPING], &[10.0, 0.0]),
+        fmi2OK
+    );
+    assert_ne!(bad.initialize(0.0, None), fmi2OK);
+    let log: Vec<String> = bad.messages().iter().map(|m| m.2.clone()).collect();
+    assert!(log.iter().any(|m| m.contains("servoDamping")), "{log:?}");
 }
