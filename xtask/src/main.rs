@@ -40,22 +40,15 @@ fn main() -> ExitCode {
             .and_then(|_| cargo(&["build", "--release", "--bin", "rocket-guidance"]))
             .and_then(|_| package::bench_base())
             .and_then(|_| {
-                cargo(&[
-                    "bench",
-                    "--package",
-                    "rocket-guidance-cli",
-                    "--bench",
-                    "figures",
-                ])
-            })
-            .and_then(|_| {
-                cargo(&[
-                    "bench",
-                    "--package",
-                    "rocket-guidance-cli",
-                    "--bench",
-                    "step",
-                ])
+                ["figures", "step"].iter().try_for_each(|bench| {
+                    cargo(&[
+                        "bench",
+                        "--package",
+                        "rocket-guidance-cli",
+                        "--bench",
+                        bench,
+                    ])
+                })
             }),
         _ => Err(error::TaskError::Usage(
             "cargo xtask fmu [--out DIR] | model-description | docs | example | bench",

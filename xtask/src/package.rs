@@ -386,18 +386,6 @@ pub fn bench_base() -> Result<(), TaskError> {
             "--package",
             "rocket-guidance-fmu",
         ])
-        .env("CARGO_TARGET_DIR", tree.join("target"))
-        .current_dir(&tree);
-    let st = build.status().map_err(|source| TaskError::Start {
-        what: "the bench's base unit".into(),
-        source,
-    })?;
-    if st.success() {
-        Ok(())
-    } else {
-        Err(TaskError::Failed {
-            what: "the bench's base unit".into(),
-            status: st,
-        })
-    }
+        .env("CARGO_TARGET_DIR", tree.join("target"));
+    crate::workspace::run_in(build, &tree, "the bench's base unit")
 }

@@ -20,9 +20,14 @@ pub fn target_dir() -> PathBuf {
 }
 
 /// Runs `cmd` in the workspace root; `what` names it in the error.
-pub fn run(mut cmd: Command, what: &str) -> Result<(), TaskError> {
+pub fn run(cmd: Command, what: &str) -> Result<(), TaskError> {
+    run_in(cmd, &root(), what)
+}
+
+/// Runs `cmd` in `dir`; `what` names it in the error.
+pub fn run_in(mut cmd: Command, dir: &std::path::Path, what: &str) -> Result<(), TaskError> {
     let st = cmd
-        .current_dir(root())
+        .current_dir(dir)
         .status()
         .map_err(|source| TaskError::Start {
             what: what.to_string(),

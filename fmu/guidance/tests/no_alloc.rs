@@ -72,18 +72,23 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-#[test]
-fn do_step_and_get_real_allocate_nothing() {
-    let unit = Fmu::from_api(in_process!(rocket_guidance_fmu));
-    // Logging off, as in production runs: a debug trace allocates its message.
-    let i = unit
+/// An FMI 2.0 instance of the unit called in-process, on the bundled
+/// tables; logging off, as in production runs (a debug trace allocates its
+/// message).
+fn instance() -> fmi2_import::Instance {
+    Fmu::from_api(in_process!(rocket_guidance_fmu))
         .instantiate(
             "alloc",
             &common::guid(),
             Some(&fmi2_import::file_uri(&common::resources())),
             false,
         )
-        .unwrap();
+        .unwrap()
+}
+
+#[test]
+fn do_step_and_get_real_allocate_nothing() {
+    let i = instance();
     assert_eq!(i.initialize(0.0, None), fmi2OK);
     let a = i.api();
     let vrs = [vr::ALPHA, vr::BETA, vr::V];
@@ -210,15 +215,7 @@ fn the_closed_loop_allocates_nothing() {
 
 fn fly_reading_beta_hold(closed: bool) {
     use fmi_export::fmi2::types::fmi2Integer;
-    let unit = Fmu::from_api(in_process!(rocket_guidance_fmu));
-    let i = unit
-        .instantiate(
-            "alloc",
-            &common::guid(),
-            Some(&fmi2_import::file_uri(&common::resources())),
-            false,
-        )
-        .unwrap();
+    let i = instance();
     if closed {
         let modes: [fmi2Integer; 2] = [2, 2];
         assert_eq!(
