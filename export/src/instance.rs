@@ -35,6 +35,11 @@ pub struct Step {
     pub from: f64,
     /// Its size, s (the importer's, as given).
     pub h: f64,
+    /// Where the importer's step ends as it computes it, `t + h`: what
+    /// `lastSuccessfulTime` reports after a whole step (an importer may
+    /// compare it with its own `t + h` to the bit), a few ulp at most from
+    /// [`Step::end`].
+    pub asked: f64,
 }
 
 impl Step {
@@ -346,7 +351,9 @@ impl<V: Version, M: Model> Instance<V, M> {
     /// to `clock + H`) finds its end again. A `t` farther off (but within
     /// [`TIME_SLACK`]) is taken as it comes: so the clock never drifts from
     /// the importer's by more than [`ANCHOR_SLACK`], however long the run.
-    /// After a state restore the clock is the snapshot's.
+    /// After a state restore the clock is the snapshot's. The last
+    /// successful time a whole step reports is the importer's `t + h`
+    /// ([`Step::asked`]).
     pub fn check_step(&self, t: f64, h: f64) -> Result<Step, StepRefusal> {
         let now = self.data.time;
         let slack = TIME_SLACK * now.abs().max(1.0);
@@ -364,7 +371,11 @@ impl<V: Version, M: Model> Instance<V, M> {
         } else {
             t
         };
-        let step = Step { from, h };
+        let step = Step {
+            from,
+            h,
+            asked: t + h,
+        };
         let end = step.end();
         if let Some(stop) = self.data.stop_time
             && end > stop + TIME_SLACK * stop.abs().max(1.0)
@@ -396,7 +407,7 @@ impl<V: Version, M: Model> Instance<V, M> {
         let outcome = model.do_step(step.from, step.h, &log);
         if outcome == StepOutcome::Done {
             self.data.time = step.end();
-            self.data.last_successful_time = step.end();
+            self.data.last_successful_time = step.asked;
         }
         outcome
     }

@@ -61,7 +61,7 @@ impl<M: Model> Instance<M> {
         match model.do_step(step.from, step.h, &log) {
             StepOutcome::Done => {
                 self.data.time = end;
-                self.data.last_successful_time = end;
+                self.data.last_successful_time = step.asked;
                 fmi2Status::fmi2OK
             }
             StepOutcome::Discard { reached, reason } => {

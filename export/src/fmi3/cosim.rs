@@ -101,7 +101,7 @@ impl<M: Model> Instance<M> {
             Err(refused) => refused,
             Ok(step) => {
                 let outcome = self.advance(step);
-                self.finish_step(t, step.end(), outcome)
+                self.finish_step(t, step.asked, outcome)
             }
         }
     }
@@ -136,8 +136,8 @@ impl<M: Model> Instance<M> {
         Ok(step)
     }
 
-    /// The status and report of a step from `t` to `end` that ended with
-    /// `outcome`. A discarded step puts the model, its time and every
+    /// The status and report of a step from `t` to `end` (the importer's
+    /// `t + h`, [`Step::asked`]) that ended with `outcome`. A discarded step puts the model, its time and every
     /// variable back as they were before the call (FMI 3.0 section 4.2.1:
     /// fmi3Discard "if the FMU is in the same state as before the call"), in
     /// stepMode, with `lastSuccessfulTime = t`: the importer may retry a
@@ -152,7 +152,10 @@ impl<M: Model> Instance<M> {
         const F: &str = "fmi3DoStep";
         let start = self.extra.step_start.take();
         match outcome {
-            StepOutcome::Done => (fmi3Status::fmi3OK, Self::report(end)),
+            StepOutcome::Done => {
+                self.data.last_successful_time = end;
+                (fmi3Status::fmi3OK, Self::report(end))
+            }
             StepOutcome::Discard { reached, reason } => {
                 if let Some(s) = start {
                     self.data.model.rollback(s.checkpoint);
@@ -263,18 +266,18 @@ pub fn do_step<M: Model>(
         let end = step.end();
         match (inst.intermediate_plan(end), inst.extra.update) {
             (Some(points), Some(callback)) => {
-                plan = Some((points, end, callback));
+                plan = Some((points, end, step.asked, callback));
                 fmi3Status::fmi3OK
             }
             _ => {
                 let outcome = inst.advance(step);
-                let (s, r) = inst.finish_step(t, end, outcome);
+                let (s, r) = inst.finish_step(t, step.asked, outcome);
                 report = Some(r);
                 s
             }
         }
     });
-    let Some((points, end, callback)) = plan else {
+    let Some((points, end, asked, callback)) = plan else {
         return (status, report);
     };
     for tau in points.iter().copied().chain([end]) {
@@ -285,7 +288,7 @@ pub fn do_step<M: Model>(
                 inst.data.state = MachineState::IntermediateUpdateMode;
                 return fmi3Status::fmi3OK;
             }
-            let (s, r) = inst.finish_step(t, end, outcome);
+            let (s, r) = inst.finish_step(t, asked, outcome);
             piece = Some(r);
             s
         });

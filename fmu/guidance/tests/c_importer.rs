@@ -73,10 +73,11 @@ fn a_c_importer_built_on_the_official_headers_runs_the_unit() {
         );
     }
     assert_eq!(field("stage"), 1.0);
-    // The unit's clock: its own sum of the steps (the anchor rule), within
-    // a few ulp of the C side's k·1e-3.
+    // The last successful time is the C side's own t + h, to the bit,
+    // though the unit's clock is its own sum of the steps (the anchor
+    // rule), a few ulp away.
+    assert_eq!(field("last"), t);
     let clock = (0..1000).fold(0.0, |c, _| c + 1e-3);
-    assert_eq!(field("last"), clock);
-    assert!((clock - t).abs() < 1e-14);
+    assert!(clock != t && (clock - t).abs() < 1e-14);
     std::fs::remove_file(exe).ok();
 }

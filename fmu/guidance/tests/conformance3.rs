@@ -223,9 +223,11 @@ fn steps_report_their_end_and_refusals_change_nothing() {
     // An input: accepted.
     assert_eq!(set::<G>(c, &[vr::X_IN], &[1.0]), fmi3OK);
     // Within the slack of the current time: accepted, and within the
-    // anchor's the unit's clock (layer3.rs has the edges).
+    // anchor's the unit's clock (layer3.rs has the edges); the report is
+    // the importer's t + h.
     let (s, _, last) = step::<G>(c, 0.25 + 1e-12, 0.25);
-    assert_eq!((s, last), (fmi3OK, 0.5));
+    assert_eq!((s, last), (fmi3OK, 0.25 + 1e-12 + 0.25));
+    assert_eq!(get::<G>(c, &[0]), [0.5]);
     let (s, _, last) = step::<G>(c, 0.5 + 1e-10, 0.25);
     assert_eq!((s, last), (fmi3OK, 0.5 + 1e-10 + 0.25));
     unsafe { f3::fmi3FreeInstance::<G>(c) };
@@ -917,13 +919,11 @@ fn plant_flight(callback: Update, beta: Option<f64>) -> (Vec<f64>, Vec<f64>, Vec
     }));
     init::<P>(c, None);
     assert_eq!(set::<P>(c, &[rocket_plant_fmu::vr::BETA], &[0.02]), fmi3OK);
-    let mut clock = 0.0;
     for k in 0..100 {
         let (s, flags, last) = step::<P>(c, k as f64 * 1e-2, 1e-2);
         assert_eq!((s, flags), (fmi3OK, [false; 3]));
-        // The unit's clock (the anchor rule).
-        clock += 1e-2;
-        assert_eq!(last, clock);
+        // The importer's own t + h.
+        assert_eq!(last, k as f64 * 1e-2 + 1e-2);
     }
     let out = get::<P>(c, &[rocket_plant_fmu::vr::X, rocket_plant_fmu::vr::ALPHA]);
     unsafe { f3::fmi3FreeInstance::<P>(c) };

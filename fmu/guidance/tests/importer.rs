@@ -598,10 +598,11 @@ fn time_counts_from_ignition_at_the_start_time() {
         );
     }
     assert_eq!(b.get_integer(&[vr::STAGE]).unwrap(), vec![2]); // t = 3 s after ignition: the left limit of the tail-off
-    // The unit's clock is its own sum of the steps (the anchor rule).
+    // The importer's own t + h (the unit's clock, its sum of the steps,
+    // is within the anchor's slack of it).
     assert_eq!(
         b.last_successful_time().unwrap(),
-        (0..3000).fold(100.0, |c, _| c + 1e-3)
+        100.0 + 2999.0 * 1e-3 + 1e-3
     );
 }
 

@@ -344,7 +344,9 @@ fn the_packager_reads_the_description_the_writer_writes() {
 /// `clock + h`, where a model's look-ahead ended); one just
 /// beyond is taken as it comes (`t + h`), so the clock follows an importer
 /// that drifts; after a state restore the rule anchors on the restored
-/// clock. The model sees the same start and end as the report.
+/// clock. Whichever the clock, a whole step reports the importer's own
+/// `t + h` as its last successful time (an importer may compare the two to
+/// the bit); `time` (value reference 0) is the clock.
 ///
 /// [`ANCHOR_SLACK`]: fmi_export::instance::ANCHOR_SLACK
 #[test]
@@ -353,14 +355,17 @@ fn the_step_anchors_on_the_units_clock_within_the_grid_tolerance() {
     let _serial = serial();
     let c = instance_until(false, None);
     assert_eq!(step(c, 0.0, 0.25), (fmi3OK, 0.25));
-    // Within (at the edge): the clock's sum, not the importer's.
+    // Within (at the edge): the clock's sum, not the importer's; the
+    // report is the importer's.
     let within = 0.25 + 0.99 * ANCHOR_SLACK;
     assert_ne!(within + 0.25, 0.5);
-    assert_eq!(step(c, within, 0.25), (fmi3OK, 0.5));
+    assert_eq!(step(c, within, 0.25), (fmi3OK, within + 0.25));
+    assert_eq!(get(c, 0), (fmi3OK, 0.5));
     // Just outside: the importer's time, as it comes.
     let outside = 0.5 - 1.01 * ANCHOR_SLACK;
     assert_eq!(step(c, outside, 0.25), (fmi3OK, outside + 0.25));
     let clock = outside + 0.25;
+    assert_eq!(get(c, 0), (fmi3OK, clock));
     // After a rollback to a saved state: the saved clock anchors.
     let mut saved = std::ptr::null_mut();
     unsafe { assert_eq!(f3::fmi3GetFMUState::<Fake>(c, &mut saved), fmi3OK) };
@@ -368,7 +373,8 @@ fn the_step_anchors_on_the_units_clock_within_the_grid_tolerance() {
     unsafe { assert_eq!(f3::fmi3SetFMUState::<Fake>(c, saved), fmi3OK) };
     let near = clock - 0.5 * ANCHOR_SLACK;
     assert_ne!(near + 0.125, clock + 0.125);
-    assert_eq!(step(c, near, 0.125), (fmi3OK, clock + 0.125));
+    assert_eq!(step(c, near, 0.125), (fmi3OK, near + 0.125));
+    assert_eq!(get(c, 0), (fmi3OK, clock + 0.125));
     unsafe {
         assert_eq!(f3::fmi3FreeFMUState::<Fake>(c, &mut saved), fmi3OK);
         f3::fmi3FreeInstance::<Fake>(c);
