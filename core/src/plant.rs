@@ -112,7 +112,8 @@ impl Servo {
         )
     }
 
-    /// The command the servo follows: β clipped at the limit.
+    /// The command the servo follows: β clipped at the limit (the plant's
+    /// own clip: the forward model uses nothing of the solver).
     #[inline]
     fn command(&self, beta: f64) -> f64 {
         if self.limit > 0.0 {

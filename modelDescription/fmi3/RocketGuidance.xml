@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RocketGuidance" instantiationToken="{0ea6bcc3-12c3-4764-1f4f-0fab5f2f7999}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RocketGuidance" instantiationToken="{0b6b7500-46cc-9371-0c0a-5b1cf1de7fc7}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="2" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -116,7 +116,7 @@
     <Float64 name="lineIntegral" valueReference="26" description="The loop&apos;s integral pole a, rad/s (&gt;= 0; 0: no integral action)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0.6666666666666666"/>
     <Float64 name="kappa_loop" valueReference="54" description="The loop&apos;s share of the curvature flown (kappa minus the path&apos;s), rad/m; 0 with lineFeedback = off" causality="output" variability="continuous" initial="calculated" unit="rad/m" displayUnit="deg/km"/>
     <Float64 name="alpha" valueReference="30" description="Incidence: angle from the velocity to the body axis, nose-up positive" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="beta" valueReference="31" description="Canard deflection that keeps the rocket on the path: the command" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="beta" valueReference="31" description="Canard deflection that keeps the rocket on the path: the command (clipped at canardLimit)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="V" valueReference="32" description="Speed" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="x" valueReference="33" description="Distance along the path (arc length from its start)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="h" valueReference="34" description="Altitude (h0 + x sin(theta) on the straight line)" causality="output" variability="continuous" initial="calculated" unit="m"/>
@@ -127,6 +127,7 @@
     <Float64 name="gamma" valueReference="50" description="Flight-path angle above the horizontal: the path&apos;s angle theta(x)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="kappa" valueReference="51" description="Curvature of the path at x, d(theta)/ds, positive turning upward (0 on the straight line)" causality="output" variability="continuous" initial="calculated" unit="rad/m" displayUnit="deg/km"/>
     <Float64 name="beta_hold" valueReference="53" description="For masters that hold inputs over a step: the mean of the command beta over the next communication step (of size holdStep, or the last step&apos;s), from the solver&apos;s own look-ahead; hold this at the plant" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="canardLimit" valueReference="64" description="Largest canard deflection, either side (&gt;= 0; 0 = none): where the law asks for more, beta and beta_hold are clipped, the loop&apos;s integral is held, and a warning is logged once" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
     <Float64 name="holdStep" valueReference="19" description="The communication step beta_hold averages over, s (&gt;= 0; 0: the size of the last communication step, and before the first one the default experiment&apos;s step)" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.0"/>
     <Float64 name="downrange" valueReference="52" description="Horizontal distance from the start of the path" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Int32 name="iterations" valueReference="130" description="Fixed-point iterations of the last internal step" causality="output" variability="discrete" initial="calculated"/>
@@ -177,21 +178,21 @@
     <Output valueReference="52" dependencies=""/>
     <Output valueReference="130" dependencies=""/>
     <Output valueReference="131" dependencies=""/>
-    <InitialUnknown valueReference="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -12,6 +12,17 @@
 use super::Impulse;
 use serde::{Deserialize, Serialize};
 
+/// A deflection `beta` clipped at the canards' stop `limit` either side
+/// (0: no stop).
+#[inline]
+pub fn clip(beta: f64, limit: f64) -> f64 {
+    if limit > 0.0 {
+        beta.clamp(-limit, limit)
+    } else {
+        beta
+    }
+}
+
 /// The held value and what the holds so far have not delivered.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Hold {

@@ -304,6 +304,21 @@ impl Guidance {
         m: Measurement,
         dt: f64,
     ) -> Result<f64, GuidanceError> {
+        self.steer_with(design, m, dt, true)
+    }
+
+    /// [`Guidance::steer`], the integral of the deviation grown over the
+    /// coming step only if `integrate`: a unit whose command is clipped at
+    /// the canards' stop holds it (anti-windup by conditional integration:
+    /// the loop cannot deliver more, and an integral grown meanwhile would
+    /// overshoot once the stop is left).
+    pub fn steer_with(
+        &mut self,
+        design: &LineFeedback,
+        m: Measurement,
+        dt: f64,
+        integrate: bool,
+    ) -> Result<f64, GuidanceError> {
         use crate::error::require;
         design.validate()?;
         m.check()?;
@@ -320,7 +335,9 @@ impl Guidance {
         s.rate = design.filter_rate();
         s.command = u;
         s.dgamma = dgamma;
-        s.integral += m.deviation * dt;
+        if integrate {
+            s.integral += m.deviation * dt;
+        }
         Ok(u)
     }
 

@@ -41,9 +41,11 @@
 //! (not `V cos δγ / (1 − κ d)`: relative error `δγ²/2 + κ d`); δγ is
 //! integrated over each internal step by Simpson's rule with V at the middle
 //! the mean of its ends; the integral of d is a rectangle sum over the
-//! communication steps; the integral is not limited (no anti-windup: a
-//! deviation the law cannot correct stops the solver with `AlphaOutOfRange`
-//! first).
+//! communication steps. The integral is not limited; a unit that clips the
+//! command at the canards' stop holds it while clipped
+//! ([`crate::guidance::Guidance::steer_with`]: conditional integration);
+//! a deviation the law cannot correct otherwise stops the solver with
+//! `AlphaOutOfRange` first.
 
 use crate::error::{GuidanceError, InvalidParameter, require};
 use serde::{Deserialize, Serialize};

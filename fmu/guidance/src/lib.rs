@@ -29,6 +29,7 @@
 const SCOPE: rocket_guidance::params::Scope = rocket_guidance::params::Scope::Guidance;
 
 mod modes;
+mod run;
 mod variables;
 
 use fmi_unit::{Log, Model, Status, StepOutcome};
@@ -36,9 +37,11 @@ pub use modes::{LineFeedbackMode, StateSource};
 pub use rocket_fmu_common::bundled_tables;
 use rocket_fmu_common::{Rocket, RocketError, SavedTables, Tables, decode, encode};
 use rocket_guidance::error::{InvalidParameter, ParameterValue};
-use rocket_guidance::guidance::hold::Hold;
+use rocket_guidance::guidance::hold::{Hold, clip};
 use rocket_guidance::guidance::steer::{LineFeedback, Measurement};
-use rocket_guidance::guidance::{Guidance, Impulse, ImpulseMeter, SavedState};
+use rocket_guidance::guidance::{Guidance, Impulse, SavedState};
+pub use run::Checkpoint;
+use run::{Ahead, Run, RunCheckpoint, discarded, fly, log_step, report_clamps, report_saturation};
 use serde::{Deserialize, Serialize};
 use std::cell::{Cell, RefCell};
 use std::path::Path;
@@ -55,146 +58,6 @@ struct Feedback {
     gamma_in: f64,
 }
 
-/// The solver once initialized, with the tables it was built on.
-#[derive(Debug)]
-struct Run {
-    /// Boxed, as [`Run::spare`]: the step that reuses a look-ahead swaps
-    /// the two pointers, not two 896-byte states.
-    solver: Box<Guidance>,
-    tables: Arc<Tables>,
-    /// FMU time of ignition (the experiment's start), s.
-    start_time: f64,
-    /// Mach-clamp points already reported.
-    clamps_reported: u64,
-    /// What the holds so far owe, and the value held over the last step
-    /// ([`Hold`]).
-    hold: Hold,
-    /// FMU time of the current point: the end of the last step as the FMI
-    /// layer computed it (`t + h`), where the next step starts (the layer's
-    /// anchor rule, `fmi_export::instance::Instance::check_step`).
-    time: f64,
-    /// The step `beta_hold` assumes: holdStep, or the last step's size.
-    next_h: f64,
-    /// `beta_hold`'s look-ahead over `next_h` from the current point,
-    /// once something asked for it ([`Run::ahead`]).
-    ahead: Cell<Option<Ahead>>,
-    /// The solver the look-ahead stepped, allocated once at
-    /// initialization: a look-ahead is one copy of the state into it, and
-    /// its reuse a swap of the boxes.
-    spare: RefCell<Box<Guidance>>,
-    /// The look-ahead passes computed so far (a diagnostic:
-    /// [`RocketGuidance::look_aheads`]).
-    look_aheads: Cell<u64>,
-    /// The solver passes so far, look-aheads and steps' own
-    /// ([`RocketGuidance::solver_passes`]).
-    passes: Cell<u64>,
-}
-
-impl Clone for Run {
-    /// A copy with boxes of its own (GetFMUState, initialization; a step's
-    /// checkpoint is a [`Checkpoint`], which allocates nothing).
-    fn clone(&self) -> Self {
-        Run {
-            solver: self.solver.clone(),
-            tables: self.tables.clone(),
-            start_time: self.start_time,
-            clamps_reported: self.clamps_reported,
-            hold: self.hold,
-            time: self.time,
-            next_h: self.next_h,
-            ahead: self.ahead.clone(),
-            spare: self.spare.clone(),
-            look_aheads: self.look_aheads.clone(),
-            passes: self.passes.clone(),
-        }
-    }
-}
-
-/// What a step changes ([`Model::checkpoint`]), by value: the solver, the
-/// look-ahead's solver where it holds, and the run's small state. Taken at
-/// every FMI 3.0 step, so it allocates nothing.
-#[derive(Debug)]
-pub struct Checkpoint(Option<RunCheckpoint>);
-
-#[derive(Debug)]
-struct RunCheckpoint {
-    solver: Guidance,
-    /// Only where the look-ahead holds: no copy of a solver nobody will use.
-    spare: Option<Guidance>,
-    clamps_reported: u64,
-    hold: Hold,
-    time: f64,
-    next_h: f64,
-    ahead: Option<Ahead>,
-    look_aheads: u64,
-    passes: u64,
-}
-
-/// `beta_hold` at the current point, from the solver's look-ahead.
-#[derive(Debug, Clone, Copy)]
-struct Ahead {
-    /// The value to hold over the next step.
-    value: f64,
-    /// Whether the look-ahead got to its end ([`Run::spare`] is the
-    /// solver there): the next step to exactly that end from this state
-    /// (internal state, no loop) takes it instead of computing the same
-    /// points again. Not: the solver cannot get there (the next step will
-    /// be a discard), and the command itself is held.
-    reached: bool,
-    /// The command's impulse over the look-ahead.
-    impulse: Impulse,
-}
-
-impl Run {
-    /// Where the look-ahead ends, solver time: the point `next_h` after
-    /// this one on the FMI layer's clock.
-    fn end_ahead(&self) -> f64 {
-        self.time + self.next_h - self.start_time
-    }
-
-    /// `beta_hold`'s look-ahead, computed on the first call at a point: a
-    /// read of `beta_hold` or of its derivatives, a serialized state, or
-    /// the next step when that step cannot fly its points.
-    ///
-    /// **Lazy**, so that a step costs one solver pass where it can: a step
-    /// on the grid the look-ahead assumes (internal state, no loop) flies
-    /// exactly the look-ahead's points, so it reuses a look-ahead already
-    /// computed (`beta_hold` was read), or computes beta_hold from its own
-    /// points (nobody asked: the same numbers). The value is a function of
-    /// the unit's state alone, never of which outputs were read. With the
-    /// measured state or the loop on, a step starts elsewhere and the
-    /// look-ahead is a pass of its own (two a step, as before).
-    fn ahead(&self) -> Ahead {
-        if let Some(a) = self.ahead.get() {
-            return a;
-        }
-        self.look_aheads.set(self.look_aheads.get() + 1);
-        self.passes.set(self.passes.get() + 1);
-        let now = self.solver.current();
-        let mut into = self.spare.borrow_mut();
-        (**into).clone_from(&self.solver);
-        let (result, impulse) = fly(&mut into, self.end_ahead());
-        let a = match result {
-            Ok(()) => {
-                let mut hold = self.hold;
-                hold.set_next(impulse.mean(now.beta), self.next_h);
-                Ahead {
-                    value: hold.value,
-                    reached: true,
-                    impulse,
-                }
-            }
-            Err(_) => Ahead {
-                value: now.beta,
-                reached: false,
-                impulse: Impulse::default(),
-            },
-        };
-        self.ahead.set(Some(a));
-        a
-    }
-}
-
 /// What the importer sets: the parameters and the inputs (the variables'
 /// values, [`variables`]; serialized as they are in a snapshot).
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -203,6 +66,8 @@ struct Settings {
     state_source: StateSource,
     /// `holdStep`: the step `beta_hold` assumes (0: the last one's).
     hold_step: f64,
+    /// `canardLimit`, rad (0: none).
+    canard_limit: f64,
     x_in: f64,
     v_in: f64,
     feedback: Feedback,
@@ -247,6 +112,7 @@ struct SavedRun {
     /// Whether `beta_hold` was asked for at this point (the restored unit
     /// computes its look-ahead again: the same numbers).
     asked: bool,
+    saturated: bool,
 }
 
 impl RocketGuidance {
@@ -309,7 +175,12 @@ impl RocketGuidance {
     fn hold_rates(&self) -> Option<[f64; 2]> {
         let run = self.run.as_ref()?;
         let d = run.solver.output_rates().beta;
-        let reached = run.ahead().reached;
+        let a = run.ahead();
+        if run.limit > 0.0 && a.value.abs() >= run.limit {
+            // Held at the stop.
+            return Some([0.0; 2]);
+        }
+        let reached = a.reached;
         let spare = run.spare.borrow();
         Some(match Some(&**spare).filter(|_| reached) {
             Some(ahead) => {
@@ -338,6 +209,8 @@ impl RocketGuidance {
             ahead: Cell::new(None),
             look_aheads: Cell::new(0),
             passes: Cell::new(0),
+            limit: self.settings.canard_limit,
+            saturated: false,
         })
     }
 
@@ -347,82 +220,27 @@ impl RocketGuidance {
         self.run.as_ref().map_or(0.0, |r| r.ahead().value)
     }
 
+    /// `beta`: the law's command, clipped at canardLimit.
+    fn beta(&self) -> f64 {
+        self.run.as_ref().map_or(0.0, Run::command)
+    }
+
+    /// `beta`'s derivatives: the law's, or zero while clipped.
+    fn beta_rates(&self) -> Option<[f64; 2]> {
+        let run = self.run.as_ref()?;
+        Some(if run.beyond_limit() {
+            [0.0; 2]
+        } else {
+            run.solver.output_rates().beta
+        })
+    }
+
     fn measured(&self) -> bool {
         self.settings.state_source == StateSource::Measured
     }
 
     fn steering(&self) -> bool {
         self.settings.feedback.mode == LineFeedbackMode::On
-    }
-}
-
-/// The solver to `target`, and the command's impulse on the way. One copy
-/// of the stepping code for the step and the look-ahead (`inline(never)`):
-/// whichever runs, the other finds it in the caches.
-#[inline(never)]
-fn fly(
-    solver: &mut Guidance,
-    target: f64,
-) -> (Result<(), rocket_guidance::GuidanceError>, Impulse) {
-    let s = solver.current();
-    let mut meter = ImpulseMeter::new(s.t, s.beta);
-    let r = solver.step_to(target, |s| meter.add(s.t, s.beta));
-    (r, meter.finish())
-}
-
-// The rare paths of a step, out of line (`#[cold]`): the common one stays
-// short, which matters when an importer runs much other code between steps.
-
-/// Warns, once, that Mach left the table.
-#[cold]
-#[inline(never)]
-fn report_clamps(run: &mut Run, clamps: u64, log: &impl Log) {
-    if run.clamps_reported == 0 && log.enabled("logStatusWarning") {
-        let d = &run.solver.diagnostics();
-        for w in d.warnings(run.solver.model()) {
-            log.log(Status::Warning, "logStatusWarning", &w);
-        }
-    }
-    run.clamps_reported = clamps;
-}
-
-/// The `logSolver` line of a step.
-#[cold]
-#[inline(never)]
-fn log_step(run: &Run, log: &impl Log) {
-    let s = run.solver.current();
-    log.log(
-        Status::Ok,
-        "logSolver",
-        &format!(
-            "t = {} s: alpha = {} rad, beta = {} rad, V = {} m/s, {} iterations, lambda = {:e}, stage {}",
-            s.t + run.start_time,
-            s.alpha,
-            s.beta,
-            s.v,
-            s.iterations,
-            s.lambda,
-            s.stage.name()
-        ),
-    );
-}
-
-/// A step the solver refused: where it stopped, and why. With the loop
-/// closed (`deviation`: the measured one), an incidence out of range is the
-/// loop's: the deviation cannot be corrected within the α range.
-#[cold]
-#[inline(never)]
-fn discarded(run: &Run, e: rocket_guidance::GuidanceError, deviation: Option<f64>) -> StepOutcome {
-    let reason = match (&e, deviation) {
-        (rocket_guidance::GuidanceError::AlphaOutOfRange { .. }, Some(d)) => format!(
-            "line feedback: the measured deviation {d} m cannot be corrected within the incidence range (the loop commands kappa_loop = {} rad/m on top of the path's): {e}",
-            run.solver.feedback_curvature()
-        ),
-        _ => e.to_string(),
-    };
-    StepOutcome::Discard {
-        reached: run.solver.current().t + run.start_time,
-        reason,
     }
 }
 
@@ -439,6 +257,7 @@ impl Model for RocketGuidance {
                 rocket,
                 state_source: StateSource::Internal,
                 hold_step: 0.0,
+                canard_limit: 0.0,
                 x_in: p.launch.x0,
                 v_in: p.launch.v0,
                 feedback: Feedback {
@@ -520,8 +339,18 @@ impl Model for RocketGuidance {
             }
             .into());
         }
+        let limit = self.settings.canard_limit;
+        if !(limit.is_finite() && limit >= 0.0) {
+            return Err(InvalidParameter {
+                name: "canardLimit",
+                value: ParameterValue::Real(limit),
+                expected: "a finite deflection >= 0 rad (0: none)".into(),
+            }
+            .into());
+        }
         self.settings.feedback.design.validate()?;
-        let run = self.build(start_time, resources)?;
+        let mut run = self.build(start_time, resources)?;
+        report_saturation(&mut run, log);
         if log.enabled("logSolver") {
             let s = run.solver.current();
             log.log(
@@ -582,7 +411,10 @@ impl Model for RocketGuidance {
                 reason: format!("measured state refused: {e}"),
             };
         }
-        if steering && let Err(e) = run.solver.steer(&fb.design, m, h) {
+        // Anti-windup: the loop's integral is held while the command is
+        // clipped at the canards' stop.
+        let integrate = !run.beyond_limit();
+        if steering && let Err(e) = run.solver.steer_with(&fb.design, m, h, integrate) {
             return StepOutcome::Discard {
                 reached: t,
                 reason: format!("line feedback: measurement refused: {e}"),
@@ -591,7 +423,7 @@ impl Model for RocketGuidance {
         // The command's impulse over the step, for what beta_hold owes, and
         // the value the master held (`None`: not computed, and this step's
         // own points are the look-ahead's).
-        let beta_from = run.solver.current().beta;
+        let beta_from = run.command();
         let (result, impulse, held) = match run.ahead.take() {
             Some(a) if own && a.reached => {
                 std::mem::swap(&mut run.solver, run.spare.get_mut());
@@ -599,7 +431,7 @@ impl Model for RocketGuidance {
             }
             asked => {
                 run.passes.set(run.passes.get() + 1);
-                let (r, impulse) = fly(&mut run.solver, target);
+                let (r, impulse) = fly(&mut run.solver, target, run.limit);
                 (r, impulse, asked.map(|a| a.value))
             }
         };
@@ -621,12 +453,13 @@ impl Model for RocketGuidance {
                     None => {
                         let mut hold = run.hold;
                         hold.set_next(impulse.mean(beta_from), run.next_h);
-                        hold.value
+                        clip(hold.value, run.limit)
                     }
                 };
                 run.hold.record(&impulse);
                 run.time = t + h;
                 run.next_h = self.settings.hold_step_or(h);
+                report_saturation(run, log);
                 StepOutcome::Done
             }
             Err(e) => {
@@ -635,7 +468,7 @@ impl Model for RocketGuidance {
                 // is held from there (the next step would be refused).
                 run.time = run.solver.current().t + run.start_time;
                 run.ahead.set(Some(Ahead {
-                    value: run.solver.current().beta,
+                    value: run.command(),
                     reached: false,
                     impulse: Impulse::default(),
                 }));
@@ -668,6 +501,7 @@ impl Model for RocketGuidance {
                 ahead,
                 look_aheads: r.look_aheads.get(),
                 passes: r.passes.get(),
+                saturated: r.saturated,
             }
         }))
     }
@@ -693,6 +527,7 @@ impl Model for RocketGuidance {
         run.ahead.set(c.ahead);
         run.look_aheads.set(c.look_aheads);
         run.passes.set(c.passes);
+        run.saturated = c.saturated;
     }
 
     fn to_bytes(&self) -> Vec<u8> {
@@ -707,6 +542,7 @@ impl Model for RocketGuidance {
                 time: r.time,
                 next_h: r.next_h,
                 asked: r.ahead.get().is_some(),
+                saturated: r.saturated,
             }),
         };
         encode(&saved)
@@ -741,6 +577,8 @@ impl Model for RocketGuidance {
                 ahead: Cell::new(None),
                 look_aheads: Cell::new(0),
                 passes: Cell::new(0),
+                limit: m.settings.canard_limit,
+                saturated: r.saturated,
             };
             if r.asked {
                 run.ahead();

@@ -135,11 +135,11 @@ fmi_unit::declare! {
         output(
             "beta",
             of_unit(None, SiUnit::Rad),
-            "Canard deflection that keeps the rocket on the path: the command",
+            "Canard deflection that keeps the rocket on the path: the command (clipped at canardLimit)",
         ),
-        |g| g.sample_or(|s| s.beta, |_| 0.0),
+        RocketGuidance::beta,
     )
-    .rates(|g| g.rates(|d| d.beta));
+    .rates(RocketGuidance::beta_rates);
     V = 32 => Declared::real(
         output("V", real(None, "m/s"), "Speed"),
         |g| g.sample_or(|s| s.v, |p| p.launch.v0),
@@ -226,6 +226,15 @@ fmi_unit::declare! {
         RocketGuidance::beta_hold,
     )
     .rates(RocketGuidance::hold_rates);
+    CANARD_LIMIT = 64 => Declared::real(
+        param(
+            "canardLimit",
+            of_unit(Some(0.0), SiUnit::Rad),
+            "Largest canard deflection, either side (>= 0; 0 = none): where the law asks for more, beta and beta_hold are clipped, the loop's integral is held, and a warning is logged once",
+        ),
+        |g| g.settings.canard_limit,
+    )
+    .set_real(|g, v| g.settings.canard_limit = v);
     HOLD_STEP = 19 => Declared::real(
         param(
             "holdStep",

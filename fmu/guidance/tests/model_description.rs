@@ -275,6 +275,7 @@ fn published_value_references_are_kept() {
         ("lineDamping", 25),
         ("lineIntegral", 26),
         ("kappa_loop", 54),
+        ("canardLimit", 64),
         ("iterations", 130),
         ("stage", 131),
     ];
