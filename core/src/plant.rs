@@ -230,11 +230,11 @@ impl Departures {
             self.thrust_angle.abs() < std::f64::consts::FRAC_PI_2,
             "|thrustAngle| < 90 deg",
         )?;
-        require("nozzleArm", self.nozzle_arm, true, "any value")?;
+        require("nozzleArm", self.nozzle_arm, true, "any sign")?;
         let l = self.launch;
-        require("gammaError0", l.gamma, true, "any value")?;
-        require("pitchError0", l.pitch, true, "any value")?;
-        require("tipOffRate", l.rate, true, "any value")?;
+        require("gammaError0", l.gamma, true, "any sign")?;
+        require("pitchError0", l.pitch, true, "any sign")?;
+        require("tipOffRate", l.rate, true, "any sign")?;
         self.servo.validate()
     }
 }
