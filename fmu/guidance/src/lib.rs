@@ -22,6 +22,11 @@
 //! zero, on top of the path's, with the gains of `lineBandwidth`,
 //! `lineDamping` and `lineIntegral`. Off, the inputs are ignored and the
 //! numbers are the paper's law's.
+//!
+//! The canards' stop (`canardLimit` > 0): `beta`, `beta_hold` and the
+//! command whose impulse the hold delivers are clipped there; while the
+//! law's command is beyond it the loop's integral is held, and a warning
+//! marks where each such episode starts.
 
 #![deny(unsafe_code)]
 

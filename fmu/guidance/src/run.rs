@@ -24,9 +24,10 @@ pub(crate) struct Run {
     /// What the holds so far owe, and the value held over the last step
     /// ([`Hold`]).
     pub(crate) hold: Hold,
-    /// FMU time of the current point: the end of the last step as the FMI
-    /// layer computed it (`t + h`), where the next step starts (the layer's
-    /// anchor rule, `fmi_export::instance::Instance::check_step`).
+    /// FMU time of the current point, the unit's clock: the end of the
+    /// last step as the FMI layer anchored it (its start + h), where the
+    /// next step starts (the anchor rule,
+    /// `fmi_export::instance::Instance::check_step`).
     pub(crate) time: f64,
     /// The step `beta_hold` assumes: holdStep, or the last step's size.
     pub(crate) next_h: f64,
@@ -73,9 +74,9 @@ impl Clone for Run {
     }
 }
 
-/// What a step changes ([`fmi_unit::Model::checkpoint`]), by value: the solver, the
-/// look-ahead's solver where it holds, and the run's small state. Taken at
-/// every FMI 3.0 step, so it allocates nothing.
+/// What a step changes ([`fmi_unit::Model::checkpoint`]), by value: the
+/// solver, the look-ahead's solver where it holds, and the run's small
+/// state. Taken at every FMI 3.0 step, so it allocates nothing.
 #[derive(Debug)]
 pub struct Checkpoint(pub(crate) Option<RunCheckpoint>);
 

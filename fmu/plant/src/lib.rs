@@ -18,7 +18,16 @@
 //!   The step is integrated by classical RK4 in substeps no larger than `dt`,
 //!   landing on t_a − t_tr and t_a.
 //! * `thrustFactor` scales the thrust (the mass flow is unchanged): a mismatch
-//!   between the guidance's model and the "real" rocket.
+//!   between the guidance's model and the "real" rocket; `thrustScale`
+//!   multiplies it (a motor's spread).
+//! * The real rocket, each off by default
+//!   ([`rocket_guidance::plant::Departures`]): a wind (`windTable` over
+//!   altitude plus the inputs `w_x`, `w_z`, held over each step; `alpha` is
+//!   then the incidence to the air, `V` and `gamma` the ground's), a canard
+//!   servo with rate and position limits (`servoFrequency`, `servoDamping`,
+//!   `servoRateLimit`, `canardLimit`; `beta_actual` is what it flies),
+//!   launch errors (`gammaError0`, `pitchError0`, `tipOffRate`) and a
+//!   misaligned thrust (`thrustAngle` at `nozzleArm`).
 //! * Start: on the commanded path (`pathTable`, or the line at θ) at x0 with
 //!   speed V0, flight path γ = θ(x0), pitch rate q0, and the attitude γ + α0
 //!   where α0 is the trimmed incidence of the *nominal* rocket (eqs. 24-27
@@ -340,7 +349,11 @@ FMI 3.0 has no input derivatives: there, an importer that passes an intermediate
 <code>fmi3InstantiateCoSimulation</code> is called at the end of each internal substep inside <code>fmi3DoStep</code> and may
 set <code>beta</code> for the substeps that follow (<code>providesIntermediateUpdate</code>); without one, beta is held.
 The step is integrated by classical RK4 in
-substeps no larger than <code>dt</code>, landing on the thrust breakpoints. <code>thrustFactor</code> scales the thrust.
+substeps no larger than <code>dt</code>, landing on the thrust breakpoints. <code>thrustFactor</code> and <code>thrustScale</code> scale the thrust.
+Off by default, the real rocket's departures: a wind (<code>windTable</code> over altitude plus the inputs <code>w_x</code>, <code>w_z</code>;
+the aerodynamics then see the air-relative velocity, <code>alpha</code> is the incidence to the air and <code>airspeed</code> its speed),
+a second-order canard servo with rate and position limits (<code>beta_actual</code> is the deflection flown), launch errors and a
+misaligned thrust.
 The rocket starts on the commanded path (<code>pathTable</code>, or the line at theta) at x0 with speed V0, flight path
 gamma = theta(x0), pitch rate q0 and the trimmed incidence of the nominal rocket. <code>deviation</code> is the signed normal
 distance from the path (positive to the left of the direction of flight, above a climbing path), <code>pathDistance</code>
