@@ -10,7 +10,9 @@ use fmi_unit::{Log, Model, Status, StepOutcome};
 use rocket_guidance_fmu::{RocketGuidance, vr};
 use rocket_plant_fmu::RocketPlant;
 use std::cell::RefCell;
-use std::path::PathBuf;
+
+mod common;
+use common::resources;
 
 /// Collects the warnings.
 #[derive(Default)]
@@ -25,21 +27,6 @@ impl Log for Warnings {
             self.0.borrow_mut().push(message.to_string());
         }
     }
-}
-
-/// The bundled tables in a folder, written once per process (the tests
-/// run in threads: one rewriting a table another reads would race).
-fn resources() -> PathBuf {
-    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
-    DIR.get_or_init(|| {
-        let d = std::env::temp_dir().join(format!("rg canard limit {}", std::process::id()));
-        std::fs::create_dir_all(&d).unwrap();
-        for (n, t) in rocket_guidance_fmu::bundled_tables() {
-            std::fs::write(d.join(n), t).unwrap();
-        }
-        d
-    })
-    .clone()
 }
 
 /// The deflection the canards stop at: the law's β starts at 0.0424 rad and
