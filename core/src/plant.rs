@@ -123,18 +123,16 @@ impl Servo {
         }
     }
 
-    /// `[δ̇, δ̈]` towards the command `u`, the rate limit applied: the
-    /// deflection moves at the rate clipped to it (so that no Runge-Kutta
-    /// stage moves it faster), and the rate does not grow past it.
+    /// `[δ̇, δ̈]` towards the command `u`, the rate limit applied where the
+    /// deflection moves: at the rate clipped to it, so that no Runge-Kutta
+    /// stage moves it faster (the rate itself is clipped at the substep's
+    /// end, [`Servo::project`]).
     #[inline]
     fn rates(&self, u: f64, delta: f64, rate: f64) -> [f64; 2] {
         let w = std::f64::consts::TAU * self.frequency;
-        let mut acc = w * w * (u - delta) - 2.0 * self.damping * w * rate;
+        let acc = w * w * (u - delta) - 2.0 * self.damping * w * rate;
         let r = self.rate_limit;
         if r > 0.0 {
-            if (rate >= r && acc > 0.0) || (rate <= -r && acc < 0.0) {
-                acc = 0.0;
-            }
             return [rate.clamp(-r, r), acc];
         }
         [rate, acc]
