@@ -15,6 +15,12 @@
 //! * Pitching moments are positive nose-up. `M_F` is taken about the fixed body
 //!   point F; ξ is the distance from F to the centre of mass C, **positive when F
 //!   lies aft of C**, so the moment about C is `M_F − ξ (L cos α + D sin α)`.
+//! * In a wind ([`FlightModel::wind`], [`crate::wind`]) the path, x, V and γ
+//!   stay the ground's; the aerodynamics see the air-relative velocity:
+//!   airspeed V_a, air path angle γ_a = γ + δ, α the incidence to it, so the
+//!   pitch attitude is γ + δ + α. The Mach number, qd and l/(2V_a) are the
+//!   air's; G* and V̇ gain the wind's terms (docs/equations.md, "The law in
+//!   a known wind"). In still air δ = 0 and V_a = V exactly.
 //! * Angles are radians inside; degrees only for display.
 
 use crate::aero::{AeroCoeffs, Aerodynamics};
@@ -24,6 +30,7 @@ use crate::path::{Path, PathPoint};
 use crate::spline::Clamp;
 use crate::tables;
 use crate::vehicle::{Stage, Vehicle, VehicleState};
+use crate::wind::{AirRelative, WindProfile};
 
 // The parameter groups are defined with the registry (`crate::params`).
 pub use crate::params::{EXAMPLE_AERO_CSV, EXAMPLE_MASS_CSV, Factors, Launch, Parameters};
@@ -55,15 +62,19 @@ pub struct Conditions {
     pub downrange: f64,
     /// The path's angle γ and curvature at x.
     pub path: PathPoint,
-    /// Speed, m/s.
+    /// Ground speed, m/s.
     pub v: f64,
+    /// The wind at the body `[w_x, w_z]`, m/s (the profile's plus the
+    /// solver's measured part); the air-relative velocity is
+    /// [`Conditions::air`].
+    pub wind: [f64; 2],
     /// Density, kg/m³.
     pub rho: f64,
     /// Speed of sound, m/s.
     pub a: f64,
-    /// Mach number.
+    /// Mach number V_a/a.
     pub mach: f64,
-    /// Dynamic pressure times area, qd = ½ρV²S, N.
+    /// Dynamic pressure times area, qd = ½ρV_a²S, N.
     pub qd: f64,
     /// The stage whose law these were evaluated under.
     pub stage: Stage,
@@ -76,13 +87,15 @@ pub struct Conditions {
     /// T* = T/qd (11).
     pub t_star: f64,
     /// G*_κ = m (g cos γ + κ V²) / qd: eq. (11)'s G* = m g cos θ / qd with
-    /// the centripetal term of a curved path (docs/equations.md, (11')).
+    /// the centripetal term of a curved path (docs/equations.md, (11')). In
+    /// a wind `m (g cos γ_a + κ V² cos δ) / qd` here; the solver adds the
+    /// term `− m V̇ sin δ / qd` that needs α ([`crate::guidance`]).
     pub g_star: f64,
     /// J* = J/(qd l) (11), s².
     pub j_star: f64,
     /// ξ̄ = ξ/l (11).
     pub xi_bar: f64,
-    /// l/(2V), s: q̄ = α̇ l/(2V).
+    /// l/(2V_a), s: q̄ = q l/(2V_a).
     pub l_2v: f64,
     /// Drag coefficient at zero incidence for this stage: C_D0 (+ C_Dfd in the
     /// coast), eq. (7).
@@ -90,6 +103,14 @@ pub struct Conditions {
 }
 
 impl Conditions {
+    /// The air-relative velocity: airspeed V_a and δ = γ_a − γ (V and 0
+    /// exactly in still air). Computed, not stored: the conditions stay as
+    /// small as the still air's need.
+    #[inline]
+    pub fn air(&self) -> AirRelative {
+        AirRelative::new(self.v, self.path.sin, self.path.cos, self.wind)
+    }
+
     /// C_D = C_D0 + k_D α² (+ C_Dfd in the coast), eq. (7).
     #[inline]
     pub fn cd(&self, alpha: f64) -> f64 {
@@ -112,6 +133,9 @@ pub struct FlightModel {
     pub path: Path,
     /// Gravity g, m/s².
     pub g: f64,
+    /// The wind the law flies through (the forecast): still air unless set
+    /// by [`FlightModel::with_wind`].
+    pub wind: WindProfile,
 }
 
 impl FlightModel {
@@ -133,7 +157,24 @@ impl FlightModel {
             launch,
             path,
             g,
+            wind: WindProfile::still(),
         })
+    }
+
+    /// The model flown through the wind profile `wind`.
+    pub fn with_wind(mut self, wind: WindProfile) -> Self {
+        self.wind = wind;
+        self
+    }
+
+    /// The wind at altitude `h`: the profile's plus `gust`.
+    #[inline(always)]
+    fn wind_at(&self, h: f64, gust: [f64; 2]) -> [f64; 2] {
+        if self.wind.is_still() {
+            return gust;
+        }
+        let [x, z] = self.wind.at(h);
+        [x + gust[0], z + gust[1]]
     }
 
     /// The paper's example (section 6) with thrust `thrust` (N), on the bundled
@@ -185,24 +226,60 @@ impl FlightModel {
         v: f64,
         stage: Stage,
     ) -> Result<Conditions, GuidanceError> {
-        self.conditions_hinted(t, x, v, stage, &mut Hints::default())
+        self.conditions_hinted(t, x, v, stage, [0.0; 2], &mut Hints::default())
     }
 
     /// [`FlightModel::conditions`] with the caller's table-interval hints (a solver
-    /// keeps them from one step to the next); the same values.
-    #[inline(always)]
+    /// keeps them from one step to the next; the same values) and a wind
+    /// `gust` added to the profile's (m/s; the measured wind).
+    #[inline]
     pub fn conditions_hinted(
         &self,
         t: f64,
         x: f64,
         v: f64,
         stage: Stage,
+        gust: [f64; 2],
+        hints: &mut Hints,
+    ) -> Result<Conditions, GuidanceError> {
+        if self.is_still(gust) {
+            self.conditions_in::<false>(t, x, v, stage, gust, hints)
+        } else {
+            self.conditions_in::<true>(t, x, v, stage, gust, hints)
+        }
+    }
+
+    /// Whether the law flies in still air: no profile, no measured wind
+    /// `gust`.
+    #[inline(always)]
+    pub fn is_still(&self, gust: [f64; 2]) -> bool {
+        self.wind.is_still() && gust == [0.0; 2]
+    }
+
+    /// [`FlightModel::conditions_hinted`] compiled for still air (`WIND`
+    /// false: the paper's arithmetic, no wind's code) or for a wind.
+    #[inline(always)]
+    pub(crate) fn conditions_in<const WIND: bool>(
+        &self,
+        t: f64,
+        x: f64,
+        v: f64,
+        stage: Stage,
+        gust: [f64; 2],
         hints: &mut Hints,
     ) -> Result<Conditions, GuidanceError> {
         check_speed(t, v)?;
         let (h, path, downrange) = self.geometry(x, &mut hints.path);
         let air = self.air(t, h, None, hints)?;
-        let (mach, qd) = self.mach_qd(&air, v);
+        let (wind, rel) = if WIND {
+            let wind = self.wind_at(h, gust);
+            let rel = AirRelative::new(v, path.sin, path.cos, wind);
+            check_airspeed(t, rel.airspeed)?;
+            (wind, rel)
+        } else {
+            ([0.0; 2], AirRelative::still(v))
+        };
+        let (mach, qd) = self.mach_qd(&air, rel.airspeed);
         let (aero, clamp) = self.aero.coeffs_hinted(mach, &mut hints.aero);
         let veh = self.vehicle.at_hinted(t, stage, &mut hints.mass);
         let p = self.vehicle.params();
@@ -217,6 +294,7 @@ impl FlightModel {
             downrange,
             path,
             v,
+            wind,
             rho: air.rho,
             a: air.a,
             mach,
@@ -226,11 +304,15 @@ impl FlightModel {
             aero,
             clamp: (clamp != Clamp::Inside).then_some(clamp),
             t_star: veh.thrust * inv_qd,
-            // κ = 0 on the line: the added term is +0.0, the value (11)'s.
-            g_star: (veh.mass * self.g * path.cos + veh.mass * path.kappa * (v * v)) * inv_qd,
+            g_star: if WIND {
+                g_star(veh.mass, self.g, &path, v, &rel) * inv_qd
+            } else {
+                // κ = 0 on the line: the added term is +0.0, the value (11)'s.
+                (veh.mass * self.g * path.cos + veh.mass * path.kappa * (v * v)) * inv_qd
+            },
             j_star: (veh.j / p.ref_length) * inv_qd,
             xi_bar: veh.xi / p.ref_length,
-            l_2v: p.ref_length / (2.0 * v),
+            l_2v: p.ref_length / (2.0 * rel.airspeed),
             cd_zero,
         })
     }
@@ -287,9 +369,34 @@ impl FlightModel {
         alpha: f64,
         cos_alpha: f64,
         reference: Option<(f64, f64)>,
+        gust: [f64; 2],
+        hints: &mut Hints,
+    ) -> Result<f64, GuidanceError> {
+        if self.is_still(gust) {
+            self.v_dot_in::<false>(t, x, v, stage, (alpha, cos_alpha), reference, gust, hints)
+        } else {
+            self.v_dot_in::<true>(t, x, v, stage, (alpha, cos_alpha), reference, gust, hints)
+        }
+    }
+
+    /// [`FlightModel::v_dot_at`] compiled for still air or (`WIND`) a wind.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn v_dot_in<const WIND: bool>(
+        &self,
+        t: f64,
+        x: f64,
+        v: f64,
+        stage: Stage,
+        (alpha, cos_alpha): (f64, f64),
+        reference: Option<(f64, f64)>,
+        gust: [f64; 2],
         hints: &mut Hints,
     ) -> Result<f64, GuidanceError> {
         check_speed(t, v)?;
+        if WIND {
+            return self.v_dot_in_wind(t, x, v, stage, (alpha, cos_alpha), reference, gust, hints);
+        }
         let (h, sin_gamma) = self.altitude_sin(x, &mut hints.path);
         let air = self.air(t, h, reference, hints)?;
         let (mach, qd) = self.mach_qd(&air, v);
@@ -306,6 +413,32 @@ impl FlightModel {
         ))
     }
 
+    /// [`FlightModel::v_dot_at`] in a wind: the path's point (γ and κ), the
+    /// air-relative velocity there and (13.b) in the air's frame
+    /// ([`FlightModel::v_dot_cos`]).
+    #[allow(clippy::too_many_arguments)]
+    fn v_dot_in_wind(
+        &self,
+        t: f64,
+        x: f64,
+        v: f64,
+        stage: Stage,
+        alpha: (f64, f64),
+        reference: Option<(f64, f64)>,
+        gust: [f64; 2],
+        hints: &mut Hints,
+    ) -> Result<f64, GuidanceError> {
+        let (h, path, _) = self.geometry(x, &mut hints.path);
+        let air = self.air(t, h, reference, hints)?;
+        let rel = AirRelative::new(v, path.sin, path.cos, self.wind_at(h, gust));
+        check_airspeed(t, rel.airspeed)?;
+        let (mach, qd) = self.mach_qd(&air, rel.airspeed);
+        let ([cd0, kd, cdfd], _) = self.aero.drag_hinted(mach, &mut hints.aero);
+        let (mass, thrust) = self.vehicle.mass_thrust(t, stage);
+        let still = self.accel(thrust, mass, qd, cd_zero(stage, cd0, cdfd), kd, alpha, 0.0);
+        Ok(self.accel_in_wind(still, &path, v, &rel))
+    }
+
     /// Acceleration along the path, eq. (13.b) in dimensional form:
     /// `V̇ = (T cos α − D)/m − g sin γ` (on the line γ = θ, and this equals
     /// `g [(T* cos α − C_D) cos θ / G* − sin θ]`). m/s².
@@ -314,18 +447,50 @@ impl FlightModel {
         self.v_dot_cos(c, alpha, alpha.cos())
     }
 
-    /// [`FlightModel::v_dot`] with cos α given.
+    /// [`FlightModel::v_dot`] with cos α given. In a wind, (13.b) in the
+    /// air's frame solved for the ground's V̇ ([`FlightModel::accel_in_wind`]).
     #[inline]
     pub fn v_dot_cos(&self, c: &Conditions, alpha: f64, cos_alpha: f64) -> f64 {
-        self.accel(
+        if c.wind == [0.0; 2] {
+            self.v_dot_cos_in::<false>(c, alpha, cos_alpha)
+        } else {
+            self.v_dot_cos_in::<true>(c, alpha, cos_alpha)
+        }
+    }
+
+    /// [`FlightModel::v_dot_cos`] compiled for still air or (`WIND`) a wind
+    /// (the conditions' own wind: zero gives the still air's value).
+    #[inline(always)]
+    pub(crate) fn v_dot_cos_in<const WIND: bool>(
+        &self,
+        c: &Conditions,
+        alpha: f64,
+        cos_alpha: f64,
+    ) -> f64 {
+        let in_wind = WIND && c.wind != [0.0; 2];
+        let a = self.accel(
             c.veh.thrust,
             c.veh.mass,
             c.qd,
             c.cd_zero,
             c.aero.kd,
             (alpha, cos_alpha),
-            c.path.sin,
-        )
+            if in_wind { 0.0 } else { c.path.sin },
+        );
+        if in_wind {
+            self.accel_in_wind(a, &c.path, c.v, &c.air())
+        } else {
+            a
+        }
+    }
+
+    /// The ground's V̇ in a wind from `(T cos α − D)/m` (α to the air, D
+    /// from V_a): the balance along the air path, `m (V̇ cos δ + V γ̇ sin δ)
+    /// = T cos α − D − m g sin γ_a` (γ̇ = κ V, γ_a = γ + δ), solved for V̇.
+    #[inline]
+    fn accel_in_wind(&self, thrust_drag: f64, path: &PathPoint, v: f64, rel: &AirRelative) -> f64 {
+        let sin_gamma_a = path.sin * rel.cos_delta + path.cos * rel.sin_delta;
+        (thrust_drag - self.g * sin_gamma_a - path.kappa * (v * v) * rel.sin_delta) / rel.cos_delta
     }
 
     /// `(T cos α − qd C_D)/m − g sin γ` with `C_D = cd_zero + k_D α²` (7):
@@ -357,6 +522,34 @@ fn check_speed(t: f64, v: f64) -> Result<(), GuidanceError> {
         return Err(GuidanceError::NonPositiveSpeed { t, v });
     }
     Ok(())
+}
+
+/// V_a > 0: the aerodynamics need an air-relative velocity.
+#[inline(always)]
+fn check_airspeed(t: f64, va: f64) -> Result<(), GuidanceError> {
+    if va.is_nan() || va <= 0.0 {
+        crate::cold::rare();
+        return Err(GuidanceError::Singular {
+            t,
+            quantity: "the airspeed",
+            value: va,
+            why: "the rocket moves with the wind: no aerodynamic force is defined",
+        });
+    }
+    Ok(())
+}
+
+/// G* times qd: `m (g cos γ + κ V²)` in still air (κ = 0 on the line: the
+/// added term is +0.0, the value (11)'s); in a wind, the balance normal to
+/// the air path without its V̇ term, `m (g cos γ_a + κ V² cos δ)`.
+#[inline(always)]
+pub(crate) fn g_star(mass: f64, g: f64, path: &PathPoint, v: f64, rel: &AirRelative) -> f64 {
+    if rel.sin_delta == 0.0 {
+        mass * g * path.cos + mass * path.kappa * (v * v)
+    } else {
+        let cos_gamma_a = path.cos * rel.cos_delta - path.sin * rel.sin_delta;
+        mass * g * cos_gamma_a + mass * path.kappa * (v * v) * rel.cos_delta
+    }
 }
 
 /// The drag coefficient at zero incidence under `stage`: C_D0, plus the base

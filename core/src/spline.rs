@@ -125,6 +125,30 @@ impl<const N: usize> Spline<N> {
         (self.piece::<M>(h, x), Clamp::Inside)
     }
 
+    /// All columns at `x` with their first and second derivatives in x:
+    /// `[value, d/dx, d²/dx²]`; outside the table the end values, held, and
+    /// derivatives of zero (the held ends are constant).
+    pub fn eval_derivatives(&self, x: f64) -> [[f64; N]; 3] {
+        let (value, clamp) = self.eval(x);
+        if clamp != Clamp::Inside || x.is_nan() {
+            return [value, [0.0; N], [0.0; N]];
+        }
+        let i = (self.x.partition_point(|&k| k <= x) - 1).min(self.pieces.len() - 1);
+        let s = x - self.x[i];
+        let p = &self.pieces[i];
+        [
+            value,
+            std::array::from_fn(|c| {
+                let [_, b, cc, d] = p[c];
+                b + s * (2.0 * cc + 3.0 * d * s)
+            }),
+            std::array::from_fn(|c| {
+                let [_, _, cc, d] = p[c];
+                2.0 * cc + 6.0 * d * s
+            }),
+        ]
+    }
+
     /// The cubic of interval i at x, as `(y + b s) + s² (c + d s)` (Estrin's
     /// grouping: two short chains instead of Horner's three nested steps,
     /// same value to rounding).
@@ -212,6 +236,27 @@ mod tests {
                 assert!((b - g(xe)).abs() < 1e-10 * (1.0 + g(xe).abs()));
             }
         }
+    }
+
+    #[test]
+    fn derivatives_are_the_cubics_own() {
+        // A cubic is its own spline: its derivatives exactly, in and out.
+        let f = |x: f64| 0.5 - 1.25 * x + 0.75 * x * x - 0.2 * x * x * x;
+        let d1 = |x: f64| -1.25 + 1.5 * x - 0.6 * x * x;
+        let d2 = |x: f64| 1.5 - 1.2 * x;
+        let x: Vec<f64> = (0..6).map(|i| (i as f64).powf(1.3) * 0.7 - 1.0).collect();
+        let rows: Vec<[f64; 1]> = x.iter().map(|&x| [f(x)]).collect();
+        let s = Spline::new(&x, &rows);
+        for k in 0..=50 {
+            let xe = x[0] + (x[5] - x[0]) * k as f64 / 50.0;
+            let [[v], [a], [b]] = s.eval_derivatives(xe);
+            assert!((v - f(xe)).abs() < 1e-12);
+            assert!((a - d1(xe)).abs() < 1e-10, "x={xe} {a} vs {}", d1(xe));
+            assert!((b - d2(xe)).abs() < 1e-9, "x={xe} {b} vs {}", d2(xe));
+        }
+        let [[v], [a], [b]] = s.eval_derivatives(x[5] + 1.0);
+        assert_eq!((v, a, b), (s.eval(x[5]).0[0], 0.0, 0.0));
+        assert_eq!(s.eval_derivatives(x[0] - 1.0)[1], [0.0]);
     }
 
     #[test]

@@ -60,11 +60,24 @@ impl WindProfile {
     }
 }
 
+impl WindProfile {
+    /// `[w, dw/dh, d²w/dh²]` at altitude `h`, each `[w_x, w_z]` (m/s, 1/s,
+    /// 1/(m s)): what the law's rates of the air path need. Beyond the table
+    /// the end rows, held: derivatives of zero.
+    #[inline]
+    pub fn derivatives(&self, h: f64) -> [[f64; 2]; 3] {
+        match &self.spline {
+            Some(s) => s.eval_derivatives(h),
+            None => [[0.0; 2]; 3],
+        }
+    }
+}
+
 /// The air-relative velocity of a body moving at ground speed `V` on the
 /// flight-path angle γ through the wind `w`: its magnitude (the airspeed)
 /// and the angle δ = γ_a − γ from the ground path to the air path, as its
 /// sine and cosine and its value.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AirRelative {
     /// Airspeed |v − w|, m/s.
     pub airspeed: f64,
@@ -78,6 +91,17 @@ pub struct AirRelative {
 }
 
 impl AirRelative {
+    /// Still air: the airspeed is the ground speed `v`, the paths agree.
+    #[inline(always)]
+    pub fn still(v: f64) -> Self {
+        AirRelative {
+            airspeed: v,
+            sin_delta: 0.0,
+            cos_delta: 1.0,
+            delta: 0.0,
+        }
+    }
+
     /// In the frame of the ground path (unit vectors along and normal to
     /// it, `(sin γ, cos γ)` = `(sg, cg)`), the air-relative velocity is
     /// `(V − w_x cos γ − w_z sin γ, w_x sin γ − w_z cos γ)`. In still air
@@ -86,12 +110,7 @@ impl AirRelative {
     pub fn new(v: f64, sg: f64, cg: f64, w: [f64; 2]) -> Self {
         let [wx, wz] = w;
         if wx == 0.0 && wz == 0.0 {
-            return AirRelative {
-                airspeed: v,
-                sin_delta: 0.0,
-                cos_delta: 1.0,
-                delta: 0.0,
-            };
+            return AirRelative::still(v);
         }
         let along = v - wx * cg - wz * sg;
         let normal = wx * sg - wz * cg;
@@ -103,6 +122,43 @@ impl AirRelative {
             delta: normal.atan2(along),
         }
     }
+}
+
+/// The first two time derivatives of δ = γ_a − γ, the angle from the
+/// ground path to the air path, from those of the ground speed
+/// `[V, V̇, V̈]`, of the ground path's angle `[γ, γ̇, γ̈]` and of the wind
+/// at the body `[w, ẇ, ẅ]` (each `[w_x, w_z]`; in a profile over altitude
+/// `ẇ = w'(h) ḣ`, `ẅ = w''(h) ḣ² + w'(h) ḧ`). With the air-relative
+/// velocity `(A, N)` in the ground path's frame (as [`AirRelative::new`]),
+/// `A = V − P`, `P = w_x cos γ + w_z sin γ`, `N = w_x sin γ − w_z cos γ`:
+///
+/// ```text
+/// δ = atan2(N, A)      δ̇ = (A Ṅ − N Ȧ) / V_a²
+/// δ̈ = (A N̈ − N Ä) / V_a² − 2 δ̇ (A Ȧ + N Ṅ) / V_a²
+/// ```
+///
+/// with `Ṅ = Q + γ̇ P`, `Q = ẇ_x sin γ − ẇ_z cos γ`, `Ṗ = ẇ_x cos γ +
+/// ẇ_z sin γ − γ̇ N` and their derivatives. Still air (w, ẇ, ẅ all zero)
+/// gives `[0, 0]`.
+pub fn air_path_rates(v: [f64; 3], gamma: [f64; 3], w: [[f64; 2]; 3]) -> [f64; 2] {
+    let [v, v1, v2] = v;
+    let [g, g1, g2] = gamma;
+    let [[wx, wz], [wx1, wz1], [wx2, wz2]] = w;
+    let (s, c) = g.sin_cos();
+    let p = wx * c + wz * s;
+    let n = wx * s - wz * c;
+    let a = v - p;
+    let q = wx1 * s - wz1 * c;
+    let n1 = q + g1 * p;
+    let p1 = wx1 * c + wz1 * s - g1 * n;
+    let a1 = v1 - p1;
+    let n2 = wx2 * s - wz2 * c + g1 * (wx1 * c + wz1 * s) + g2 * p + g1 * p1;
+    let p2 = wx2 * c + wz2 * s - g1 * q - g2 * n - g1 * n1;
+    let a2 = v2 - p2;
+    let va2 = a * a + n * n;
+    let d1 = (a * n1 - n * a1) / va2;
+    let d2 = (a * n2 - n * a2) / va2 - 2.0 * d1 * (a * a1 + n * n1) / va2;
+    [d1, d2]
 }
 
 #[cfg(test)]
@@ -149,6 +205,51 @@ mod tests {
                 delta: 0.0
             }
         );
+    }
+
+    /// The rates of δ against central differences of δ itself, from
+    /// [`AirRelative::new`], on smooth V(t), γ(t), w(t) (a curving path).
+    #[test]
+    fn the_air_paths_rates_are_the_derivatives_of_delta() {
+        let v = |t: f64| [300.0 + 40.0 * t - 3.0 * t * t, 40.0 - 6.0 * t, -6.0];
+        let g = |t: f64| {
+            let w = 0.7;
+            [
+                0.6 + 0.05 * (w * t).sin(),
+                0.05 * w * (w * t).cos(),
+                -0.05 * w * w * (w * t).sin(),
+            ]
+        };
+        let w = |t: f64| {
+            [
+                [8.0 + 3.0 * t * t, -2.0 + (1.3 * t).cos()],
+                [6.0 * t, -1.3 * (1.3 * t).sin()],
+                [6.0, -1.69 * (1.3 * t).cos()],
+            ]
+        };
+        let delta = |t: f64| {
+            let (sg, cg) = g(t)[0].sin_cos();
+            AirRelative::new(v(t)[0], sg, cg, w(t)[0]).delta
+        };
+        for t in [0.0, 0.4, 1.1, 2.5] {
+            let h = 1e-3;
+            let fd1 = (delta(t + h) - delta(t - h)) / (2.0 * h);
+            let fd2 = (delta(t + h) - 2.0 * delta(t) + delta(t - h)) / (h * h);
+            let [d1, d2] = air_path_rates(v(t), g(t), w(t));
+            assert!(
+                (d1 - fd1).abs() < 1e-8 * (1.0 + fd1.abs()),
+                "t={t}: {d1} vs {fd1}"
+            );
+            assert!(
+                (d2 - fd2).abs() < 1e-5 * (1.0 + fd2.abs()),
+                "t={t}: {d2} vs {fd2}"
+            );
+            assert!(
+                d1.abs() > 1e-4 && d2.abs() > 1e-5,
+                "a case that tests something"
+            );
+        }
+        assert_eq!(air_path_rates(v(1.0), g(1.0), [[0.0; 2]; 3]), [0.0, 0.0]);
     }
 
     #[test]

@@ -25,6 +25,13 @@
 //!    interpolated through the new α_i instead of extrapolated.
 //! 5. **β_i** from (10) with α̇_i, α̈_i from (14) ([`law::beta`]).
 //!
+//! In a wind ([`FlightModel::wind`], the forecast, plus the measured wind of
+//! [`Guidance::set_gust`]) the same steps with the air-relative velocity:
+//! the air's qd and Mach number, V̇ from the balance along the air path,
+//! G* with the wind's terms and the body's rates with the air path's
+//! (`in_wind`; docs/equations.md, "The law in a known wind"). In still air
+//! none of it runs: the paper's arithmetic to the bit.
+//!
 //! The α-equation's dynamics, which the output shows and the docs of the crate
 //! describe: solved for α̈, (12) is a lightly damped oscillator (natural
 //! frequency `ω² ≈ (C_L^α C_m^β/C_L^β − C_m^α + T* C_m^β/C_L^β)/J*`, damping
@@ -166,6 +173,9 @@ pub struct Guidance {
     last: Option<Conditions>,
     /// Table-interval hints of the last look-ups (change no value).
     hints: Hints,
+    /// The measured wind added to the model's profile, m/s, held until
+    /// changed ([`Guidance::set_gust`]).
+    gust: [f64; 2],
 }
 
 impl Clone for Guidance {
@@ -176,6 +186,7 @@ impl Clone for Guidance {
             state: self.state,
             last: self.last,
             hints: self.hints,
+            gust: self.gust,
         }
     }
 
@@ -190,6 +201,7 @@ impl Clone for Guidance {
         self.state = source.state;
         self.last = source.last;
         self.hints = source.hints;
+        self.gust = source.gust;
     }
 }
 
@@ -199,13 +211,17 @@ impl Guidance {
     pub fn new(model: Arc<FlightModel>, options: SolverOptions) -> Result<Self, GuidanceError> {
         options.validate()?;
         let t0 = 0.0;
-        let (k, sol, beta) = initial_point(&model, t0, &options.iteration)?;
+        let (k, sol, beta, [d1, d2]) = initial_point(&model, t0, &options.iteration)?;
         let l = model.launch;
-        // α̇(t0), α̈(t0) from the body's q0, ε0.
-        let rates0 = match path_rates(&model, &k, sol.alpha) {
+        // α̇(t0), α̈(t0) from the body's q0, ε0, less the path's rates and
+        // (in a wind) the air path's.
+        let mut rates0 = match path_rates(&model, &k, sol.alpha) {
             None => [l.q0, l.eps0],
             Some((gd, gdd)) => [l.q0 - gd, l.eps0 - gdd],
         };
+        if k.wind != [0.0; 2] {
+            rates0 = [rates0[0] - d1, rates0[1] - d2];
+        }
         let history = rates::History::start((t0, beta, model.v_dot(&k, sol.alpha), l.eps0), rates0);
         let mut diagnostics = Diagnostics::default();
         diagnostics.record(&k, sol.iterations, sol.lambda);
@@ -241,6 +257,7 @@ impl Guidance {
             options,
             last: Some(k),
             hints: Hints::default(),
+            gust: [0.0; 2],
         })
     }
 
@@ -278,6 +295,27 @@ impl Guidance {
     /// The solver's counters (steps, halvings, iterations, clamps).
     pub fn diagnostics(&self) -> &Diagnostics {
         &self.state.diagnostics
+    }
+
+    /// The measured wind `[w_x, w_z]` (m/s, the ground frame's components as
+    /// the profile's, [`crate::wind`]) added to the model's profile from the
+    /// next step on, held until changed. Refused, changing nothing, unless
+    /// finite.
+    pub fn set_gust(&mut self, gust: [f64; 2]) -> Result<(), GuidanceError> {
+        use crate::error::require;
+        require("w_x_in", gust[0], true, "a measured wind in m/s")?;
+        require("w_z_in", gust[1], true, "a measured wind in m/s")?;
+        if gust != self.gust {
+            self.gust = gust;
+            // The last point's conditions were taken in the old wind.
+            self.last = None;
+        }
+        Ok(())
+    }
+
+    /// The measured wind added to the profile ([`Guidance::set_gust`]).
+    pub fn gust(&self) -> [f64; 2] {
+        self.gust
     }
 
     /// Replaces the position and speed (measured-state mode): the next step
@@ -356,7 +394,10 @@ impl Guidance {
     /// * Mach `M = V/A`, `A(t) = a(h(t))`: `Ṁ = V̇/A − V Ȧ/A²`,
     ///   `M̈ = V̈/A − 2V̇Ȧ/A² − V Ä/A² + 2V Ȧ²/A³`, `Ȧ = a' ḣ`,
     ///   `Ä = a'' ḣ² + a' ḧ` ([`crate::atmosphere::Atmosphere::sound_speed_rates`]);
-    ///   V̈ is the differences' (second order);
+    ///   V̈ is the differences' (second order); in a wind the Mach number
+    ///   is V_a/a, and its rates are still V/a's (**approximation**: the
+    ///   airspeed's own rates are not kept; the error is the along-path
+    ///   wind's rate over a);
     /// * thrust and mass from their laws ([`crate::vehicle::Vehicle::mass_thrust_rates`]),
     ///   the stage's: at a breakpoint the left limit's, as the values are;
     /// * the loop's curvature `k = u_f/V²` from the filter's lags
@@ -592,16 +633,32 @@ impl Guidance {
     /// same code as before the loop existed) and with it.
     #[inline]
     fn step(&mut self, t_new: f64, stage: Stage) -> Result<(), GuidanceError> {
+        if !self.model.is_still(self.gust) {
+            return self.step_in_wind(t_new, stage);
+        }
         if self.state.steer.on {
-            self.step_with::<true>(t_new, stage)
+            self.step_with::<true, false>(t_new, stage)
         } else {
-            self.step_with::<false>(t_new, stage)
+            self.step_with::<false, false>(t_new, stage)
         }
     }
 
-    /// [`Guidance::step`], steering or not.
+    /// [`Guidance::step`] in a wind: out of line, so that the still air's
+    /// step is compiled (and inlined) as if the wind's did not exist.
+    #[inline(never)]
+    #[cold]
+    fn step_in_wind(&mut self, t_new: f64, stage: Stage) -> Result<(), GuidanceError> {
+        if self.state.steer.on {
+            self.step_with::<true, true>(t_new, stage)
+        } else {
+            self.step_with::<false, true>(t_new, stage)
+        }
+    }
+
+    /// [`Guidance::step`], steering or not, in still air or a wind (the
+    /// still air's compiled without the wind's arithmetic).
     #[inline]
-    fn step_with<const STEER: bool>(
+    fn step_with<const STEER: bool, const WIND: bool>(
         &mut self,
         t_new: f64,
         stage: Stage,
@@ -646,19 +703,42 @@ impl Guidance {
                 (steered(model, k, accel.0, dgamma), accel, dgamma)
             })
         };
-        let (x1, v1) = rk_gill_step(model, stage, (t0, x0, v0), h, alphas, start, &mut hints)?;
-        let mut k = model.conditions_hinted(t_new, x1, v1, stage, &mut hints)?;
+        let gust = self.gust;
+        let new_stage = stage != self.state.sample.stage;
+        let history = &self.state.history;
+        // The law's conditions and the body's rates: α's differences plus
+        // the path's γ̇, γ̈ (V̇ at the predicted α, see [`path_rates`]) and,
+        // in a wind, the air path's δ̇, δ̈ with G*'s V̇ term ([`in_wind`]).
+        // (The wind's conditions, when there is one: in still air the
+        // law's are `ks` themselves, not copied.)
+        let law_at = |ks: &Conditions, alpha: f64, accel: Option<(f64, f64)>| {
+            let rates = steered_rates(model, ks, alpha, accel);
+            if !WIND || ks.wind == [0.0; 2] {
+                return (None, body(&diff, rates));
+            }
+            let (kw, rates) = in_wind(model, ks, alpha, rates, |v_dot| {
+                history.v_ddot_with(t_new, v_dot, new_stage)
+            });
+            (Some(kw), body(&diff, Some(rates)))
+        };
+        let (x1, v1) = rk_gill_step::<WIND>(
+            model,
+            stage,
+            (t0, x0, v0),
+            h,
+            alphas,
+            start,
+            gust,
+            &mut hints,
+        )?;
+        let mut k = model.conditions_in::<WIND>(t_new, x1, v1, stage, gust, &mut hints)?;
         let mut steered_k = steer_at(&k);
-        let (mut pitch, mut sol, mut sc);
+        let (mut kw, mut pitch, mut sol, mut sc);
         {
             let ks = steered_k.as_ref().map_or(&k, |s| &s.0);
-            // The body's rates: α's differences plus the path's γ̇, γ̈ (V̇
-            // at the predicted α, see [`path_rates`]).
-            pitch = body(
-                &diff,
-                steered_rates(model, ks, alphas.2, steered_k.as_ref().map(|s| s.1)),
-            );
-            (sol, sc) = law::solve_from(&FixedPoint::new(ks, &pitch), sc_prev, t_new, it)?;
+            (kw, pitch) = law_at(ks, alphas.2, steered_k.as_ref().map(|s| s.1));
+            let kl = kw.as_ref().unwrap_or(ks);
+            (sol, sc) = law::solve_from(&FixedPoint::new(kl, &pitch), sc_prev, t_new, it)?;
         }
         let mut iterations = sol.iterations;
         if self.options.corrector {
@@ -667,18 +747,27 @@ impl Guidance {
                 self.interpolate(t_mid, t_new, sol.alpha),
                 sol.alpha,
             );
-            let (x1, v1) = rk_gill_step(model, stage, (t0, x0, v0), h, alphas, start, &mut hints)?;
-            k = model.conditions_hinted(t_new, x1, v1, stage, &mut hints)?;
+            let (x1, v1) = rk_gill_step::<WIND>(
+                model,
+                stage,
+                (t0, x0, v0),
+                h,
+                alphas,
+                start,
+                gust,
+                &mut hints,
+            )?;
+            k = model.conditions_in::<WIND>(t_new, x1, v1, stage, gust, &mut hints)?;
             steered_k = steer_at(&k);
             let ks = steered_k.as_ref().map_or(&k, |s| &s.0);
-            pitch = body(
-                &diff,
-                steered_rates(model, ks, sol.alpha, steered_k.as_ref().map(|s| s.1)),
-            );
-            (sol, sc) = law::solve_from(&FixedPoint::new(ks, &pitch), sc, t_new, it)?;
+            (kw, pitch) = law_at(ks, sol.alpha, steered_k.as_ref().map(|s| s.1));
+            let kl = kw.as_ref().unwrap_or(ks);
+            (sol, sc) = law::solve_from(&FixedPoint::new(kl, &pitch), sc, t_new, it)?;
             iterations += sol.iterations;
         }
-        let ks = steered_k.as_ref().map_or(&k, |s| &s.0);
+        let ks = kw
+            .as_ref()
+            .unwrap_or(steered_k.as_ref().map_or(&k, |s| &s.0));
         let alpha = sol.alpha;
         debug_assert_eq!(sc.angle, alpha);
         let (q, eps) = (pitch.rate(alpha), pitch.accel(alpha));
@@ -686,8 +775,7 @@ impl Guidance {
 
         // V̇ at the new point for the output derivatives (13.b, with the
         // carried cos α).
-        let v_dot = model.v_dot_cos(ks, alpha, sc.cos);
-        let new_stage = stage != self.state.sample.stage;
+        let v_dot = model.v_dot_cos_in::<WIND>(ks, alpha, sc.cos);
         let st = &mut self.state;
         st.history.push(
             (t_new, beta, v_dot, eps),

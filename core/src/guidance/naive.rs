@@ -13,7 +13,9 @@
 //!
 //! On a curved path the same with (12'): G* is G*_κ (in the conditions), the
 //! damping term sees the body's pitch rate q + κV, and α̈ = ε − γ̈ with
-//! `γ̈ = κ' V² + κ V̇`; the state's q is α̇.
+//! `γ̈ = κ' V² + κ V̇`; the state's q is α̇. Still air only: a model with a
+//! wind profile is refused (the comparison is of the formulations, not of
+//! the wind's terms).
 
 use super::law;
 use super::{Diagnostics, SolverOptions, Trajectory, initial_point, sample};
@@ -59,8 +61,15 @@ pub fn run(model: &FlightModel, options: &SolverOptions, t_final: f64) -> Trajec
     let mut diagnostics = Diagnostics::default();
     let error = (|| -> Result<(), GuidanceError> {
         options.validate()?;
+        if !model.wind.is_still() {
+            return Err(GuidanceError::Parameter(crate::error::InvalidParameter {
+                name: "windTable",
+                value: crate::error::ParameterValue::Table(model.wind.source().to_string()),
+                expected: "still air: the naive method has no wind's terms".to_string(),
+            }));
+        }
         let l = model.launch;
-        let (k0, sol, beta0) = initial_point(model, 0.0, &options.iteration)?;
+        let (k0, sol, beta0, _) = initial_point(model, 0.0, &options.iteration)?;
         samples.push(sample(&k0, sol.alpha, beta0, l.q0, l.eps0, 0, 0.0));
         // The state's rate is α̇: the body's q0 less the path's κV0.
         let gd0 = super::path_rates(model, &k0, sol.alpha).map_or(0.0, |r| r.0);

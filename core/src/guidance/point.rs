@@ -14,14 +14,18 @@ use crate::vehicle::Stage;
 /// stage times t (with its sine and cosine), t+h/2 and t+h. Returns (x, V) at
 /// t+h. `start`, when given for (t, x, V) in `stage`, are the conditions there
 /// already evaluated (the end of the previous step): they are used instead of
-/// evaluating them again.
-pub(crate) fn rk_gill_step(
+/// evaluating them again. `gust` is the measured wind added to the model's
+/// profile ([`super::Guidance::set_gust`]); `WIND` false compiles the
+/// still air's arithmetic alone (the gust is then zero).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn rk_gill_step<const WIND: bool>(
     model: &FlightModel,
     stage: Stage,
     (t, x, v): (f64, f64, f64),
     h: f64,
     (sc0, a_mid, a1): (SinCos, f64, f64),
     start: Option<&Conditions>,
+    gust: [f64; 2],
     hints: &mut Hints,
 ) -> Result<(f64, f64), GuidanceError> {
     // α at the stages with its cosine: at t from `sc0`, at the other stages by
@@ -42,11 +46,13 @@ pub(crate) fn rk_gill_step(
     let start = match start {
         Some(k) => k,
         None => {
-            evaluated = model.conditions_hinted(t, x, v, stage, hints)?;
+            evaluated = model.conditions_in::<WIND>(t, x, v, stage, gust, hints)?;
             &evaluated
         }
     };
     let reference = Some((start.h, start.rho));
+    // (Still air: a constant, so that the stages' code carries no wind.)
+    let gust = if WIND { gust } else { [0.0; 2] };
     // The inner stages need V̇ only: its look-ups alone (see [`FlightModel::v_dot_at`]).
     let mut rate = |tt: f64,
                     xx: f64,
@@ -55,11 +61,11 @@ pub(crate) fn rk_gill_step(
      -> Result<(f64, f64), GuidanceError> {
         Ok((
             h * vv,
-            h * model.v_dot_at(tt, xx, vv, stage, alpha, cos, reference, hints)?,
+            h * model.v_dot_in::<WIND>(tt, xx, vv, stage, (alpha, cos), reference, gust, hints)?,
         ))
     };
     let r = std::f64::consts::FRAC_1_SQRT_2;
-    let (k1x, k1v) = (h * v, h * model.v_dot_cos(start, a0.0, a0.1));
+    let (k1x, k1v) = (h * v, h * model.v_dot_cos_in::<WIND>(start, a0.0, a0.1));
     let (k2x, k2v) = rate(t + 0.5 * h, x + 0.5 * k1x, v + 0.5 * k1v, a_mid)?;
     let (k3x, k3v) = rate(
         t + 0.5 * h,
@@ -130,7 +136,11 @@ pub(crate) fn steered(model: &FlightModel, k: &Conditions, uf: f64, dgamma: f64)
     s.path.gamma = k.path.gamma + dgamma;
     (s.path.sin, s.path.cos) = s.path.gamma.sin_cos();
     s.path.kappa = k.path.kappa + uf / v2;
-    s.g_star = (s.veh.mass * model.g * s.path.cos + s.veh.mass * s.path.kappa * v2) / s.qd;
+    s.g_star = if k.wind == [0.0; 2] {
+        (s.veh.mass * model.g * s.path.cos + s.veh.mass * s.path.kappa * v2) / s.qd
+    } else {
+        crate::model::g_star(s.veh.mass, model.g, &s.path, k.v, &k.air()) / s.qd
+    };
     s
 }
 
@@ -156,6 +166,49 @@ pub(crate) fn steered_rates(
     ))
 }
 
+/// The law's conditions and the body's rates in a wind, at a point: the
+/// pitch attitude is γ + δ + α (δ = γ_a − γ, [`crate::wind`]), so the
+/// body's rates gain the air path's `(δ̇, δ̈)` on top of the path's
+/// `rates` (γ̇, γ̈; none: 0), and G* its term `− m V̇ sin δ / qd` (the
+/// balance normal to the air path, docs/equations.md). Returns the
+/// conditions with that G* and `(γ̇ + δ̇, γ̈ + δ̈)`.
+///
+/// **Approximations** (in the step): V̇ at the predicted α, as in
+/// [`path_rates`] (G*'s term and δ's rates); V̈, which δ̈ needs (with the
+/// weight N/V_a², N the wind's component normal to the path), from
+/// `v_ddot`: the three-point backward difference of V̇ over the solver's
+/// points (second order; after a breakpoint the two-point one), as the
+/// output derivatives take it. With the loop on, δ is taken from the
+/// path's direction, not the steered one (an error of |w| δγ / V_a in δ,
+/// which the loop itself corrects).
+#[inline]
+pub(crate) fn in_wind(
+    model: &FlightModel,
+    k: &Conditions,
+    alpha: f64,
+    rates: Option<(f64, f64)>,
+    v_ddot: impl FnOnce(f64) -> f64,
+) -> (Conditions, (f64, f64)) {
+    let v_dot = model.v_dot(k, alpha);
+    let (g1, g2) = rates.unwrap_or((0.0, 0.0));
+    let p = &k.path;
+    let v = k.v;
+    // ḣ and ḧ along the ground path, the wind's time derivatives by the
+    // chain rule from its profile's in h (the measured part is held: none).
+    let h_rates = [v * p.sin, v_dot * p.sin + v * g1 * p.cos];
+    let [_, dw, ddw] = model.wind.derivatives(k.h);
+    let [wx1, wx2] = chain_rates([dw[0], ddw[0]], h_rates);
+    let [wz1, wz2] = chain_rates([dw[1], ddw[1]], h_rates);
+    let [d1, d2] = crate::wind::air_path_rates(
+        [v, v_dot, v_ddot(v_dot)],
+        [p.gamma, g1, g2],
+        [k.wind, [wx1, wz1], [wx2, wz2]],
+    );
+    let mut kw = *k;
+    kw.g_star -= k.veh.mass * v_dot * k.air().sin_delta / k.qd;
+    (kw, (g1 + d1, g2 + d2))
+}
+
 /// The differences of the body's pitch rate and acceleration, `q = α̇ + γ̇`,
 /// `ε = α̈ + γ̈`, from those of α (14): the same weights b1, c1, the path's
 /// rates added to b2, c2. Eq. (12') with these is (12) term for term.
@@ -171,22 +224,44 @@ pub(crate) fn body(diff: &Differences, rates: Option<(f64, f64)>) -> Differences
     }
 }
 
-/// The initial incidence α0 (24)-(27) and the conditions at t0.
+/// The initial incidence α0 (24)-(27), the conditions at t0 and the air
+/// path's rates there (δ̇, δ̈; zero in still air).
+///
+/// In a wind G* at t0 has the term `− m V̇ sin δ / qd` ([`in_wind`]), and
+/// V̇ needs α0: solved first with V̇ at α = 0, then again with V̇ at that
+/// α0 (the change of α0 between the two is `∂V̇/∂α` times the first's
+/// error, below the tolerance on the example's winds). **Approximation**:
+/// V̈(t0) = 0 in δ̈(t0) (no earlier point to difference).
 pub(crate) fn initial_point(
     model: &FlightModel,
     t0: f64,
     opts: &IterationOptions,
-) -> Result<(Conditions, law::Solution, f64), GuidanceError> {
+) -> Result<(Conditions, law::Solution, f64, [f64; 2]), GuidanceError> {
     let l = &model.launch;
     let stage = model.vehicle.stage_at(t0);
     let k = model.conditions(t0, l.x0, l.v0, stage)?;
     // q0 and ε0 are the body's pitch rate and acceleration: the body form
     // of the differences at t0 (α̇ = q0 − κV on a curve).
-    let fp = FixedPoint::new(&k, &Differences::initial(l.q0, l.eps0));
-    // Starting from 0, the first iterate is (27): (E0 − F0)/(D0 + A0 − B0).
-    let sol = law::solve(&fp, 0.0, t0, opts)?;
-    let beta = law::beta(&k, sol.alpha, l.q0, l.eps0)?;
-    Ok((k, sol, beta))
+    let initial = Differences::initial(l.q0, l.eps0);
+    if k.wind == [0.0; 2] {
+        let fp = FixedPoint::new(&k, &initial);
+        // Starting from 0, the first iterate is (27): (E0 − F0)/(D0 + A0 − B0).
+        let sol = law::solve(&fp, 0.0, t0, opts)?;
+        let beta = law::beta(&k, sol.alpha, l.q0, l.eps0)?;
+        return Ok((k, sol, beta, [0.0; 2]));
+    }
+    let mut alpha = 0.0;
+    let mut out = None;
+    for _ in 0..2 {
+        let (kw, rates) = in_wind(model, &k, alpha, path_rates(model, &k, alpha), |_| 0.0);
+        let sol = law::solve(&FixedPoint::new(&kw, &initial), alpha, t0, opts)?;
+        alpha = sol.alpha;
+        let path = path_rates(model, &k, alpha).unwrap_or((0.0, 0.0));
+        out = Some((kw, sol, [rates.0 - path.0, rates.1 - path.1]));
+    }
+    let (kw, sol, air_rates) = out.expect("two passes");
+    let beta = law::beta(&kw, sol.alpha, l.q0, l.eps0)?;
+    Ok((kw, sol, beta, air_rates))
 }
 
 pub(crate) fn sample(

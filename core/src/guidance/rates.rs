@@ -134,6 +134,16 @@ impl History {
         }
     }
 
+    /// V̈ at a new point (t, V̇) as [`History::rates`] would give it after
+    /// the point's push (`restart` as there): the law's estimate in a wind
+    /// ([`crate::wind::air_path_rates`]).
+    #[inline]
+    pub fn v_ddot_with(&self, t: f64, v_dot: f64, restart: bool) -> f64 {
+        let mut next = *self;
+        next.push((t, 0.0, v_dot, 0.0), [0.0; 2], restart);
+        first(&next.ordered(&next.t), &next.ordered(&next.v_dot), next.n)
+    }
+
     /// The time of the newest point.
     pub fn time(&self) -> f64 {
         self.t[self.head as usize & 3]

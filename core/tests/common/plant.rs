@@ -15,8 +15,10 @@
 use ode_solvers::{Dop853, System, Vector6};
 use rocket_guidance::guidance::Trajectory;
 use rocket_guidance::model::FlightModel;
+use rocket_guidance::plant::Departures;
 use rocket_guidance::spline::Spline;
 use rocket_guidance::vehicle::Stage;
+use rocket_guidance::wind::{AirRelative, WindProfile};
 
 const RTOL: f64 = 1e-11;
 
@@ -24,14 +26,24 @@ struct Rocket<'a> {
     model: &'a FlightModel,
     stage: Stage,
     beta: &'a Spline<1>,
+    wind: &'a WindProfile,
 }
 
 impl System<f64, Vector6<f64>> for Rocket<'_> {
     fn system(&self, t: f64, y: &Vector6<f64>, dy: &mut Vector6<f64>) {
         let s = [y[0], y[1], y[2], y[3], y[4], y[5]];
         let beta = self.beta.eval(t).0[0];
-        let d = rocket_guidance::plant::derivatives(self.model, self.stage, t, &s, beta, 1.0)
-            .expect("the flight stays inside the model's range");
+        let d = rocket_guidance::plant::derivatives_in(
+            self.model,
+            &Departures::thrust(1.0),
+            self.wind.at(s[1]),
+            self.stage,
+            t,
+            &s,
+            beta,
+        )
+        .expect("the flight stays inside the model's range")
+        .0;
         for i in 0..6 {
             dy[i] = d[i];
         }
@@ -141,13 +153,28 @@ pub struct Flight {
 /// Flies the rocket with the command β(t) of `tr` from the launch state of
 /// `model`, comparing with the guidance at every grid point.
 pub fn fly(model: &FlightModel, tr: &Trajectory) -> Flight {
+    fly_in(model, tr, &WindProfile::still())
+}
+
+/// [`fly`] through the wind profile `wind` (the plant's own, whatever the
+/// law's model assumed); α compared is the incidence to the air.
+pub fn fly_in(model: &FlightModel, tr: &Trajectory, wind: &WindProfile) -> Flight {
     let l = model.launch;
     let s_max = tr.samples.last().map_or(0.0, |s| s.x) + 100.0;
     let geometry = RefPath::new(&model.path, s_max);
     let s0 = &tr.samples[0];
     let (x0, z0) = geometry.c(l.x0);
     let gamma0 = model.path.point(l.x0).gamma;
-    let mut y = Vector6::new(x0, l.h0 + z0, l.v0, gamma0, gamma0 + s0.alpha, l.q0);
+    let (sg, cg) = gamma0.sin_cos();
+    let delta0 = AirRelative::new(l.v0, sg, cg, wind.at(l.h0 + z0)).delta;
+    let mut y = Vector6::new(
+        x0,
+        l.h0 + z0,
+        l.v0,
+        gamma0,
+        gamma0 + delta0 + s0.alpha,
+        l.q0,
+    );
     let mut out = Flight {
         max_deviation: 0.0,
         max_gamma_error: 0.0,
@@ -181,6 +208,7 @@ pub fn fly(model: &FlightModel, tr: &Trajectory) -> Flight {
                     model,
                     stage,
                     beta: &beta,
+                    wind,
                 },
                 t[i - 1],
                 t[i],
@@ -205,7 +233,11 @@ pub fn fly(model: &FlightModel, tr: &Trajectory) -> Flight {
             out.max_deviation = out.max_deviation.max(dev.abs());
             let theta = model.path.point(along).gamma;
             out.max_gamma_error = out.max_gamma_error.max((y[3] - theta).abs());
-            out.max_alpha_error = out.max_alpha_error.max((y[4] - y[3] - g.alpha).abs());
+            let (sg, cg) = y[3].sin_cos();
+            let delta = AirRelative::new(y[2], sg, cg, wind.at(y[1])).delta;
+            out.max_alpha_error = out
+                .max_alpha_error
+                .max((y[4] - y[3] - delta - g.alpha).abs());
             out.max_speed_error = out.max_speed_error.max((y[2] - g.v).abs());
             out.max_along_error = out.max_along_error.max((along - g.x).abs());
         }
