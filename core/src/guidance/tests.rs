@@ -1,3 +1,4 @@
+use super::law::Differences;
 use super::*;
 use crate::cold::shortcuts::{self, HINT, NEAR, REUSE};
 
