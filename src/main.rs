@@ -26,6 +26,7 @@ use rocket_guidance::guidance::{Guidance, SolverOptions, Trajectory, halving, na
 use rocket_guidance::model;
 use rocket_guidance::params::Parameters;
 use rocket_guidance::tables::{self, AeroTable, MassTable};
+use rocket_guidance::wind::WindProfile;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -265,6 +266,10 @@ fn load_path(file: Option<&Path>, theta: f64) -> Result<rocket_guidance::path::P
 fn run_simulate(a: &SimulateArgs) -> Result<(), Failure> {
     let (aero, mass) = load_tables(a.run.aero.as_deref(), a.run.mass.as_deref())?;
     let path = load_path(a.run.path.as_deref(), a.run.params.launch.theta)?;
+    let wind = match a.run.wind.as_deref() {
+        None => WindProfile::still(),
+        Some(f) => WindProfile::new(&tables::load_wind(f).map_err(input_error)?),
+    };
     let mut params = a.run.params;
     params.solver.corrector = a.corrector;
     if !(a.t_final.is_finite() && a.t_final > 0.0) {
@@ -283,7 +288,8 @@ fn run_simulate(a: &SimulateArgs) -> Result<(), Failure> {
     let model = Arc::new(
         params
             .build_on(&aero, &mass, path)
-            .map_err(parameter_error)?,
+            .map_err(parameter_error)?
+            .with_wind(wind),
     );
     let trajectory = match (a.method, a.tol) {
         (Method::Naive, _) => naive::run(&model, &params.solver, a.t_final),

@@ -448,7 +448,7 @@ impl FlightModel {
     }
 
     /// [`FlightModel::v_dot`] with cos α given. In a wind, (13.b) in the
-    /// air's frame solved for the ground's V̇ ([`FlightModel::accel_in_wind`]).
+    /// air's frame solved for the ground's V̇ (docs/equations.md, (13.b'')).
     #[inline]
     pub fn v_dot_cos(&self, c: &Conditions, alpha: f64, cos_alpha: f64) -> f64 {
         if c.wind == [0.0; 2] {

@@ -413,8 +413,10 @@ impl Plant {
 
     /// The real rocket: the departures `d`, in the wind profile `wind`, at
     /// t = 0 on the path at x0 with speed V0, flight path θ(x0) + γ error,
-    /// pitch rate q0 + tip-off, attitude θ(x0) + α0 + pitch error, and the
-    /// servo at rest at β0 (`trim` = `[α0, β0]`, the law's start).
+    /// pitch rate q0 + tip-off, attitude θ(x0) + δ_γ0 + α0 + pitch error,
+    /// and the servo at rest at β0 (`trim` = `[α0, β0]`, the law's start; α0
+    /// to the air: δ_γ0 is the air path's angle from the path at x0, V0 in
+    /// the profile's wind at the start, 0 in still air).
     pub fn real(
         model: Arc<FlightModel>,
         d: Departures,
@@ -429,12 +431,14 @@ impl Plant {
         let (x, z) = model.path.position(l.x0);
         let path = model.path.point(l.x0).gamma;
         let [alpha0, beta0] = trim;
+        let (sg, cg) = path.sin_cos();
+        let delta0 = AirRelative::new(l.v0, sg, cg, wind.at(l.h0 + z)).delta;
         let y = [
             x,
             l.h0 + z,
             l.v0,
             path + e.gamma,
-            path + alpha0 + e.pitch,
+            path + delta0 + alpha0 + e.pitch,
             l.q0 + e.rate,
         ];
         Ok(Plant {

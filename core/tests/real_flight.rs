@@ -120,12 +120,15 @@ fn the_profile_is_the_wind_at_the_altitude() {
     let g = m.launch.theta;
     let (ux, uz) = (900.0 * g.cos() - 4.0, 900.0 * g.sin() + 1.0);
     assert!((o.airspeed - ux.hypot(uz)).abs() < 1e-9, "{}", o.airspeed);
-    let alpha_air = g + trim(&m)[0] - uz.atan2(ux);
+    // It starts trimmed to the air: attitude = air path angle + the law's
+    // α0, so the incidence to the air is α0.
+    let alpha0 = trim(&m)[0];
+    let attitude = p.state()[4];
     assert!(
-        (o.alpha - alpha_air).abs() < 1e-14,
-        "{} {alpha_air}",
-        o.alpha
+        (attitude - (uz.atan2(ux) + alpha0)).abs() < 1e-14,
+        "{attitude}"
     );
+    assert!((o.alpha - alpha0).abs() < 1e-14, "{} {alpha0}", o.alpha);
     assert_eq!(o.v, 900.0);
     assert!((o.mach - o.airspeed / m.atmosphere.at(o.h).unwrap().a).abs() < 1e-14);
 }

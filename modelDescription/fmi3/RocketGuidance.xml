@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RocketGuidance" instantiationToken="{0b6b7500-46cc-9371-0c0a-5b1cf1de7fc7}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RocketGuidance" instantiationToken="{4c2cceb3-2256-863d-b147-39e53e923ab5}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="2" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -105,9 +105,14 @@
     <String name="pathTable" valueReference="203" description="Commanded path CSV (header s,theta: arc length in m from the start of the path at altitude h0, the first row at s = 0, and the path angle in rad, -90 deg &lt; theta &lt; 90 deg; s strictly increasing, at least 4 rows; splined, straight beyond the last row; overrides theta), or empty for the straight line at theta; path.csv in the resources is the example pitch-over" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
+    <String name="windTable" valueReference="204" description="Wind profile CSV (header h,w_x,w_z: altitude in m, strictly increasing, at least 4 rows; the wind&apos;s horizontal component along the downrange direction and its vertical one, m/s, positive downrange and upward; splined in h, the end rows held beyond), or empty for still air; wind.csv in the resources is the example shear" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
     <Enumeration name="stateSource" valueReference="102" description="internal: the solver&apos;s own x and V; measured: x and V reset to x_in and V_in at the start of each step" causality="parameter" variability="fixed" initial="exact" declaredType="StateSource" start="1"/>
     <Float64 name="x_in" valueReference="20" description="Measured distance along the path (RocketPlant&apos;s x, the arc length of the foot of the normal): the solver&apos;s x when stateSource = measured, and where the line feedback reads the path&apos;s angle when lineFeedback = on" causality="input" variability="continuous" unit="m" start="0.0"/>
     <Float64 name="V_in" valueReference="21" description="Measured speed, used only when stateSource = measured (&gt; 0)" causality="input" variability="continuous" unit="m/s" start="900.0"/>
+    <Float64 name="w_x" valueReference="70" description="Measured wind added to windTable&apos;s, horizontal component along the downrange direction (as RocketPlant&apos;s w_x): the law flies in it from the start of each step, held over the step" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="w_z" valueReference="71" description="Measured wind added to windTable&apos;s, vertical component, positive upward (as RocketPlant&apos;s w_z), held over each step" causality="input" variability="continuous" unit="m/s" start="0.0"/>
     <Enumeration name="lineFeedback" valueReference="103" description="off: the paper&apos;s feed-forward law; on: the loop on the measured deviation (deviation_in, gamma_in, x_in) commands a curvature on top of the path&apos;s" causality="parameter" variability="fixed" initial="exact" declaredType="LineFeedback" start="1"/>
     <Float64 name="deviation_in" valueReference="22" description="Measured normal deviation from the path (RocketPlant&apos;s deviation, positive to the left of the direction of flight), used only when lineFeedback = on" causality="input" variability="continuous" unit="m" start="0.0"/>
     <Float64 name="gamma_in" valueReference="23" description="Measured flight-path angle (RocketPlant&apos;s gamma), used only when lineFeedback = on" causality="input" variability="continuous" unit="rad" displayUnit="deg" start="0.0"/>
@@ -115,12 +120,12 @@
     <Float64 name="lineDamping" valueReference="25" description="The loop&apos;s damping ratio zeta (&gt; 0)" causality="parameter" variability="fixed" initial="exact" start="0.7"/>
     <Float64 name="lineIntegral" valueReference="26" description="The loop&apos;s integral pole a, rad/s (&gt;= 0; 0: no integral action)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0.6666666666666666"/>
     <Float64 name="kappa_loop" valueReference="54" description="The loop&apos;s share of the curvature flown (kappa minus the path&apos;s), rad/m; 0 with lineFeedback = off" causality="output" variability="continuous" initial="calculated" unit="rad/m" displayUnit="deg/km"/>
-    <Float64 name="alpha" valueReference="30" description="Incidence: angle from the velocity to the body axis, nose-up positive" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="alpha" valueReference="30" description="Incidence: angle from the velocity to the body axis, nose-up positive (in a wind, from the air-relative velocity)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="beta" valueReference="31" description="Canard deflection that keeps the rocket on the path: the command (clipped at canardLimit)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="V" valueReference="32" description="Speed" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="x" valueReference="33" description="Distance along the path (arc length from its start)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="h" valueReference="34" description="Altitude (h0 + x sin(theta) on the straight line)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="mach" valueReference="35" description="Mach number" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="mach" valueReference="35" description="Mach number (of the airspeed in a wind)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="q" valueReference="36" description="Pitch rate d(alpha)/dt + d(gamma)/dt (d(alpha)/dt on the straight line)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="thrust" valueReference="37" description="Thrust (at a breakpoint, the left limit)" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="mass" valueReference="38" description="Mass" causality="output" variability="continuous" initial="calculated" unit="kg"/>
@@ -178,21 +183,21 @@
     <Output valueReference="52" dependencies=""/>
     <Output valueReference="130" dependencies=""/>
     <Output valueReference="131" dependencies=""/>
-    <InitialUnknown valueReference="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 19 300 301 302 303 304 305 306 307 308 309"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RocketPlant" instantiationToken="{2d9f4025-161f-a078-75eb-a48645e10304}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RocketPlant" instantiationToken="{a61d9fb3-6424-788d-53d8-776a1fd06398}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RocketPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -91,6 +91,9 @@
     <String name="pathTable" valueReference="203" description="Commanded path CSV (header s,theta: arc length in m from the start of the path at altitude h0, the first row at s = 0, and the path angle in rad, -90 deg &lt; theta &lt; 90 deg; s strictly increasing, at least 4 rows; splined, straight beyond the last row; overrides theta), or empty for the straight line at theta; path.csv in the resources is the example pitch-over" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
+    <String name="windTable" valueReference="204" description="Wind profile CSV (header h,w_x,w_z: altitude in m, strictly increasing, at least 4 rows; the wind&apos;s horizontal component along the downrange direction and its vertical one, m/s, positive downrange and upward; splined in h, the end rows held beyond), or empty for still air; wind.csv in the resources is the example shear" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
     <Float64 name="thrustFactor" valueReference="16" description="Multiplicative thrust error of the real rocket (&gt;= 0; 1 = nominal)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
     <Float64 name="thrustScale" valueReference="60" description="Motor-to-motor thrust factor (&gt;= 0; 1 = nominal), multiplying thrustFactor: a dispersion&apos;s" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
     <Float64 name="servoFrequency" valueReference="61" description="Natural frequency of the canard servo, a second-order lag from the command beta to the deflection flown (&gt;= 0; 0 = ideal: the deflection is the command)" causality="parameter" variability="fixed" initial="exact" unit="Hz" start="0.0"/>
@@ -102,9 +105,6 @@
     <Float64 name="tipOffRate" valueReference="67" description="Launch error: the pitch rate at t = 0 added to q0 (tip-off)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/s" start="0.0"/>
     <Float64 name="thrustAngle" valueReference="68" description="Thrust misalignment in the plane of flight, positive towards the body&apos;s upper side (|thrustAngle| &lt; 90 deg): a nose-down moment nozzleArm T sin(thrustAngle)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" start="0.0"/>
     <Float64 name="nozzleArm" valueReference="69" description="Distance of the nozzle aft of the centre of mass, the misaligned thrust&apos;s arm" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
-    <String name="windTable" valueReference="204" description="Wind profile CSV (header h,w_x,w_z: altitude in m, strictly increasing, at least 4 rows; the wind&apos;s horizontal component along the downrange direction and its vertical one, m/s, positive downrange and upward; splined in h, the end rows held beyond), or empty for still air: a path, absolute or relative to the resources folder" causality="parameter" variability="fixed" initial="exact">
-      <Start value=""/>
-    </String>
     <Float64 name="w_x" valueReference="70" description="Wind added to windTable&apos;s, horizontal component along the downrange direction (gusts, turbulence from another unit): held over each communication step" causality="input" variability="continuous" unit="m/s" start="0.0"/>
     <Float64 name="w_z" valueReference="71" description="Wind added to windTable&apos;s, vertical component (positive upward): held over each communication step" causality="input" variability="continuous" unit="m/s" start="0.0"/>
     <Float64 name="beta" valueReference="20" description="Canard deflection: held constant over each communication step, or, with its first and second derivatives set (FMI 2.0&apos;s input derivatives), the polynomial they give over that step; with FMI 3.0&apos;s intermediate update, also set at each internal substep" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" displayUnit="deg" start="0.0"/>
@@ -162,17 +162,17 @@
     <Output valueReference="39" dependencies=""/>
     <Output valueReference="80" dependencies=""/>
     <Output valueReference="81" dependencies=""/>
-    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 16 60 61 62 63 64 65 66 67 68 69 204 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
   </ModelStructure>
 </fmiModelDescription>

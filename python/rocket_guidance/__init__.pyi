@@ -43,6 +43,7 @@ def simulate(
     aero: Optional[_File] = ...,
     mass: Optional[_File] = ...,
     path: Optional[_File] = ...,
+    wind: Optional[_File] = ...,
     t_final: float = ...,  # s, default 25.0
 ) -> Dict[str, np.ndarray]: ...
 def sample(n: int, spec: Optional[Union[str, os.PathLike]] = ...) -> Dict[str, np.ndarray]: ...

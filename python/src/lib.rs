@@ -23,6 +23,7 @@ use rocket_guidance::guidance::{Guidance, Sample};
 use rocket_guidance::params::{self, Parameters, REAL};
 use rocket_guidance::path::Path as FlightPath;
 use rocket_guidance::tables::{self, AeroTable, MassTable, TableError};
+use rocket_guidance::wind::WindProfile;
 use rocket_guidance_dispersion::{Case, Spec, run_case};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -112,7 +113,7 @@ fn parameters(
                 py,
                 name,
                 format!(
-                    "'{name}' is not a parameter (the parameters: {}, atmosphere, aero, mass, path, t_final)",
+                    "'{name}' is not a parameter (the parameters: {}, atmosphere, aero, mass, path, wind, t_final)",
                     known.join(", ")
                 ),
             ));
@@ -167,7 +168,8 @@ fn column_bytes(samples: &[Sample]) -> Vec<u8> {
 /// values (bytes), the number of rows, and the failure `(time, reason)` if the
 /// solver stopped early (the rows end at its last good point).
 #[pyfunction]
-#[pyo3(signature = (reals, atmosphere, aero, mass, path, t_final))]
+#[pyo3(signature = (reals, atmosphere, aero, mass, path, wind, t_final))]
+#[allow(clippy::too_many_arguments)]
 #[allow(clippy::type_complexity)]
 fn simulate<'py>(
     py: Python<'py>,
@@ -176,6 +178,7 @@ fn simulate<'py>(
     aero: Option<PathBuf>,
     mass: Option<PathBuf>,
     path: Option<PathBuf>,
+    wind: Option<PathBuf>,
     t_final: f64,
 ) -> PyResult<(
     [&'static str; 16],
@@ -198,9 +201,14 @@ fn simulate<'py>(
             .and_then(|table| FlightPath::from_table(&table))
             .map_err(|e| table_error(py, e))?,
     };
+    let wind = match &wind {
+        None => WindProfile::still(),
+        Some(f) => WindProfile::new(&tables::load_wind(f).map_err(|e| table_error(py, e))?),
+    };
     let model = Arc::new(
         p.build_on(&aero, &mass, flight_path)
-            .map_err(|e| invalid(py, e))?,
+            .map_err(|e| invalid(py, e))?
+            .with_wind(wind),
     );
     let run = py.detach(|| {
         Guidance::new(model, p.solver).map(|mut g| {

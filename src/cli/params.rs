@@ -23,6 +23,8 @@ pub struct ParamArgs {
     pub mass: Option<PathBuf>,
     /// `--path FILE` (none: the straight line at `--theta-deg`).
     pub path: Option<PathBuf>,
+    /// `--wind FILE` (none: still air).
+    pub wind: Option<PathBuf>,
 }
 
 /// A number for display: at most 12 significant digits.
@@ -132,6 +134,7 @@ impl FromArgMatches for ParamArgs {
             aero: path(params::AERO_TABLE.flag),
             mass: path(params::MASS_TABLE.flag),
             path: path(params::PATH_TABLE.flag),
+            wind: path(params::WIND_TABLE.flag),
         })
     }
 

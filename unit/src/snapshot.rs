@@ -29,8 +29,10 @@ pub struct Envelope {
 /// RocketGuidance's run carries its clock, the step `beta_hold` assumes and
 /// whether `beta_hold` was asked for, for the anchor rule and the lazy
 /// look-ahead; RocketPlant's its servo's state and its wind table, and its
-/// settings the real rocket's departures).
-pub const SNAPSHOT_VERSION: u32 = 8;
+/// settings the real rocket's departures; 9: the wind table is the
+/// registry's, one of both units' tables, and RocketGuidance's run carries
+/// the measured wind its solver flies in).
+pub const SNAPSHOT_VERSION: u32 = 9;
 
 /// Serializes a snapshot: a self-describing envelope (`magic`, format
 /// version, model identifier, GUID, machine state, times), the model's bytes,

@@ -225,8 +225,8 @@ impl Guidance {
     /// finite.
     pub fn set_gust(&mut self, gust: [f64; 2]) -> Result<(), GuidanceError> {
         use crate::error::require;
-        require("w_x_in", gust[0], true, "a measured wind in m/s")?;
-        require("w_z_in", gust[1], true, "a measured wind in m/s")?;
+        require("w_x", gust[0], true, "a measured wind in m/s")?;
+        require("w_z", gust[1], true, "a measured wind in m/s")?;
         if gust != self.gust {
             self.gust = gust;
             // The last point's conditions were taken in the old wind.

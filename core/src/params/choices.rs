@@ -1,5 +1,5 @@
 //! The parameters that are not Real numbers: the atmosphere model (a
-//! choice, [`ATMOSPHERE`]) and the three table files ([`TABLES`]), with the
+//! choice, [`ATMOSPHERE`]) and the four table files ([`TABLES`]), with the
 //! bundled tables' text.
 
 use crate::atmosphere::Atmosphere;
@@ -87,6 +87,17 @@ pub const PATH_TABLE: TableParam = TableParam {
     description: "Commanded path CSV (header s,theta: arc length in m from the start of the path at altitude h0, the first row at s = 0, and the path angle in rad, -90 deg < theta < 90 deg; s strictly increasing, at least 4 rows; splined, straight beyond the last row; overrides theta), or empty for the straight line at theta; path.csv in the resources is the example pitch-over",
 };
 
+/// The wind the law flies through (optional: empty is still air).
+pub const WIND_TABLE: TableParam = TableParam {
+    name: "windTable",
+    flag: "wind",
+    id: 204,
+    resource: "wind.csv",
+    start: "",
+    bundled: EXAMPLE_WIND_CSV,
+    description: "Wind profile CSV (header h,w_x,w_z: altitude in m, strictly increasing, at least 4 rows; the wind's horizontal component along the downrange direction and its vertical one, m/s, positive downrange and upward; splined in h, the end rows held beyond), or empty for still air; wind.csv in the resources is the example shear",
+};
+
 /// The bundled aerodynamic table of the example rocket (not the paper's
 /// values: the paper's figures 3-5 are lost; see `data/README.md`).
 pub const EXAMPLE_AERO_CSV: &str = include_str!("../../../data/aero.csv");
@@ -95,5 +106,9 @@ pub const EXAMPLE_MASS_CSV: &str = include_str!("../../../data/mass.csv");
 /// The example's curved path: a pitch-over from 25° to 15° over 8000 m.
 pub const EXAMPLE_PATH_CSV: &str = include_str!("../../../data/path.csv");
 
-/// The three tables.
-pub const TABLES: [TableParam; 3] = [AERO_TABLE, MASS_TABLE, PATH_TABLE];
+/// The example's wind: a headwind shear of 10 m/s at 1 km with a vertical
+/// wind of 3 m/s (`data/README.md`).
+pub const EXAMPLE_WIND_CSV: &str = include_str!("../../../data/wind.csv");
+
+/// The four tables.
+pub const TABLES: [TableParam; 4] = [AERO_TABLE, MASS_TABLE, PATH_TABLE, WIND_TABLE];

@@ -18,7 +18,10 @@ use rocket_guidance::atmosphere::Atmosphere;
 use rocket_guidance::params::{
     self, ATMOSPHERE, Param, Parameters, REAL, Scope, TABLES, TableParam,
 };
-use rocket_guidance::tables::{self, AeroTable, MassTable, PathTable, Table, TableError};
+use rocket_guidance::tables::{
+    self, AeroTable, MassTable, PathTable, Table, TableError, WindTable,
+};
+use rocket_guidance::wind::WindProfile;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -344,8 +347,8 @@ pub struct Rocket {
     /// The registry's Real parameters and the atmosphere.
     pub params: Parameters,
     /// The table parameters' values, in the order of [`params::TABLES`]
-    /// (aeroTable, massTable, pathTable; an empty pathTable: the straight
-    /// line at theta).
+    /// (aeroTable, massTable, pathTable, windTable; an empty pathTable: the
+    /// straight line at theta; an empty windTable: still air).
     pub tables: [String; TABLES.len()],
     /// The aerodynamic table as FMI 3.0 arrays (used only once set).
     pub aero: AeroArrays,
@@ -485,8 +488,8 @@ impl Rocket {
         Ok((aero, mass))
     }
 
-    /// Loads the three tables (the path only if one is given: empty is the
-    /// straight line).
+    /// Loads the four tables (the path and the wind only if one is given:
+    /// empty is the straight line, still air).
     pub fn load(&self, resources: Option<&Path>) -> Result<Tables, RocketError> {
         let (aero, mass) = self.load_tables(resources)?;
         let p = &params::PATH_TABLE;
@@ -498,18 +501,35 @@ impl Rocket {
                     .map_err(table_error(p))?,
             )
         };
-        Ok(Tables { aero, mass, path })
+        let w = &params::WIND_TABLE;
+        let wind = if self.table(w).is_empty() {
+            None
+        } else {
+            Some(
+                tables::load_wind(&resolve(resources, w.name, self.table(w))?)
+                    .map_err(table_error(w))?,
+            )
+        };
+        Ok(Tables {
+            aero,
+            mass,
+            path,
+            wind,
+        })
     }
 
-    /// The model of these parameters on the given tables; errors name the
-    /// parameter or the table.
+    /// The model of these parameters on the given tables, in their wind;
+    /// errors name the parameter or the table.
     pub fn build(&self, t: &Tables) -> Result<rocket_guidance::model::FlightModel, RocketError> {
         let path = match &t.path {
             None => rocket_guidance::path::Path::line(self.params.launch.theta),
             Some(t) => rocket_guidance::path::Path::from_table(t)
                 .map_err(table_error(&params::PATH_TABLE))?,
         };
-        Ok(self.params.build_on(&t.aero, &t.mass, path)?)
+        Ok(self
+            .params
+            .build_on(&t.aero, &t.mass, path)?
+            .with_wind(t.wind_profile()))
     }
 }
 
@@ -531,6 +551,8 @@ pub struct Tables {
     pub mass: MassTable,
     /// The path table, if the path is not the straight line.
     pub path: Option<PathTable>,
+    /// The wind table, if the air is not still.
+    pub wind: Option<WindTable>,
 }
 
 /// [`Tables`] as plain data, for serialized states.
@@ -539,15 +561,24 @@ pub struct SavedTables {
     aero: (String, Vec<Vec<f64>>),
     mass: (String, Vec<Vec<f64>>),
     path: Option<(String, Vec<Vec<f64>>)>,
+    wind: Option<(String, Vec<Vec<f64>>)>,
 }
 
 impl Tables {
+    /// The wind profile of the wind table (still air without one).
+    pub fn wind_profile(&self) -> WindProfile {
+        self.wind
+            .as_ref()
+            .map_or_else(WindProfile::still, WindProfile::new)
+    }
+
     /// As plain data.
     pub fn save(&self) -> SavedTables {
         SavedTables {
             aero: table_out(&self.aero),
             mass: table_out(&self.mass),
             path: self.path.as_ref().map(table_out),
+            wind: self.wind.as_ref().map(table_out),
         }
     }
 
@@ -558,6 +589,7 @@ impl Tables {
             aero: aero_in(t.aero)?,
             mass: mass_in(t.mass)?,
             path: t.path.map(path_in).transpose()?,
+            wind: t.wind.map(wind_in).transpose()?,
         })
     }
 
@@ -566,6 +598,9 @@ impl Tables {
         let mut s = format!("{}, {}", self.aero.source, self.mass.source);
         if let Some(p) = &self.path {
             s += &format!(", {}", p.source);
+        }
+        if let Some(w) = &self.wind {
+            s += &format!(", {}", w.source);
         }
         s
     }
@@ -622,9 +657,7 @@ pub fn path_in(t: (String, Vec<Vec<f64>>)) -> Result<PathTable, RocketError> {
 }
 
 /// The inverse of [`table_out`] for a wind table, checked as a file would be.
-pub fn wind_in(
-    t: (String, Vec<Vec<f64>>),
-) -> Result<rocket_guidance::tables::WindTable, RocketError> {
+pub fn wind_in(t: (String, Vec<Vec<f64>>)) -> Result<WindTable, RocketError> {
     let t = table_in(t)?;
     tables::check_wind(&t).map_err(saved("wind"))?;
     Ok(t)

@@ -23,6 +23,11 @@
 //! `lineDamping` and `lineIntegral`. Off, the inputs are ignored and the
 //! numbers are the paper's law's.
 //!
+//! Wind (`windTable`, the forecast over altitude, plus the inputs `w_x`,
+//! `w_z` added from the start of each step): the law in a known wind of
+//! `rocket_guidance::guidance` (docs/equations.md); still air, the paper's
+//! law to the bit, with neither.
+//!
 //! The canards' stop (`canardLimit` > 0): `beta`, `beta_hold` and the
 //! command whose impulse the hold delivers are clipped there; while the
 //! law's command is beyond it the loop's integral is held, and a warning
@@ -76,6 +81,8 @@ struct Settings {
     x_in: f64,
     v_in: f64,
     feedback: Feedback,
+    /// `w_x`, `w_z`: the measured wind, m/s.
+    wind_in: [f64; 2],
 }
 
 impl Settings {
@@ -118,6 +125,8 @@ struct SavedRun {
     /// computes its look-ahead again: the same numbers).
     asked: bool,
     saturated: bool,
+    /// The measured wind the solver flies in (the last step's inputs).
+    gust: [f64; 2],
 }
 
 impl RocketGuidance {
@@ -271,6 +280,7 @@ impl Model for RocketGuidance {
                     deviation_in: 0.0,
                     gamma_in: 0.0,
                 },
+                wind_in: [0.0; 2],
             },
             run: None,
         }
@@ -377,10 +387,11 @@ impl Model for RocketGuidance {
     fn do_step(&mut self, t: f64, h: f64, log: &impl Log) -> StepOutcome {
         let measured = self.measured();
         let steering = self.steering();
-        let (x_in, v_in, fb) = (
+        let (x_in, v_in, fb, wind_in) = (
             self.settings.x_in,
             self.settings.v_in,
             self.settings.feedback,
+            self.settings.wind_in,
         );
         let Some(run) = self.run.as_mut() else {
             return StepOutcome::Error(
@@ -401,14 +412,21 @@ impl Model for RocketGuidance {
         }
         let target = t + h - run.start_time;
         // This step flies exactly the look-ahead's points if it goes to its
-        // end from this state (internal state only: a measured x and V, or
-        // the loop's command, change the start). Otherwise beta_hold, what
-        // the master held over this step, is the look-ahead's from the
-        // point before the measurement moves it: computed now if nobody
-        // asked before.
-        let own = !measured && !steering && target == run.end_ahead();
+        // end from this state (internal state only: a measured x and V, the
+        // loop's command or a new measured wind change the start).
+        // Otherwise beta_hold, what the master held over this step, is the
+        // look-ahead's from the point before the measurement moves it:
+        // computed now if nobody asked before.
+        let own =
+            !measured && !steering && wind_in == run.solver.gust() && target == run.end_ahead();
         if !own {
             run.ahead();
+        }
+        if let Err(e) = run.solver.set_gust(wind_in) {
+            return StepOutcome::Discard {
+                reached: t,
+                reason: format!("measured wind refused: {e}"),
+            };
         }
         if measured && let Err(e) = run.solver.set_position_speed(x_in, v_in) {
             return StepOutcome::Discard {
@@ -548,6 +566,7 @@ impl Model for RocketGuidance {
                 next_h: r.next_h,
                 asked: r.ahead.get().is_some(),
                 saturated: r.saturated,
+                gust: r.solver.gust(),
             }),
         };
         encode(&saved)
@@ -567,6 +586,7 @@ impl Model for RocketGuidance {
                 .new_solver(&tables)
                 .map_err(|e| RocketError::SavedParameters(Box::new(e)))?;
             solver.restore(r.state).map_err(RocketError::SavedState)?;
+            solver.set_gust(r.gust).map_err(RocketError::SavedState)?;
             let solver = Box::new(solver);
             let run = Run {
                 spare: RefCell::new(solver.clone()),

@@ -15,8 +15,9 @@ use rocket_guidance::params::{Scope, SiUnit};
 fmi_unit::declare! {
     RocketGuidance, reexport rocket_fmu_common::vr;
     // Value references: unique across all types, as FMI 3.0 asks (Real
-    // 19-54 beside the registry's 1-47; Integer and Enumeration 100 + n, the
-    // registry's atmosphere is 101; the registry's Strings 201-203).
+    // 19-54, 64 and 70-71 (as RocketPlant's) beside the registry's 1-47; Integer and
+    // Enumeration 100 + n, the registry's atmosphere is 101; the registry's
+    // Strings 201-204).
     STATE_SOURCE = 102 => Declared::integer(
         param(
             "stateSource",
@@ -52,6 +53,24 @@ fmi_unit::declare! {
         |g| g.settings.v_in,
     )
     .set_real(|g, v| g.settings.v_in = v);
+    W_X = 70 => Declared::real(
+        input(
+            "w_x",
+            real(Some(0.0), "m/s"),
+            "Measured wind added to windTable's, horizontal component along the downrange direction (as RocketPlant's w_x): the law flies in it from the start of each step, held over the step",
+        ),
+        |g| g.settings.wind_in[0],
+    )
+    .set_real(|g, v| g.settings.wind_in[0] = v);
+    W_Z = 71 => Declared::real(
+        input(
+            "w_z",
+            real(Some(0.0), "m/s"),
+            "Measured wind added to windTable's, vertical component, positive upward (as RocketPlant's w_z), held over each step",
+        ),
+        |g| g.settings.wind_in[1],
+    )
+    .set_real(|g, v| g.settings.wind_in[1] = v);
     LINE_FEEDBACK = 103 => Declared::integer(
         param(
             "lineFeedback",
@@ -126,7 +145,7 @@ fmi_unit::declare! {
         output(
             "alpha",
             of_unit(None, SiUnit::Rad),
-            "Incidence: angle from the velocity to the body axis, nose-up positive",
+            "Incidence: angle from the velocity to the body axis, nose-up positive (in a wind, from the air-relative velocity)",
         ),
         |g| g.sample_or(|s| s.alpha, |_| 0.0),
     )
@@ -171,7 +190,7 @@ fmi_unit::declare! {
                 unit: None,
                 display_unit: None,
             },
-            "Mach number",
+            "Mach number (of the airspeed in a wind)",
         ),
         |g| g.sample_or(|s| s.mach, |_| 0.0),
     )
@@ -386,6 +405,10 @@ exactly on the thrust breakpoints t_a - t_tr and t_a. The outputs at t = startTi
 arc length of the path of <code>pathTable</code>, whose angle is gamma = theta(x) and curvature kappa = d(theta)/ds (positive turning up).</li>
 <li>alpha: from the velocity to the body axis; beta: canard deflection; both nose-up positive. q is the pitch rate,
 d(alpha)/dt + kappa V (d(alpha)/dt on the line); q0 and eps0 are the initial pitch rate and acceleration.</li>
+<li>Wind: <code>windTable</code> (header <code>h,w_x,w_z</code>, the forecast over altitude) plus the inputs <code>w_x</code>,
+<code>w_z</code> (a measured wind, held over each step): x, V and gamma stay the ground's, the aerodynamics see the air-relative
+velocity, alpha is the incidence to the air and mach the airspeed's; the same solver (the law in a known wind). Empty and zero: still air,
+the paper's law to the bit.</li>
 <li>A curvature the rocket cannot fly makes alpha leave |alpha| &lt; 0.2 rad: a discard, as below.</li>
 <li>Moments about the fixed body point F; xi (mass table) is the distance from F to the centre of mass, positive when F lies aft of it.</li>
 <li>stateSource = measured: at the start of each step the solver's x and V are replaced by x_in and V_in; the alpha history is the solver's own.</li>

@@ -276,6 +276,9 @@ fn published_value_references_are_kept() {
         ("lineIntegral", 26),
         ("kappa_loop", 54),
         ("canardLimit", 64),
+        ("windTable", 204),
+        ("w_x", 70),
+        ("w_z", 71),
         ("iterations", 130),
         ("stage", 131),
     ];

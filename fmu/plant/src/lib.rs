@@ -46,13 +46,11 @@ use fmi_unit::description::{Enumeration, GuidCache, Kind, ModelInfo, Variable};
 use fmi_unit::{Log, Model, Status, StepOutcome};
 use rocket_fmu_common::{
     ATMOSPHERE_ENUM, Rocket, RocketError, SavedTables, Tables, UNITS, concat, decode, encode,
-    input, of_unit, output, param, parameter_count, parameters, real, table_out, wind_in,
+    input, of_unit, output, param, parameter_count, parameters, real,
 };
 use rocket_guidance::guidance::Guidance;
 use rocket_guidance::params::{Scope, SiUnit};
 use rocket_guidance::plant::{Departures, Plant};
-use rocket_guidance::tables::{self, WindTable};
-use rocket_guidance::wind::WindProfile;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::sync::Arc;
@@ -75,7 +73,8 @@ fmi_unit::declare! {
     )
     .set_real(|p, v| p.settings.thrust_factor = v);
     // The real rocket's departures from the law's (60-69), the wind from
-    // outside (70-71), what it flies (80-81), the wind profile (204).
+    // outside (70-71), what it flies (80-81); the wind profile is the
+    // registry's windTable (204).
     THRUST_SCALE = 60 => Declared::real(
         param(
             "thrustScale",
@@ -174,15 +173,6 @@ fmi_unit::declare! {
         |p| p.settings.departures.nozzle_arm,
     )
     .set_real(|p, v| p.settings.departures.nozzle_arm = v);
-    WIND_TABLE = 204 => Declared::string(
-        param(
-            "windTable",
-            Kind::String { start: Some("") },
-            "Wind profile CSV (header h,w_x,w_z: altitude in m, strictly increasing, at least 4 rows; the wind's horizontal component along the downrange direction and its vertical one, m/s, positive downrange and upward; splined in h, the end rows held beyond), or empty for still air: a path, absolute or relative to the resources folder",
-        ),
-        |p| &p.settings.wind_table,
-    )
-    .set_string(|p, v| p.settings.wind_table = v.to_string());
     W_X = 70 => Declared::real(
         input(
             "w_x",
@@ -371,8 +361,6 @@ Approximations: flat Earth, constant g, no jet damping, aerodynamics linear in a
 struct Run {
     plant: Plant,
     tables: Arc<Tables>,
-    /// The wind profile's table, if any.
-    wind: Option<Arc<WindTable>>,
     start_time: f64,
 }
 
@@ -387,8 +375,6 @@ struct Settings {
     /// The servo, the launch errors and the thrust's misalignment (its
     /// thrust factor is set from the two above when the plant is built).
     departures: Departures,
-    /// windTable ("": still air).
-    wind_table: String,
     /// wind_x, wind_z.
     gust: [f64; 2],
     beta: f64,
@@ -422,7 +408,6 @@ struct Saved {
 #[derive(Serialize, Deserialize)]
 struct SavedRun {
     tables: SavedTables,
-    wind: Option<(String, Vec<Vec<f64>>)>,
     t: f64,
     y: [f64; 6],
     servo: [f64; 2],
@@ -443,16 +428,12 @@ impl RocketPlant {
         }
     }
 
-    fn build(
-        &self,
-        tables: Tables,
-        wind: Option<WindTable>,
-        start_time: f64,
-    ) -> Result<Run, RocketError> {
+    fn build(&self, tables: Tables, start_time: f64) -> Result<Run, RocketError> {
         let params = self.settings.rocket.params;
         let model = Arc::new(self.settings.rocket.build(&tables)?);
-        // The nominal rocket's trimmed start at t = 0 (thrustFactor = 1,
-        // still air): the incidence and the deflection the law starts with.
+        // The nominal rocket's trimmed start at t = 0 (thrustFactor = 1, in
+        // windTable's profile): the incidence to the air and the deflection
+        // the law starts with.
         let start = *Guidance::new(model.clone(), params.solver)
             .map_err(RocketError::InitialIncidence)?
             .current();
@@ -460,10 +441,7 @@ impl RocketPlant {
             thrust_factor: self.settings.thrust_factor * self.settings.thrust_scale,
             ..self.settings.departures
         };
-        let profile = Arc::new(
-            wind.as_ref()
-                .map_or_else(WindProfile::still, WindProfile::new),
-        );
+        let profile = Arc::new(tables.wind_profile());
         let mut plant = Plant::real(
             model,
             departures,
@@ -476,21 +454,8 @@ impl RocketPlant {
         Ok(Run {
             plant,
             tables: Arc::new(tables),
-            wind: wind.map(Arc::new),
             start_time,
         })
-    }
-
-    /// windTable's table, if one is named.
-    fn load_wind(&self, resources: Option<&Path>) -> Result<Option<WindTable>, RocketError> {
-        let name = "windTable";
-        if self.settings.wind_table.is_empty() {
-            return Ok(None);
-        }
-        let path = rocket_fmu_common::resolve(resources, name, &self.settings.wind_table)?;
-        tables::load_wind(&path)
-            .map(Some)
-            .map_err(|source| RocketError::Table { name, source })
     }
 }
 
@@ -506,7 +471,6 @@ impl Model for RocketPlant {
                 thrust_factor: 1.0,
                 thrust_scale: 1.0,
                 departures: Departures::NONE,
-                wind_table: String::new(),
                 gust: [0.0; 2],
                 beta: 0.0,
                 beta_rates: [0.0; 2],
@@ -572,8 +536,7 @@ impl Model for RocketPlant {
         _log: &impl Log,
     ) -> Result<(), RocketError> {
         let tables = self.settings.rocket.load(resources)?;
-        let wind = self.load_wind(resources)?;
-        self.run = Some(self.build(tables, wind, start_time)?);
+        self.run = Some(self.build(tables, start_time)?);
         Ok(())
     }
 
@@ -683,7 +646,6 @@ impl Model for RocketPlant {
             settings: self.settings.clone(),
             run: self.run.as_ref().map(|r| SavedRun {
                 tables: r.tables.save(),
-                wind: r.wind.as_deref().map(table_out),
                 t: r.plant.time(),
                 y: *r.plant.state(),
                 servo: r.plant.servo_state(),
@@ -702,8 +664,7 @@ impl Model for RocketPlant {
             run: None,
         };
         if let Some(r) = s.run {
-            let wind = r.wind.map(wind_in).transpose()?;
-            let mut run = m.build(Tables::restore(r.tables)?, wind, r.start_time)?;
+            let mut run = m.build(Tables::restore(r.tables)?, r.start_time)?;
             run.plant
                 .restore(r.t, r.y, r.servo)
                 .map_err(RocketError::SavedState)?;

@@ -439,17 +439,20 @@ fn the_real_rocket_is_the_librarys_and_its_state_carries_it() {
         assert_eq!(i.set_string(&[vr::WIND_TABLE], &[path]), fmi2OK);
     };
     let (aero, mass) = example_tables();
+    let profile = rocket_guidance::wind::WindProfile::new(
+        &rocket_guidance::tables::parse_wind(table, "wind.csv").unwrap(),
+    );
+    // The unit's model carries windTable's profile: the start is the law's
+    // trim in that wind.
     let model = Arc::new(
         Parameters::paper_example(23_000.0)
             .build(&aero, &mass)
-            .unwrap(),
+            .unwrap()
+            .with_wind(profile.clone()),
     );
     let start = *Guidance::new(model.clone(), SolverOptions::default())
         .unwrap()
         .current();
-    let profile = rocket_guidance::wind::WindProfile::new(
-        &rocket_guidance::tables::parse_wind(table, "wind.csv").unwrap(),
-    );
     let mut lib = rocket_guidance::plant::Plant::real(
         model,
         departures,
