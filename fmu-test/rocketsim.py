@@ -112,7 +112,8 @@ class Unit:
 
 def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.0, stop_time=25.0,
                      zero_first_input=False, path_table="", hold=False, feedback=False, plant_start=None,
-                     derivatives=False, guidance_start=None, version=2):
+                     derivatives=False, guidance_start=None, version=2, plant_inputs=None,
+                     guidance_inputs=None):
     """The closed loop on a Python master; returns a dict of arrays over time.
     With zero_first_input, the plant's beta is 0 during the first step, as on
     fmpy's SSP master (whose connectors start at 0 and are applied after each step).
@@ -123,7 +124,10 @@ def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.
     derivatives, the master also passes beta's first and second derivatives
     (fmi2GetRealOutputDerivatives -> fmi2SetRealInputDerivatives): the plant
     follows their polynomial over the step. version: 2, or 3 for the FMI 3.0
-    units (no input derivatives in 3.0)."""
+    units (no input derivatives in 3.0). plant_inputs, guidance_inputs:
+    functions of the communication point t giving more inputs to set there
+    (a dict of name to value: a gust into w_x, w_z, say), held over the step.
+    The result also has the plant's beta_actual (the deflection flown)."""
     shared = {"T0": thrust, "pathTable": path_table}
     assert not (derivatives and version == 3), "FMI 3.0 has no input derivatives"
     guidance, plant = (GUIDANCE, PLANT) if version == 2 else (GUIDANCE3, PLANT3)
@@ -133,12 +137,12 @@ def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.
     g.initialize(stop_time)
     p.initialize(stop_time)
     n = int(round(stop_time / step))
-    out = {k: np.empty(n + 1) for k in ("time", "deviation", "beta", "alpha", "V", "x")}
+    out = {k: np.empty(n + 1) for k in ("time", "deviation", "beta", "alpha", "V", "x", "beta_actual")}
 
     def record(i, t):
-        dev, x, v, a = p.get("deviation", "x", "V", "alpha")
+        dev, x, v, a, flown = p.get("deviation", "x", "V", "alpha", "beta_actual")
         out["time"][i], out["deviation"][i], out["x"][i], out["V"][i], out["alpha"][i] = t, dev, x, v, a
-        out["beta"][i] = g.get("beta")[0]
+        out["beta"][i], out["beta_actual"][i] = g.get("beta")[0], flown
 
     record(0, 0.0)
     for k in range(n):
@@ -149,6 +153,9 @@ def closed_loop_fmpy(thrust=23000.0, step=1e-3, measured=False, thrust_factor=1.
         if derivatives:
             rates = g.fmu.getRealOutputDerivatives([g.vr["beta"]] * 2, [1, 2])
             p.fmu.setRealInputDerivatives([p.vr["beta"]] * 2, [1, 2], rates)
+        for unit, inputs in ((p, plant_inputs), (g, guidance_inputs)):
+            for name, value in (inputs(t) if inputs else {}).items():
+                unit.set(name, value)
         if measured or feedback:
             x, v, dev, gamma = p.get("x", "V", "deviation", "gamma")
             g.set("x_in", x)

@@ -1,0 +1,88 @@
+"""The real rocket through fmpy: RocketGuidance flying RocketPlant (measured
+state, beta_hold, H = 10 ms, 25 s) with a wind, a canard servo and launch
+errors, at 23 and 100 kN (docs/closed-loop.md, "The real rocket").
+
+Each target is met with the units' settings the guide names for it, and
+each has its teeth: the same flight without that setting leaves the line
+by far more than the bound."""
+import math
+
+import numpy as np
+import pytest
+
+import rocketsim
+
+H = 0.01
+THRUSTS = (23000.0, 100000.0)
+# The bundled example shear (resources/wind.csv = data/wind.csv): 10 m/s of
+# headwind at 1 km, 3 m/s vertical near the ground.
+WIND = {"windTable": "wind.csv"}
+# The issue's servo: 15 Hz, zeta 0.7, 300 deg/s, +-15 deg.
+SERVO = {"servoFrequency": 15.0, "servoDamping": 0.7, "servoRateLimit": math.radians(300.0),
+         "canardLimit": math.radians(15.0)}
+LAUNCH = {"gammaError0": math.radians(0.5), "tipOffRate": 0.05}
+# The loop for a real rocket (docs/closed-loop.md): 3 rad/s, not the
+# default 2 rad/s that is enough for the paper's.
+LOOP = {"lineBandwidth": 3.0}
+
+
+def gust(t, amplitude=15.0, start=8.0, length=1.0):
+    """A vertical 1-cos gust of 15 m/s over 1 s, from t = 8 s."""
+    if start <= t <= start + length:
+        return {"w_z": 0.5 * amplitude * (1.0 - math.cos(2.0 * math.pi * (t - start) / length))}
+    return {"w_z": 0.0}
+
+
+def fly(thrust, plant=None, guidance=None, feedback=False, **kw):
+    r = rocketsim.closed_loop_fmpy(thrust=thrust, step=H, measured=True, hold=True, feedback=feedback,
+                                   plant_start=plant, guidance_start=guidance, **kw)
+    d = np.abs(r["deviation"])
+    return d.max(), d[-1], r
+
+
+@pytest.mark.parametrize("thrust", THRUSTS)
+def test_a_wind_known_to_both_units_is_flown_open_loop(thrust):
+    """The same windTable in both, loop off: max |deviation| <= 1 cm
+    (measured: 2.0e-5 m at 23 kN, 5.0e-5 m at 100 kN). Unknown to the law:
+    8.4 m and 55 m."""
+    known, _, _ = fly(thrust, plant=WIND, guidance=WIND)
+    blind, _, _ = fly(thrust, plant=WIND)
+    print(f"T0 = {thrust:.0f} N: known {known:.2e} m, unknown {blind:.2f} m")
+    assert known <= 0.01
+    assert blind > 1.0
+
+
+@pytest.mark.parametrize("thrust", THRUSTS)
+def test_the_loop_holds_an_unknown_wind_and_gust(thrust):
+    """The wind and a 15 m/s vertical 1-cos gust through w_z in the plant
+    only, loop on at 3 rad/s: <= 0.1 m (measured 2.1 cm and 5.7 cm; at the
+    default 2 rad/s 3.5 cm and 11 cm)."""
+    worst, _, _ = fly(thrust, plant=WIND, guidance=LOOP, feedback=True, plant_inputs=gust)
+    blind, _, _ = fly(thrust, plant=WIND, plant_inputs=gust)
+    print(f"T0 = {thrust:.0f} N: loop on {worst:.3e} m, off {blind:.2f} m")
+    assert worst <= 0.1
+    assert blind > 1.0
+
+
+@pytest.mark.parametrize("thrust", THRUSTS)
+def test_the_loop_holds_an_unknown_servo(thrust):
+    """The servo in the plant only, loop on at 3 rad/s: <= 2 cm (measured
+    3.6 mm and 1.1 cm; loop off 1.0 m and 1.35 m)."""
+    worst, _, _ = fly(thrust, plant=SERVO, guidance=LOOP, feedback=True)
+    blind, _, _ = fly(thrust, plant=SERVO)
+    print(f"T0 = {thrust:.0f} N: loop on {worst:.3e} m, off {blind:.2f} m")
+    assert worst <= 0.02
+    assert blind > 0.5
+
+
+@pytest.mark.parametrize("thrust", THRUSTS)
+def test_the_loop_recovers_the_launch_errors(thrust):
+    """Flight path +0.5 deg and a tip-off of 0.05 rad/s, loop on at 3 rad/s:
+    max <= 3 m (measured 1.5 m), <= 1 cm at 25 s (1e-7 m); loop off: the
+    error grows to the end (130 m and more)."""
+    worst, end, _ = fly(thrust, plant=LAUNCH, guidance=LOOP, feedback=True)
+    blind, _, _ = fly(thrust, plant=LAUNCH)
+    print(f"T0 = {thrust:.0f} N: loop on max {worst:.3f} m, at 25 s {end:.2e} m; off {blind:.1f} m")
+    assert worst <= 3.0
+    assert end <= 0.01
+    assert blind > 50.0
