@@ -65,6 +65,19 @@ def test_the_loop_holds_an_unknown_wind_and_gust(thrust):
 
 
 @pytest.mark.parametrize("thrust", THRUSTS)
+def test_a_servo_known_to_the_law_is_flown_open_loop(thrust):
+    """The servo in the plant, its frequency and damping in the guidance
+    (the command fed forward through it), loop off: <= 1 cm (measured
+    2.0e-5 m and 8.2e-5 m; not known: 1.0 m and 1.35 m)."""
+    known = {"servoFrequency": SERVO["servoFrequency"], "servoDamping": SERVO["servoDamping"]}
+    worst, _, _ = fly(thrust, plant=SERVO, guidance=known)
+    blind, _, _ = fly(thrust, plant=SERVO)
+    print(f"T0 = {thrust:.0f} N: known {worst:.2e} m, unknown {blind:.2f} m")
+    assert worst <= 0.01
+    assert blind > 0.5
+
+
+@pytest.mark.parametrize("thrust", THRUSTS)
 def test_the_loop_holds_an_unknown_servo(thrust):
     """The servo in the plant only, loop on at 3 rad/s: <= 2 cm (measured
     3.6 mm and 1.1 cm; loop off 1.0 m and 1.35 m)."""

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{4c2cceb3-2256-863d-b147-39e53e923ab5}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{385edbfe-8a6d-c760-46c9-24cdb4396787}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -247,7 +247,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="beta" valueReference="31" description="Canard deflection that keeps the rocket on the path: the command (clipped at canardLimit)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="beta" valueReference="31" description="Canard deflection that keeps the rocket on the path: the command (through the servo of servoFrequency, fed forward; clipped at canardLimit)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 44 -->
@@ -295,18 +295,26 @@
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
+    <ScalarVariable name="servoFrequency" valueReference="61" description="Natural frequency of the canard servo the command goes through, as RocketPlant&apos;s (&gt;= 0; 0 = ideal): beta is then the command whose servo response is the law&apos;s deflection, beta + (2 zeta/omega) beta&apos; + beta&apos;&apos;/omega^2, and beta_hold its mean" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="servoDamping" valueReference="62" description="Damping ratio zeta of the canard servo, as RocketPlant&apos;s (&gt; 0; used when servoFrequency &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.7"/>
+    </ScalarVariable>
+    <!-- index 57 -->
     <ScalarVariable name="holdStep" valueReference="19" description="The communication step beta_hold averages over, s (&gt;= 0; 0: the size of the last communication step, and before the first one the default experiment&apos;s step)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 58 -->
     <ScalarVariable name="downrange" valueReference="52" description="Horizontal distance from the start of the path" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 59 -->
     <ScalarVariable name="iterations" valueReference="130" description="Fixed-point iterations of the last internal step" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 60 -->
     <ScalarVariable name="stage" valueReference="131" description="Flight stage of the last internal step" causality="output" variability="discrete" initial="calculated">
       <Enumeration declaredType="Stage"/>
     </ScalarVariable>
@@ -326,27 +334,27 @@
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -28,6 +28,11 @@
 //! `rocket_guidance::guidance` (docs/equations.md); still air, the paper's
 //! law to the bit, with neither.
 //!
+//! The servo (`servoFrequency` > 0, `servoDamping`): `beta` is the command
+//! whose response through that second-order servo is the law's β,
+//! `β + (2ζ/ω) β̇ + β̈/ω²`, and `beta_hold` that command's mean
+//! (`rocket_guidance::guidance::hold::FeedForward`).
+//!
 //! The canards' stop (`canardLimit` > 0): `beta`, `beta_hold` and the
 //! command whose impulse the hold delivers are clipped there; while the
 //! law's command is beyond it the loop's integral is held, and a warning
@@ -47,7 +52,7 @@ pub use modes::{LineFeedbackMode, StateSource};
 pub use rocket_fmu_common::bundled_tables;
 use rocket_fmu_common::{Rocket, RocketError, SavedTables, Tables, decode, encode};
 use rocket_guidance::error::{InvalidParameter, ParameterValue};
-use rocket_guidance::guidance::hold::{Hold, clip};
+use rocket_guidance::guidance::hold::{FeedForward, Hold, clip};
 use rocket_guidance::guidance::steer::{LineFeedback, Measurement};
 use rocket_guidance::guidance::{Guidance, Impulse, SavedState};
 pub use run::Checkpoint;
@@ -78,6 +83,9 @@ struct Settings {
     hold_step: f64,
     /// `canardLimit`, rad (0: none).
     canard_limit: f64,
+    /// `servoFrequency` (Hz, 0: ideal) and `servoDamping`: the servo the
+    /// command is fed forward through.
+    servo: [f64; 2],
     x_in: f64,
     v_in: f64,
     feedback: Feedback,
@@ -199,7 +207,10 @@ impl RocketGuidance {
         Some(match Some(&**spare).filter(|_| reached) {
             Some(ahead) => {
                 let h = run.end_ahead() - run.solver.current().t;
-                let (b0, b1) = (run.solver.current().beta, ahead.current().beta);
+                let (b0, b1) = (
+                    run::law_command(&run.solver, run.feed),
+                    run::law_command(ahead, run.feed),
+                );
                 [(b1 - b0) / h, (ahead.output_rates().beta[0] - d[0]) / h]
             }
             None => d,
@@ -224,6 +235,7 @@ impl RocketGuidance {
             look_aheads: Cell::new(0),
             passes: Cell::new(0),
             limit: self.settings.canard_limit,
+            feed: self.feed_forward()?,
             saturated: false,
         })
     }
@@ -249,6 +261,13 @@ impl RocketGuidance {
         })
     }
 
+    /// The servo's feed-forward, if servoFrequency > 0; refused with the
+    /// variable's name unless valid.
+    fn feed_forward(&self) -> Result<Option<FeedForward>, RocketError> {
+        let [frequency, damping] = self.settings.servo;
+        Ok(FeedForward::new(frequency, damping)?)
+    }
+
     fn measured(&self) -> bool {
         self.settings.state_source == StateSource::Measured
     }
@@ -272,6 +291,7 @@ impl Model for RocketGuidance {
                 state_source: StateSource::Internal,
                 hold_step: 0.0,
                 canard_limit: 0.0,
+                servo: [0.0, 0.7],
                 x_in: p.launch.x0,
                 v_in: p.launch.v0,
                 feedback: Feedback {
@@ -454,7 +474,7 @@ impl Model for RocketGuidance {
             }
             asked => {
                 run.passes.set(run.passes.get() + 1);
-                let (r, impulse) = fly(&mut run.solver, target, run.limit);
+                let (r, impulse) = fly(&mut run.solver, target, run.limit, run.feed);
                 (r, impulse, asked.map(|a| a.value))
             }
         };
@@ -603,6 +623,9 @@ impl Model for RocketGuidance {
                 look_aheads: Cell::new(0),
                 passes: Cell::new(0),
                 limit: m.settings.canard_limit,
+                feed: m
+                    .feed_forward()
+                    .map_err(|e| RocketError::SavedParameters(Box::new(e)))?,
                 saturated: r.saturated,
             };
             if r.asked {

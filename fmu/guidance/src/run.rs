@@ -5,7 +5,7 @@
 
 use fmi_unit::{Log, Status, StepOutcome};
 use rocket_fmu_common::Tables;
-use rocket_guidance::guidance::hold::{Hold, clip};
+use rocket_guidance::guidance::hold::{FeedForward, Hold, clip};
 use rocket_guidance::guidance::{Guidance, Impulse, ImpulseMeter};
 use std::cell::{Cell, RefCell};
 use std::sync::Arc;
@@ -47,6 +47,9 @@ pub(crate) struct Run {
     /// canardLimit, rad (0: none): `beta`, `beta_hold` and the command the
     /// hold delivers are clipped there.
     pub(crate) limit: f64,
+    /// The servo the command is fed forward through (servoFrequency > 0):
+    /// `beta` is `β + (2ζ/ω) β̇ + β̈/ω²`, `beta_hold` that command's mean.
+    pub(crate) feed: Option<FeedForward>,
     /// Whether the law's command is beyond the limit at the current point
     /// (an episode's warning is logged once, where it starts).
     pub(crate) saturated: bool,
@@ -69,6 +72,7 @@ impl Clone for Run {
             look_aheads: self.look_aheads.clone(),
             passes: self.passes.clone(),
             limit: self.limit,
+            feed: self.feed,
             saturated: self.saturated,
         }
     }
@@ -117,14 +121,15 @@ impl Run {
         self.time + self.next_h - self.start_time
     }
 
-    /// The command at the current point: the law's β clipped at the limit.
+    /// The command at the current point: the law's (fed forward through
+    /// the servo, [`law_command`]) clipped at the limit.
     pub(super) fn command(&self) -> f64 {
-        clip(self.solver.current().beta, self.limit)
+        clip(law_command(&self.solver, self.feed), self.limit)
     }
 
-    /// Whether the law's β at the current point is beyond the limit.
+    /// Whether the law's command at the current point is beyond the limit.
     pub(super) fn beyond_limit(&self) -> bool {
-        self.limit > 0.0 && self.solver.current().beta.abs() > self.limit
+        self.limit > 0.0 && law_command(&self.solver, self.feed).abs() > self.limit
     }
 
     /// `beta_hold`'s look-ahead, computed on the first call at a point: a
@@ -147,7 +152,7 @@ impl Run {
         self.passes.set(self.passes.get() + 1);
         let mut into = self.spare.borrow_mut();
         (**into).clone_from(&self.solver);
-        let (result, impulse) = fly(&mut into, self.end_ahead(), self.limit);
+        let (result, impulse) = fly(&mut into, self.end_ahead(), self.limit, self.feed);
         let a = match result {
             Ok(()) => {
                 let mut hold = self.hold;
@@ -258,17 +263,50 @@ pub(super) fn discarded(
 }
 
 /// The solver to `target`, and the impulse of the command (clipped at
-/// `limit`) on the way. One copy
+/// `limit`; fed forward through `feed`'s servo) on the way. One copy
 /// of the stepping code for the step and the look-ahead (`inline(never)`):
 /// whichever runs, the other finds it in the caches.
+///
+/// The feed-forward's share of the impulse comes from β and β̇ at the two
+/// ends ([`FeedForward::impulse`], exact for the law's β). **Approximation**
+/// where the law's β is clipped in the interval: the clipped β's impulse
+/// plus the rates' terms of the ends (β̇ = 0 at an end on the stop).
 #[inline(never)]
 pub(crate) fn fly(
     solver: &mut Guidance,
     target: f64,
     limit: f64,
+    feed: Option<FeedForward>,
 ) -> (Result<(), rocket_guidance::GuidanceError>, Impulse) {
     let s = solver.current();
     let mut meter = ImpulseMeter::new(s.t, clip(s.beta, limit));
+    let start = feed.map(|_| ends(solver, limit));
     let r = solver.step_to(target, |s| meter.add(s.t, clip(s.beta, limit)));
-    (r, meter.finish())
+    let impulse = meter.finish();
+    match (feed, start) {
+        (Some(f), Some(start)) if r.is_ok() => (r, f.impulse(&impulse, start, ends(solver, limit))),
+        _ => (r, impulse),
+    }
+}
+
+/// `(β, β̇)` at the solver's point, clipped at `limit` (β̇ = 0 on the stop).
+fn ends(solver: &Guidance, limit: f64) -> [f64; 2] {
+    let beta = solver.current().beta;
+    let rate = solver.output_rates().beta[0];
+    if limit > 0.0 && beta.abs() >= limit {
+        [clip(beta, limit), 0.0]
+    } else {
+        [beta, rate]
+    }
+}
+
+/// The law's command at the solver's point: β, or with a servo
+/// `β + (2ζ/ω) β̇ + β̈/ω²` with the rates of its output derivatives
+/// (second-order backward differences, [`Guidance::output_rates`]).
+pub(crate) fn law_command(solver: &Guidance, feed: Option<FeedForward>) -> f64 {
+    let beta = solver.current().beta;
+    match feed {
+        None => beta,
+        Some(f) => f.command(beta, solver.output_rates().beta),
+    }
 }

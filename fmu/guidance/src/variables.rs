@@ -15,7 +15,7 @@ use rocket_guidance::params::{Scope, SiUnit};
 fmi_unit::declare! {
     RocketGuidance, reexport rocket_fmu_common::vr;
     // Value references: unique across all types, as FMI 3.0 asks (Real
-    // 19-54, 64 and 70-71 (as RocketPlant's) beside the registry's 1-47; Integer and
+    // 19-54, 61-62, 64 and 70-71 (as RocketPlant's) beside the registry's 1-47; Integer and
     // Enumeration 100 + n, the registry's atmosphere is 101; the registry's
     // Strings 201-204).
     STATE_SOURCE = 102 => Declared::integer(
@@ -154,7 +154,7 @@ fmi_unit::declare! {
         output(
             "beta",
             of_unit(None, SiUnit::Rad),
-            "Canard deflection that keeps the rocket on the path: the command (clipped at canardLimit)",
+            "Canard deflection that keeps the rocket on the path: the command (through the servo of servoFrequency, fed forward; clipped at canardLimit)",
         ),
         RocketGuidance::beta,
     )
@@ -254,6 +254,28 @@ fmi_unit::declare! {
         |g| g.settings.canard_limit,
     )
     .set_real(|g, v| g.settings.canard_limit = v);
+    SERVO_FREQUENCY = 61 => Declared::real(
+        param(
+            "servoFrequency",
+            of_unit(Some(0.0), SiUnit::Hz),
+            "Natural frequency of the canard servo the command goes through, as RocketPlant's (>= 0; 0 = ideal): beta is then the command whose servo response is the law's deflection, beta + (2 zeta/omega) beta' + beta''/omega^2, and beta_hold its mean",
+        ),
+        |g| g.settings.servo[0],
+    )
+    .set_real(|g, v| g.settings.servo[0] = v);
+    SERVO_DAMPING = 62 => Declared::real(
+        param(
+            "servoDamping",
+            Kind::Real {
+                start: Some(0.7),
+                unit: None,
+                display_unit: None,
+            },
+            "Damping ratio zeta of the canard servo, as RocketPlant's (> 0; used when servoFrequency > 0)",
+        ),
+        |g| g.settings.servo[1],
+    )
+    .set_real(|g, v| g.settings.servo[1] = v);
     HOLD_STEP = 19 => Declared::real(
         param(
             "holdStep",
@@ -409,6 +431,9 @@ d(alpha)/dt + kappa V (d(alpha)/dt on the line); q0 and eps0 are the initial pit
 <code>w_z</code> (a measured wind, held over each step): x, V and gamma stay the ground's, the aerodynamics see the air-relative
 velocity, alpha is the incidence to the air and mach the airspeed's; the same solver (the law in a known wind). Empty and zero: still air,
 the paper's law to the bit.</li>
+<li>Servo: with <code>servoFrequency</code> f &gt; 0 and <code>servoDamping</code> zeta (RocketPlant's servo, omega = 2 pi f), beta is the command
+whose response through that servo is the law's deflection, beta_law + (2 zeta/omega) beta_law' + beta_law''/omega^2 (the rates from the
+output derivatives), and beta_hold that command's mean over the hold step (its impulse exact from beta_law and beta_law' at the step's ends).</li>
 <li>A curvature the rocket cannot fly makes alpha leave |alpha| &lt; 0.2 rad: a discard, as below.</li>
 <li>Moments about the fixed body point F; xi (mass table) is the distance from F to the centre of mass, positive when F lies aft of it.</li>
 <li>stateSource = measured: at the start of each step the solver's x and V are replaced by x_in and V_in; the alpha history is the solver's own.</li>

@@ -141,7 +141,7 @@ fn corrupt_and_foreign_states_are_refused() {
     let mut flipped = bytes.clone();
     flipped[bytes.len() / 2] ^= 0x40;
     let mut version = bytes.clone();
-    version[8] = 9;
+    version[8] = version[8].wrapping_add(1);
     for (what, b) in [
         ("truncated", bytes[..bytes.len() - 7].to_vec()),
         ("corrupted", flipped),

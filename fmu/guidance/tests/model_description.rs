@@ -276,6 +276,8 @@ fn published_value_references_are_kept() {
         ("lineIntegral", 26),
         ("kappa_loop", 54),
         ("canardLimit", 64),
+        ("servoFrequency", 61),
+        ("servoDamping", 62),
         ("windTable", 204),
         ("w_x", 70),
         ("w_z", 71),
