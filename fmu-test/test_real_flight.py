@@ -99,3 +99,29 @@ def test_the_loop_recovers_the_launch_errors(thrust):
     assert worst <= 3.0
     assert end <= 0.01
     assert blind > 50.0
+
+
+@pytest.mark.parametrize("version", (2, 3))
+def test_saturated_says_when_the_command_is_clipped(version):
+    """`saturated` (Boolean) through fmi2GetBoolean and fmi3GetBoolean:
+    true while the law's beta is beyond canardLimit (0.0405 rad: the law
+    starts at 0.0424 and falls below it at 0.3 s at 23 kN), false after;
+    `beta` is clipped at the limit meanwhile; a set is refused."""
+    path = rocketsim.GUIDANCE if version == 2 else rocketsim.GUIDANCE3
+    g = rocketsim.Unit(path, "saturated", {"canardLimit": 0.0405})
+    g.initialize(1.0)
+    vr = g.vr["saturated"]
+    seen = []
+    for k in range(100):
+        seen.append((bool(g.fmu.getBoolean([vr])[0]), g.get("beta")[0]))
+        g.step(k * H, H)
+    g_sets = pytest.raises(Exception)
+    with g_sets:
+        g.fmu.setBoolean([vr], [True])
+    g.close()
+    flags = [s for s, _ in seen]
+    assert flags[0] and not flags[-1], flags
+    first_free = flags.index(False)
+    assert all(flags[:first_free]) and not any(flags[first_free:]), flags
+    assert 0.2 <= first_free * H <= 0.4, first_free
+    assert all(abs(b - 0.0405) < 1e-15 for s, b in seen if s)

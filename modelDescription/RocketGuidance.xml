@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{385edbfe-8a6d-c760-46c9-24cdb4396787}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{86748788-a2dd-a5d7-668a-f3adc8abf61a}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -315,6 +315,10 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 60 -->
+    <ScalarVariable name="saturated" valueReference="150" description="Whether the law&apos;s command at this point is beyond canardLimit (beta and beta_hold are then clipped and the loop&apos;s integral held); false without a limit" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 61 -->
     <ScalarVariable name="stage" valueReference="131" description="Flight stage of the last internal step" causality="output" variability="discrete" initial="calculated">
       <Enumeration declaredType="Stage"/>
     </ScalarVariable>
@@ -337,6 +341,7 @@
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
@@ -355,6 +360,7 @@
       <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
       <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
       <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

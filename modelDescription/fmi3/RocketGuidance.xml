@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RocketGuidance" instantiationToken="{385edbfe-8a6d-c760-46c9-24cdb4396787}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RocketGuidance" instantiationToken="{86748788-a2dd-a5d7-668a-f3adc8abf61a}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="2" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -138,6 +138,7 @@
     <Float64 name="holdStep" valueReference="19" description="The communication step beta_hold averages over, s (&gt;= 0; 0: the size of the last communication step, and before the first one the default experiment&apos;s step)" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.0"/>
     <Float64 name="downrange" valueReference="52" description="Horizontal distance from the start of the path" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Int32 name="iterations" valueReference="130" description="Fixed-point iterations of the last internal step" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="saturated" valueReference="150" description="Whether the law&apos;s command at this point is beyond canardLimit (beta and beta_hold are then clipped and the loop&apos;s integral held); false without a limit" causality="output" variability="discrete" initial="calculated"/>
     <Enumeration name="stage" valueReference="131" description="Flight stage of the last internal step" causality="output" variability="discrete" initial="calculated" declaredType="Stage"/>
     <UInt64 name="aero.n" valueReference="300" description="Rows of the aerodynamic table given as the aero.* arrays (FMI 3.0, set in configuration mode)" causality="structuralParameter" variability="fixed" initial="exact" min="4" max="100000" start="29"/>
     <Float64 name="aero.mach" valueReference="301" description="Aerodynamic table as arrays: Mach number (strictly increasing, &gt;= 0)" causality="parameter" variability="fixed" initial="exact" start="0.3 0.4 0.5 0.6 0.7 0.8 0.85 0.9 0.95 1.0 1.05 1.1 1.15 1.2 1.25 1.4 1.6 1.8 2.0 2.25 2.5 2.75 3.0 3.25 3.5 3.75 4.0 4.25 4.5">
@@ -184,6 +185,7 @@
     <Output valueReference="53" dependencies=""/>
     <Output valueReference="52" dependencies=""/>
     <Output valueReference="130" dependencies=""/>
+    <Output valueReference="150" dependencies=""/>
     <Output valueReference="131" dependencies=""/>
     <InitialUnknown valueReference="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
     <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
@@ -200,6 +202,7 @@
     <InitialUnknown valueReference="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
     <InitialUnknown valueReference="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
     <InitialUnknown valueReference="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
     <InitialUnknown valueReference="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -73,6 +73,12 @@ pub enum Access<M: 'static> {
         /// Sets it.
         set: Option<fn(&mut M, &str)>,
     },
+    /// A Boolean (read only: the units have Boolean outputs, no Boolean
+    /// inputs or parameters).
+    Boolean {
+        /// The value.
+        get: fn(&M) -> bool,
+    },
 }
 
 /// One variable as declared: its description and its access.
@@ -109,6 +115,14 @@ impl<M> Declared<M> {
         Declared {
             variable,
             access: Access::String { get, set: None },
+        }
+    }
+
+    /// A Boolean read by `get`.
+    pub const fn boolean(variable: Variable, get: fn(&M) -> bool) -> Self {
+        Declared {
+            variable,
+            access: Access::Boolean { get },
         }
     }
 
@@ -238,6 +252,14 @@ impl<M, const N: usize> Table<M, N> {
     pub fn get_integer(&self, m: &M, vr: u32) -> Option<i32> {
         match self.find(vr)?.access {
             Access::Integer { get, .. } => Some(get(m)),
+            _ => None,
+        }
+    }
+
+    /// The Boolean `vr` of `m`.
+    pub fn get_boolean(&self, m: &M, vr: u32) -> Option<bool> {
+        match self.find(vr)?.access {
+            Access::Boolean { get } => Some(get(m)),
             _ => None,
         }
     }

@@ -91,6 +91,11 @@ pub enum Kind {
         /// Start value.
         start: Option<&'static str>,
     },
+    /// A Boolean.
+    Boolean {
+        /// Start value.
+        start: Option<bool>,
+    },
 }
 
 /// The four FMI base types, for access checks.
@@ -142,6 +147,7 @@ impl Variable {
             Kind::Real { .. } => BaseType::Real,
             Kind::Integer { .. } | Kind::Enumeration { .. } => BaseType::Integer,
             Kind::String { .. } => BaseType::String,
+            Kind::Boolean { .. } => BaseType::Boolean,
         }
     }
 
@@ -538,6 +544,11 @@ impl ModelInfo {
                 Kind::String { start } => {
                     ("String", String::new(), start.unwrap_or("").to_string())
                 }
+                Kind::Boolean { start } => (
+                    "Boolean",
+                    String::new(),
+                    start.map(|s| s.to_string()).unwrap_or_default(),
+                ),
             };
             let causality = match v.causality {
                 Causality::Parameter => "parameter",

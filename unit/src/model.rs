@@ -68,6 +68,12 @@ pub trait Model: Clone + Send + 'static {
     fn get_integer(&self, vr: u32) -> i32;
     /// A String variable.
     fn get_string(&self, vr: u32) -> &str;
+    /// A Boolean variable (the units' Booleans are outputs; a unit without
+    /// any need not implement it).
+    fn get_boolean(&self, vr: u32) -> bool {
+        let _ = vr;
+        false
+    }
     /// Sets a Real parameter or input (values are checked at initialization
     /// and at each step).
     fn set_real(&mut self, vr: u32, value: f64);
@@ -187,6 +193,8 @@ pub fn start_values<'a>(info: &'static ModelInfo, text: &'a str) -> Vec<(usize, 
                 StartValue::Integer(value.parse().map_err(|_| bad())?)
             }
             Kind::String { .. } => StartValue::String(value),
+            // No unit has a Boolean parameter (its Booleans are outputs).
+            Kind::Boolean { .. } => return Err(bad()),
         };
         Ok((v, typed))
     };

@@ -167,6 +167,11 @@ pub fn kind_attributes(e: &mut BytesStart, kind: Kind) -> Option<&'static str> {
             }
         }
         Kind::String { start } => return start,
+        Kind::Boolean { start } => {
+            if let Some(s) = start {
+                e.push_attribute(("start", if s { "true" } else { "false" }));
+            }
+        }
     }
     None
 }

@@ -233,6 +233,7 @@ getters! {
     fmi3GetInt32(i32) => |inst, f, vrs, out| inst.get_integers(f, Type3::Int32, vrs, out);
     fmi3GetInt64(i64) => |inst, f, vrs, out| inst.get_integers(f, Type3::Int64, vrs, out);
     fmi3GetUInt64(u64) => |inst, f, vrs, out| inst.get_uint64(f, vrs, out);
+    fmi3GetBoolean(bool) => |inst, f, vrs, out| inst.get_booleans(f, vrs, out);
 }
 
 /// The typed setters, as the getters (integers widened to `i64` for the
@@ -267,6 +268,7 @@ setters! {
     fmi3SetInt32(i32) => |inst, f, vrs, v| inst.set_integers(f, Type3::Int32, vrs, &wide(v));
     fmi3SetInt64(i64) => |inst, f, vrs, v| inst.set_integers(f, Type3::Int64, vrs, &wide(v));
     fmi3SetUInt64(u64) => |inst, f, vrs, v| inst.set_uint64(f, vrs, v);
+    fmi3SetBoolean(fmi3BooleanIn) => |inst, f, vrs, v| inst.set_booleans(f, vrs, v.len());
 }
 
 pub unsafe fn fmi3GetString<M: Model>(
@@ -333,7 +335,6 @@ no_variables! {
     fmi3GetInt16("Int16", *mut i16);
     fmi3GetUInt16("UInt16", *mut u16);
     fmi3GetUInt32("UInt32", *mut u32);
-    fmi3GetBoolean("Boolean", *mut bool);
     fmi3GetBinary("Binary", *mut fmi3Binary, _sizes: *mut usize);
     fmi3SetFloat32("Float32", *const f32);
     fmi3SetInt8("Int8", *const i8);
@@ -341,7 +342,6 @@ no_variables! {
     fmi3SetInt16("Int16", *const i16);
     fmi3SetUInt16("UInt16", *const u16);
     fmi3SetUInt32("UInt32", *const u32);
-    fmi3SetBoolean("Boolean", *const fmi3BooleanIn);
     fmi3SetBinary("Binary", *const fmi3Binary, _sizes: *const usize);
 }
 

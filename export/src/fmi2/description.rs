@@ -67,6 +67,7 @@ pub fn model_description(info: &ModelInfo) -> String {
                     Kind::Integer { .. } => "Integer",
                     Kind::Enumeration { .. } => "Enumeration",
                     Kind::String { .. } => "String",
+                    Kind::Boolean { .. } => "Boolean",
                 });
                 if let Some(s) = fmi_unit::xml::kind_attributes(&mut elem, v.kind) {
                     elem.push_attribute(("start", s));

@@ -98,7 +98,10 @@ impl<M: Model> Instance<M> {
                 .iter()
                 .zip(v)
                 .for_each(|(r, o)| *o = self.data.model.get_integer(*r)),
-            Out::Boolean(_) => {}
+            Out::Boolean(v) => vrs
+                .iter()
+                .zip(v)
+                .for_each(|(r, o)| *o = i32::from(self.data.model.get_boolean(*r))),
         }
         fmi2Status::fmi2OK
     }

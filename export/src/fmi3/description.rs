@@ -80,6 +80,7 @@ pub fn model_description(info: &ModelInfo) -> String {
                 Kind::Integer { .. } => "Int32",
                 Kind::Enumeration { .. } => "Enumeration",
                 Kind::String { .. } => "String",
+                Kind::Boolean { .. } => "Boolean",
             };
             let mut e = BytesStart::new(tag);
             e.push_attribute(("name", v.name));

@@ -39,6 +39,8 @@ pub enum Type3 {
     UInt64,
     /// Strings.
     String,
+    /// Booleans.
+    Boolean,
     /// A type the unit has no variable of (named for the message).
     Other(&'static str),
 }
@@ -51,6 +53,7 @@ impl Type3 {
             Type3::Int64 => "Int64",
             Type3::UInt64 => "UInt64",
             Type3::String => "String",
+            Type3::Boolean => "Boolean",
             Type3::Other(n) => n,
         }
     }
@@ -62,6 +65,7 @@ impl Type3 {
             Kind::Integer { .. } => Type3::Int32,
             Kind::Enumeration { .. } => Type3::Int64,
             Kind::String { .. } => Type3::String,
+            Kind::Boolean { .. } => Type3::Boolean,
         }
     }
 }
@@ -378,6 +382,41 @@ impl<M: Model> Instance<M> {
             *o = T::from(self.data.model.get_integer(*vr));
         }
         fmi3Status::fmi3OK
+    }
+
+    /// fmi3GetBoolean.
+    pub fn get_booleans(&self, func: &str, vrs: &[u32], out: &mut [bool]) -> fmi3Status {
+        if let Err(s) = self.count(func, vrs, out.len()) {
+            return s;
+        }
+        for vr in vrs {
+            if let Err(e) = self.scalar(Type3::Boolean, *vr) {
+                return self.error(func, &e);
+            }
+        }
+        for (vr, o) in vrs.iter().zip(out) {
+            *o = self.data.model.get_boolean(*vr);
+        }
+        fmi3Status::fmi3OK
+    }
+
+    /// fmi3SetBoolean: the units' Booleans are outputs, so a set is
+    /// refused by the set rules (an output cannot be set), after the
+    /// checks of the value references.
+    pub fn set_booleans(&mut self, func: &str, vrs: &[u32], n_values: usize) -> fmi3Status {
+        if let Err(s) = self
+            .count(func, vrs, n_values)
+            .and_then(|()| self.check_set(func, Type3::Boolean, vrs))
+        {
+            return s;
+        }
+        match vrs.first() {
+            None => fmi3Status::fmi3OK,
+            Some(vr) => self.error(
+                func,
+                format!("value reference {vr}: the unit has no Boolean that can be set"),
+            ),
+        }
     }
 
     /// A getter or setter of a type the unit has no variable of: refuses any

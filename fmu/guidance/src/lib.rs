@@ -327,6 +327,10 @@ impl Model for RocketGuidance {
         self.settings.rocket.get_string(r).unwrap_or("")
     }
 
+    fn get_boolean(&self, r: u32) -> bool {
+        DECLARED.get_boolean(self, r).unwrap_or(false)
+    }
+
     fn set_real(&mut self, r: u32, v: f64) {
         if !DECLARED.set_real(self, r, v) {
             self.settings.rocket.set_real(SCOPE, r, v);

@@ -16,8 +16,8 @@ fmi_unit::declare! {
     RocketGuidance, reexport rocket_fmu_common::vr;
     // Value references: unique across all types, as FMI 3.0 asks (Real
     // 19-54, 61-62, 64 and 70-71 (as RocketPlant's) beside the registry's 1-47; Integer and
-    // Enumeration 100 + n, the registry's atmosphere is 101; the registry's
-    // Strings 201-204).
+    // Enumeration 100 + n, the registry's atmosphere is 101; Boolean 150;
+    // the registry's Strings 201-204).
     STATE_SOURCE = 102 => Declared::integer(
         param(
             "stateSource",
@@ -305,6 +305,14 @@ fmi_unit::declare! {
             "Fixed-point iterations of the last internal step",
         ),
         |g| g.run.as_ref().map_or(0, |r| r.solver.current().iterations as i32),
+    );
+    SATURATED = 150 => Declared::boolean(
+        output(
+            "saturated",
+            Kind::Boolean { start: None },
+            "Whether the law's command at this point is beyond canardLimit (beta and beta_hold are then clipped and the loop's integral held); false without a limit",
+        ),
+        |g| g.run.as_ref().is_some_and(|r| r.beyond_limit()),
     );
     STAGE = 131 => Declared::integer(
         output(

@@ -85,9 +85,12 @@ fn fly(told: bool, integral: bool) -> Flight {
         g.set_real(vr::GAMMA_IN, gamma);
         let hold = g.get_real(vr::BETA_HOLD);
         f.beta_hold.push(hold);
-        if g.solver().unwrap().current().beta > STOP {
+        let beyond = g.solver().unwrap().current().beta > STOP;
+        if beyond {
             f.law_beyond_until = t;
         }
+        // The output says so exactly while the law asks for more (told).
+        assert_eq!(g.get_boolean(vr::SATURATED), told && beyond, "t = {t}");
         p.set_real(pv::BETA, hold);
         assert_eq!(g.do_step(t, H, &log), StepOutcome::Done);
         assert_eq!(p.do_step(t, H, &log), StepOutcome::Done);

@@ -282,6 +282,7 @@ fn published_value_references_are_kept() {
         ("w_x", 70),
         ("w_z", 71),
         ("iterations", 130),
+        ("saturated", 150),
         ("stage", 131),
     ];
     for (name, vr) in published {
