@@ -356,7 +356,9 @@ fn figure_6(rg: &Unit, res: &Path) {
         "", "p50", "p99", "p99.9", "p99.99", "max"
     );
     let model = rocket_guidance::model::FlightModel::paper_example(23_000.0).unwrap();
-    let [tail_off, burn_out] = model.vehicle.breakpoints();
+    let &[tail_off, burn_out] = model.vehicle.breakpoints() else {
+        unreachable!("the example law has two breakpoints")
+    };
     let three = [vr::ALPHA, vr::BETA, vr::V];
     let mut histograms = Vec::new();
     for (label, h, integers, closed) in [
@@ -443,7 +445,9 @@ fn events(model: &rocket_guidance::model::FlightModel, h: f64, n: usize) -> Vec<
         .lines()
         .filter_map(|l| l.split(',').next()?.trim().parse().ok())
         .collect();
-    let [tail_off, burn_out] = model.vehicle.breakpoints();
+    let &[tail_off, burn_out] = model.vehicle.breakpoints() else {
+        unreachable!("the example law has two breakpoints")
+    };
     let mut g = Guidance::new(Arc::new(model.clone()), SolverOptions::default()).unwrap();
     (0..n)
         .map(|k| {

@@ -125,3 +125,19 @@ def test_saturated_says_when_the_command_is_clipped(version):
     assert all(flags[:first_free]) and not any(flags[first_free:]), flags
     assert 0.2 <= first_free * H <= 0.4, first_free
     assert all(abs(b - 0.0405) < 1e-15 for s, b in seen if s)
+
+
+@pytest.mark.parametrize("version", (2, 3))
+def test_a_motor_curve_in_both_units_is_flown_open_loop(version):
+    """The notional progressive-regressive motor resources/motor.eng as
+    thrustTable in both units, loop off: <= 5 mm off the line (measured
+    0.22 mm in both versions); the plant on it flying the law of T0: 4.5 m."""
+    motor = {"thrustTable": "motor.eng"}
+    r = rocketsim.closed_loop_fmpy(thrust=23000.0, step=H, measured=True, hold=True, plant_start=motor,
+                                   guidance_start=motor, version=version)
+    blind = rocketsim.closed_loop_fmpy(thrust=23000.0, step=H, measured=True, hold=True, plant_start=motor,
+                                       version=version)
+    worst, off = np.abs(r["deviation"]).max(), np.abs(blind["deviation"]).max()
+    print(f"FMI {version}: the motor in both {worst:.2e} m, in the plant only {off:.2f} m")
+    assert worst <= 0.005
+    assert off > 1.0

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{86748788-a2dd-a5d7-668a-f3adc8abf61a}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{37b0276f-8ea2-703c-a61b-1f87b5372a9f}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -195,137 +195,140 @@
       <String start=""/>
     </ScalarVariable>
     <!-- index 30 -->
+    <ScalarVariable name="thrustTable" valueReference="205" description="Thrust curve: a RASP .eng motor file (by its extension) or a CSV with header t,T (time in s from 0, thrust in N &gt;= 0, at least 2 rows), linear between its points, zero after the last, which ends the burn (T0, t_a and t_tr are then unused; the mass falls with the impulse from m0 to m_f); or empty for the law of T0, t_a, t_tr; motor.eng in the resources is a notional progressive-regressive motor" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 31 -->
     <ScalarVariable name="stateSource" valueReference="102" description="internal: the solver&apos;s own x and V; measured: x and V reset to x_in and V_in at the start of each step" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="StateSource" start="1"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="x_in" valueReference="20" description="Measured distance along the path (RocketPlant&apos;s x, the arc length of the foot of the normal): the solver&apos;s x when stateSource = measured, and where the line feedback reads the path&apos;s angle when lineFeedback = on" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="V_in" valueReference="21" description="Measured speed, used only when stateSource = measured (&gt; 0)" causality="input" variability="continuous">
       <Real unit="m/s" start="900.0"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="w_x" valueReference="70" description="Measured wind added to windTable&apos;s, horizontal component along the downrange direction (as RocketPlant&apos;s w_x): the law flies in it from the start of each step, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="w_z" valueReference="71" description="Measured wind added to windTable&apos;s, vertical component, positive upward (as RocketPlant&apos;s w_z), held over each step" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="lineFeedback" valueReference="103" description="off: the paper&apos;s feed-forward law; on: the loop on the measured deviation (deviation_in, gamma_in, x_in) commands a curvature on top of the path&apos;s" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="LineFeedback" start="1"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="deviation_in" valueReference="22" description="Measured normal deviation from the path (RocketPlant&apos;s deviation, positive to the left of the direction of flight), used only when lineFeedback = on" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="gamma_in" valueReference="23" description="Measured flight-path angle (RocketPlant&apos;s gamma), used only when lineFeedback = on" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="lineBandwidth" valueReference="24" description="The loop&apos;s natural frequency omega, rad/s (&gt; 0); its command filter sits at 10 omega" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="2.0"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="lineDamping" valueReference="25" description="The loop&apos;s damping ratio zeta (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.7"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="lineIntegral" valueReference="26" description="The loop&apos;s integral pole a, rad/s (&gt;= 0; 0: no integral action)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.6666666666666666"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="kappa_loop" valueReference="54" description="The loop&apos;s share of the curvature flown (kappa minus the path&apos;s), rad/m; 0 with lineFeedback = off" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/m" displayUnit="deg/km"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="alpha" valueReference="30" description="Incidence: angle from the velocity to the body axis, nose-up positive (in a wind, from the air-relative velocity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="beta" valueReference="31" description="Canard deflection that keeps the rocket on the path: the command (through the servo of servoFrequency, fed forward; clipped at canardLimit)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="V" valueReference="32" description="Speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 46 -->
     <ScalarVariable name="x" valueReference="33" description="Distance along the path (arc length from its start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="h" valueReference="34" description="Altitude (h0 + x sin(theta) on the straight line)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="mach" valueReference="35" description="Mach number (of the airspeed in a wind)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="q" valueReference="36" description="Pitch rate d(alpha)/dt + d(gamma)/dt (d(alpha)/dt on the straight line)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="thrust" valueReference="37" description="Thrust (at a breakpoint, the left limit)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="mass" valueReference="38" description="Mass" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="gamma" valueReference="50" description="Flight-path angle above the horizontal: the path&apos;s angle theta(x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="kappa" valueReference="51" description="Curvature of the path at x, d(theta)/ds, positive turning upward (0 on the straight line)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/m" displayUnit="deg/km"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="beta_hold" valueReference="53" description="For masters that hold inputs over a step: the mean of the command beta over the next communication step (of size holdStep, or the last step&apos;s), from the solver&apos;s own look-ahead; hold this at the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="canardLimit" valueReference="64" description="Largest canard deflection, either side (&gt;= 0; 0 = none): where the law asks for more, beta and beta_hold are clipped, the loop&apos;s integral is held, and a warning is logged once" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="servoFrequency" valueReference="61" description="Natural frequency of the canard servo the command goes through, as RocketPlant&apos;s (&gt;= 0; 0 = ideal): beta is then the command whose servo response is the law&apos;s deflection, beta + (2 zeta/omega) beta&apos; + beta&apos;&apos;/omega^2, and beta_hold its mean" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="0.0"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="servoDamping" valueReference="62" description="Damping ratio zeta of the canard servo, as RocketPlant&apos;s (&gt; 0; used when servoFrequency &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.7"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="holdStep" valueReference="19" description="The communication step beta_hold averages over, s (&gt;= 0; 0: the size of the last communication step, and before the first one the default experiment&apos;s step)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="downrange" valueReference="52" description="Horizontal distance from the start of the path" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="iterations" valueReference="130" description="Fixed-point iterations of the last internal step" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="saturated" valueReference="150" description="Whether the law&apos;s command at this point is beyond canardLimit (beta and beta_hold are then clipped and the loop&apos;s integral held); false without a limit" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="stage" valueReference="131" description="Flight stage of the last internal step" causality="output" variability="discrete" initial="calculated">
       <Enumeration declaredType="Stage"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
@@ -338,29 +341,30 @@
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 38 39 40 54 55 56 57"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36 39 40 41 55 56 57 58"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

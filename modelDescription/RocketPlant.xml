@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketPlant" guid="{a61d9fb3-6424-788d-53d8-776a1fd06398}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketPlant" guid="{c26dcb8c-610c-7d7b-6598-9a2bf1d1efb1}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -172,113 +172,116 @@
       <String start=""/>
     </ScalarVariable>
     <!-- index 29 -->
+    <ScalarVariable name="thrustTable" valueReference="205" description="Thrust curve: a RASP .eng motor file (by its extension) or a CSV with header t,T (time in s from 0, thrust in N &gt;= 0, at least 2 rows), linear between its points, zero after the last, which ends the burn (T0, t_a and t_tr are then unused; the mass falls with the impulse from m0 to m_f); or empty for the law of T0, t_a, t_tr; motor.eng in the resources is a notional progressive-regressive motor" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 30 -->
     <ScalarVariable name="thrustFactor" valueReference="16" description="Multiplicative thrust error of the real rocket (&gt;= 0; 1 = nominal)" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 31 -->
     <ScalarVariable name="thrustScale" valueReference="60" description="Motor-to-motor thrust factor (&gt;= 0; 1 = nominal), multiplying thrustFactor: a dispersion&apos;s" causality="parameter" variability="fixed" initial="exact">
       <Real start="1.0"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="servoFrequency" valueReference="61" description="Natural frequency of the canard servo, a second-order lag from the command beta to the deflection flown (&gt;= 0; 0 = ideal: the deflection is the command)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="0.0"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="servoDamping" valueReference="62" description="Damping ratio of the canard servo (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.7"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="servoRateLimit" valueReference="63" description="Largest deflection rate of the canard servo (&gt;= 0; 0 = none; needs servoFrequency &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="canardLimit" valueReference="64" description="Largest canard deflection, either side (&gt;= 0; 0 = none): the command is clipped there and the deflection stops there" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="gammaError0" valueReference="65" description="Launch error: the flight-path angle at t = 0 minus the path&apos;s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="pitchError0" valueReference="66" description="Launch error: the pitch attitude at t = 0 minus the law&apos;s (the path&apos;s angle plus its trimmed incidence)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="tipOffRate" valueReference="67" description="Launch error: the pitch rate at t = 0 added to q0 (tip-off)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="thrustAngle" valueReference="68" description="Thrust misalignment in the plane of flight, positive towards the body&apos;s upper side (|thrustAngle| &lt; 90 deg): a nose-down moment nozzleArm T sin(thrustAngle)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="nozzleArm" valueReference="69" description="Distance of the nozzle aft of the centre of mass, the misaligned thrust&apos;s arm" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="w_x" valueReference="70" description="Wind added to windTable&apos;s, horizontal component along the downrange direction (gusts, turbulence from another unit): held over each communication step" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="w_z" valueReference="71" description="Wind added to windTable&apos;s, vertical component (positive upward): held over each communication step" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="beta" valueReference="20" description="Canard deflection: held constant over each communication step, or, with its first and second derivatives set (FMI 2.0&apos;s input derivatives), the polynomial they give over that step; with FMI 3.0&apos;s intermediate update, also set at each internal substep" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="x" valueReference="30" description="Distance along the commanded path of the foot of the normal from the rocket (= pathDistance; the guidance&apos;s x_in)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="V" valueReference="31" description="Ground speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 46 -->
     <ScalarVariable name="h" valueReference="32" description="Altitude" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="gamma" valueReference="33" description="Ground flight-path angle above the horizontal" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="alpha" valueReference="34" description="Incidence to the air: pitch attitude minus the air-relative flight-path angle (minus gamma in still air)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="q" valueReference="35" description="Pitch rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="deviation" valueReference="36" description="Signed normal distance from the commanded path, positive to the left of the direction of flight (above a climbing path)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="pathDistance" valueReference="37" description="Arc length along the commanded path of the foot of the normal from the rocket" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="downrange" valueReference="38" description="Horizontal distance from the start of the path" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="mach" valueReference="39" description="Mach number: airspeed over the speed of sound at the altitude, in the atmosphere model" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="airspeed" valueReference="80" description="Airspeed: the speed relative to the air (V in still air)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="beta_actual" valueReference="81" description="Canard deflection flown: the servo&apos;s output (the command beta, clipped at canardLimit, with an ideal servo)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
@@ -290,20 +293,21 @@
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

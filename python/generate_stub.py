@@ -41,6 +41,7 @@ def render():
         "    mass: Optional[_File] = ...,",
         "    path: Optional[_File] = ...,",
         "    wind: Optional[_File] = ...,",
+        "    thrust_table: Optional[_File] = ...,",
         "    t_final: float = ...,  # s, default 25.0",
         ") -> Dict[str, np.ndarray]: ...",
         "def sample(n: int, spec: Optional[Union[str, os.PathLike]] = ...) -> Dict[str, np.ndarray]: ...",

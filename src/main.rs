@@ -285,12 +285,20 @@ fn run_simulate(a: &SimulateArgs) -> Result<(), Failure> {
             "--tol {tol} must be a finite relative tolerance > 0"
         )));
     }
-    let model = Arc::new(
-        params
-            .build_on(&aero, &mass, path)
-            .map_err(parameter_error)?
-            .with_wind(wind),
-    );
+    let mut model = params
+        .build_on(&aero, &mass, path)
+        .map_err(parameter_error)?
+        .with_wind(wind);
+    if let Some(f) = a.run.thrust_table.as_deref() {
+        let (table, motor) = tables::load_thrust(f).map_err(input_error)?;
+        for w in rocket_guidance::motor::warnings(&params.vehicle, &table, motor.as_ref()) {
+            eprintln!("warning: {w}");
+        }
+        model = model
+            .with_thrust_curve(rocket_guidance::motor::ThrustCurve::new(&table))
+            .map_err(parameter_error)?;
+    }
+    let model = Arc::new(model);
     let trajectory = match (a.method, a.tol) {
         (Method::Naive, _) => naive::run(&model, &params.solver, a.t_final),
         (Method::Paper, None) => solve(&model, params.solver, a.t_final)?,

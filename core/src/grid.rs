@@ -66,7 +66,7 @@ pub fn next_stretch(
         return None;
     }
     let mut end = target;
-    for bp in vehicle.breakpoints() {
+    for &bp in vehicle.breakpoints() {
         if bp > t + TIME_SLACK && bp < end - TIME_SLACK {
             end = bp;
             break;

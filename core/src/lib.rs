@@ -43,6 +43,7 @@ pub mod error;
 pub(crate) mod grid;
 pub mod guidance;
 pub mod model;
+pub mod motor;
 pub mod params;
 pub mod path;
 pub mod plant;

@@ -167,6 +167,17 @@ impl FlightModel {
         self
     }
 
+    /// The model with a motor's thrust curve in place of the law (5)
+    /// ([`Vehicle::with_thrust_curve`]); refused if the mass table does not
+    /// cover its burn.
+    pub fn with_thrust_curve(
+        mut self,
+        curve: crate::motor::ThrustCurve,
+    ) -> Result<Self, InvalidParameter> {
+        self.vehicle = self.vehicle.with_thrust_curve(curve)?;
+        Ok(self)
+    }
+
     /// The wind at altitude `h`: the profile's plus `gust`.
     #[inline(always)]
     fn wind_at(&self, h: f64, gust: [f64; 2]) -> [f64; 2] {

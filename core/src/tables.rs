@@ -13,6 +13,9 @@
 //!   wind's horizontal component along the downrange direction and its
 //!   vertical component (m/s, positive downrange and upward); see
 //!   [`crate::wind`].
+//! * The **thrust curve**: header exactly `t,T`; time (s, the first row at
+//!   t = 0) and thrust (N, ≥ 0), at least 2 rows; or a RASP `.eng` file
+//!   ([`parse_eng`]); see [`crate::motor`].
 //!
 //! Lines whose first character is `#` are comments; blank lines are skipped;
 //! cells may be padded with spaces; CRLF line ends and a UTF-8 byte-order mark
@@ -40,6 +43,8 @@ pub const MASS_HEADER: [&str; 3] = ["t", "J", "xi"];
 pub const PATH_HEADER: [&str; 2] = ["s", "theta"];
 /// Column names of the wind table, in order.
 pub const WIND_HEADER: [&str; 3] = ["h", "w_x", "w_z"];
+/// Column names of the thrust curve, in order.
+pub const THRUST_HEADER: [&str; 2] = ["t", "T"];
 /// Fewest data rows a table may have (a not-a-knot spline needs four).
 pub const MIN_ROWS: usize = 4;
 /// Largest table file accepted, bytes.
@@ -193,6 +198,194 @@ pub fn load_wind(path: &Path) -> Result<WindTable, TableError> {
     parse_wind(&read(path)?, &path.display().to_string())
 }
 
+/// A thrust curve, columns [`THRUST_HEADER`].
+pub type ThrustTable = Table<2>;
+
+/// Parses a thrust curve `t,T` from text; `source` names it in errors.
+/// Besides every table's rules (finite cells, t strictly increasing), at
+/// least 2 rows, the first at t = 0, every thrust ≥ 0 and one > 0.
+pub fn parse_thrust(text: &str, source: &str) -> Result<ThrustTable, TableError> {
+    let t = parse_rows(text, source, &THRUST_HEADER, 2)?;
+    thrust_rules(&t.table, |i| Some(t.lines[i]))?;
+    Ok(t.table)
+}
+
+/// Checks a thrust curve that did not come from a file: the rules of
+/// [`parse_thrust`].
+pub fn check_thrust(table: &ThrustTable) -> Result<(), TableError> {
+    validate_rows(table, None, &THRUST_HEADER, 2)?;
+    thrust_rules(table, |_| None)
+}
+
+fn thrust_rules(
+    table: &ThrustTable,
+    line: impl Fn(usize) -> Option<u64>,
+) -> Result<(), TableError> {
+    let err = |i: usize, col: usize, problem: String| TableError {
+        file: table.source.clone(),
+        line: line(i),
+        column: Some(THRUST_HEADER[col].to_string()),
+        problem: match line(i) {
+            Some(_) => problem,
+            None => format!("row {}: {problem}", i + 1),
+        },
+    };
+    if table.rows[0][0] != 0.0 {
+        return Err(err(
+            0,
+            0,
+            format!(
+                "the first row has t = {} s; the curve starts at ignition, t = 0",
+                table.rows[0][0]
+            ),
+        ));
+    }
+    if let Some(i) = table.rows.iter().position(|r| r[1] < 0.0) {
+        return Err(err(
+            i,
+            1,
+            format!("thrust {} N is negative", table.rows[i][1]),
+        ));
+    }
+    if table.rows.iter().all(|r| r[1] == 0.0) {
+        return Err(err(0, 1, "every thrust is 0: no motor".into()));
+    }
+    Ok(())
+}
+
+/// The header line of a RASP `.eng` file: what the motor's maker states.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EngHeader {
+    /// The motor's designation.
+    pub name: String,
+    /// Diameter, mm, and length, mm.
+    pub size_mm: [f64; 2],
+    /// The ejection delays as written (`P`: plugged).
+    pub delays: String,
+    /// Propellant mass, kg.
+    pub propellant_mass: f64,
+    /// Total (loaded) mass, kg.
+    pub total_mass: f64,
+    /// The maker.
+    pub manufacturer: String,
+}
+
+/// Parses a RASP `.eng` motor file (the format the motor databases
+/// publish): `;` comments, a header line `name diameter length delays
+/// propellant-mass total-mass manufacturer` (mm, kg), then one `time thrust`
+/// pair per line (s, N), the last thrust 0. The curve starts at (0, 0)
+/// when its first time is later, as the format means. Errors name the file
+/// and the line.
+pub fn parse_eng(text: &str, source: &str) -> Result<(ThrustTable, EngHeader), TableError> {
+    let err = |line: Option<u64>, column: Option<&str>, problem: String| TableError {
+        file: source.to_string(),
+        line,
+        column: column.map(str::to_string),
+        problem,
+    };
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut records = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i as u64 + 1, l.split(';').next().unwrap_or("").trim()))
+        .filter(|(_, l)| !l.is_empty());
+    let Some((head_line, head)) = records.next() else {
+        return Err(err(None, None, "has no header line (name diameter length delays propellant-mass total-mass manufacturer)".into()));
+    };
+    let cells: Vec<&str> = head.split_whitespace().collect();
+    if cells.len() < 7 {
+        return Err(err(
+            Some(head_line),
+            None,
+            format!(
+                "the header line has {} fields; a RASP header has 7: name diameter length delays propellant-mass total-mass manufacturer",
+                cells.len()
+            ),
+        ));
+    }
+    let number = |i: usize, what: &str| -> Result<f64, TableError> {
+        cells[i]
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite() && *v >= 0.0)
+            .ok_or_else(|| {
+                err(
+                    Some(head_line),
+                    Some(what),
+                    format!("'{}' is not a number >= 0", cells[i]),
+                )
+            })
+    };
+    let header = EngHeader {
+        name: cells[0].to_string(),
+        size_mm: [number(1, "diameter")?, number(2, "length")?],
+        delays: cells[3].to_string(),
+        propellant_mass: number(4, "propellant mass")?,
+        total_mass: number(5, "total mass")?,
+        manufacturer: cells[6..].join(" "),
+    };
+    let mut rows = Vec::new();
+    let mut lines = Vec::new();
+    for (line, rec) in records {
+        let v: Vec<&str> = rec.split_whitespace().collect();
+        if v.len() != 2 {
+            return Err(err(
+                Some(line),
+                None,
+                format!("'{rec}' is not a pair 'time thrust'"),
+            ));
+        }
+        let mut row = [0.0; 2];
+        for (c, cell) in v.iter().enumerate() {
+            row[c] = cell.parse().map_err(|_| {
+                err(
+                    Some(line),
+                    Some(THRUST_HEADER[c]),
+                    format!("'{cell}' is not a number"),
+                )
+            })?;
+        }
+        rows.push(row);
+        lines.push(line);
+    }
+    if let Some(first) = rows.first()
+        && first[0] > 0.0
+    {
+        rows.insert(0, [0.0, 0.0]);
+        lines.insert(0, head_line);
+    }
+    let table = Table {
+        source: source.to_string(),
+        rows,
+    };
+    validate_rows(&table, Some(&lines), &THRUST_HEADER, 2)?;
+    thrust_rules(&table, |i| Some(lines[i]))?;
+    let last = table.rows[table.rows.len() - 1];
+    if last[1] != 0.0 {
+        return Err(err(
+            lines.last().copied(),
+            Some("T"),
+            format!("the last thrust is {} N; a RASP curve ends at 0", last[1]),
+        ));
+    }
+    Ok((table, header))
+}
+
+/// Reads a thrust curve file: a RASP motor if its name ends in `.eng`
+/// (with its header), a `t,T` table otherwise.
+pub fn load_thrust(path: &Path) -> Result<(ThrustTable, Option<EngHeader>), TableError> {
+    let text = read(path)?;
+    let source = path.display().to_string();
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("eng"))
+    {
+        parse_eng(&text, &source).map(|(t, h)| (t, Some(h)))
+    } else {
+        parse_thrust(&text, &source).map(|t| (t, None))
+    }
+}
+
 /// Reads and parses a path table file.
 pub fn load_path(path: &Path) -> Result<PathTable, TableError> {
     parse_path(&read(path)?, &path.display().to_string())
@@ -265,6 +458,16 @@ fn validate<const N: usize>(
     lines: Option<&[u64]>,
     header: &[&str; N],
 ) -> Result<(), TableError> {
+    validate_rows(table, lines, header, MIN_ROWS)
+}
+
+/// [`validate`] with at least `min_rows` rows.
+fn validate_rows<const N: usize>(
+    table: &Table<N>,
+    lines: Option<&[u64]>,
+    header: &[&str; N],
+    min_rows: usize,
+) -> Result<(), TableError> {
     let at = |i: usize| -> (Option<u64>, String) {
         match lines {
             Some(l) => (Some(l[i]), String::new()),
@@ -305,13 +508,18 @@ fn validate<const N: usize>(
             ));
         }
     }
-    if table.rows.len() < MIN_ROWS {
+    if table.rows.len() < min_rows {
+        let why = if min_rows == MIN_ROWS {
+            "a cubic spline needs"
+        } else {
+            "a curve needs"
+        };
         return Err(TableError {
             file: table.source.clone(),
             line: None,
             column: None,
             problem: format!(
-                "has {} data rows; a cubic spline needs at least {MIN_ROWS}",
+                "has {} data rows; {why} at least {min_rows}",
                 table.rows.len()
             ),
         });
@@ -357,6 +565,16 @@ fn parse<'h, const N: usize>(
     text: &str,
     source: &str,
     header: &'h [&'h str; N],
+) -> Result<Parsed<'h, N>, TableError> {
+    parse_rows(text, source, header, MIN_ROWS)
+}
+
+/// [`parse`] with at least `min_rows` data rows.
+fn parse_rows<'h, const N: usize>(
+    text: &str,
+    source: &str,
+    header: &'h [&'h str; N],
+    min_rows: usize,
 ) -> Result<Parsed<'h, N>, TableError> {
     let err = |line: Option<u64>, column: Option<&str>, problem: String| TableError {
         file: source.to_string(),
@@ -440,7 +658,7 @@ fn parse<'h, const N: usize>(
         source: source.to_string(),
         rows,
     };
-    validate(&table, Some(&lines), header)?;
+    validate_rows(&table, Some(&lines), header, min_rows)?;
     Ok(Parsed {
         table,
         lines,

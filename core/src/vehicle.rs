@@ -13,8 +13,16 @@
 //! [`Stage`]s. The solver never steps across a breakpoint, and each step is
 //! evaluated with the law of the stage it lies in (so the values at a
 //! breakpoint are the left limits of the stage that ends there).
+//!
+//! With a motor's thrust curve ([`Vehicle::with_thrust_curve`],
+//! [`crate::motor`]) the thrust is the curve's, the burn ends at its last
+//! point t_b (which replaces t_a; t_tr and T0 are unused), the mass falls
+//! with the impulse delivered, and every point of the curve is a breakpoint:
+//! the stage is powered to t_b (the curve's pieces have no stage of their
+//! own) and the coast after.
 
 use crate::error::{InvalidParameter, ParameterValue};
+use crate::motor::ThrustCurve;
 // Defined with the registry (`crate::params`).
 pub use crate::params::VehicleParams;
 use crate::spline::Spline;
@@ -65,9 +73,15 @@ pub struct Vehicle {
     q_rate: f64,
     /// Columns J, ξ over time.
     props: Spline<2>,
-    /// J and ξ at t_a.
+    /// J and ξ at t_a (at t_b with a thrust curve).
     props_end: [f64; 2],
     source: String,
+    /// The motor's curve, if one replaces the law (5).
+    curve: Option<ThrustCurve>,
+    /// The end of the burn: t_a, or the curve's t_b, s.
+    burn: f64,
+    /// The breakpoints: `[t_a − t_tr, t_a]`, or the curve's points after 0.
+    breaks: Vec<f64>,
 }
 
 impl Vehicle {
@@ -105,7 +119,53 @@ impl Vehicle {
             props,
             props_end,
             source: table.source.clone(),
+            curve: None,
+            burn: params.t_a,
+            breaks: vec![params.t_a - params.t_tr, params.t_a],
         })
+    }
+
+    /// The vehicle with the motor's thrust curve in place of the law (5):
+    /// the burn ends at the curve's last point t_b, the mass falls with the
+    /// impulse ([`crate::motor`]); the mass table must cover `[0, t_b]`.
+    pub fn with_thrust_curve(mut self, curve: ThrustCurve) -> Result<Self, InvalidParameter> {
+        let t_b = curve.burn_time();
+        let knots = self.props.knots();
+        let end = knots[knots.len() - 1];
+        if end < t_b {
+            return Err(InvalidParameter {
+                name: crate::params::MASS_TABLE.name,
+                value: ParameterValue::Table(self.source.clone()),
+                expected: format!(
+                    "a mass table covering the thrust curve's burn [0, {t_b}] s ({}); it ends at {end} s",
+                    curve.source()
+                ),
+            });
+        }
+        let (props_end, _) = self.props.eval(t_b);
+        if props_end[0] <= 0.0 {
+            return Err(InvalidParameter {
+                name: crate::params::MASS_TABLE.name,
+                value: ParameterValue::Table(self.source.clone()),
+                expected: format!("J(t_b) > 0; the table gives J({t_b}) = {}", props_end[0]),
+            });
+        }
+        self.props_end = props_end;
+        self.q_rate = (1.0 - self.params.m_f / self.params.m0) / curve.impulse_units();
+        self.burn = t_b;
+        self.breaks = curve.kinks().to_vec();
+        self.curve = Some(curve);
+        Ok(self)
+    }
+
+    /// The motor's thrust curve, if one replaces the law (5).
+    pub fn thrust_curve(&self) -> Option<&ThrustCurve> {
+        self.curve.as_ref()
+    }
+
+    /// The end of the burn, s: t_a, or the thrust curve's last point.
+    pub fn burn_time(&self) -> f64 {
+        self.burn
     }
 
     /// The parameters.
@@ -118,14 +178,22 @@ impl Vehicle {
         &self.source
     }
 
-    /// The thrust and mass breakpoints `[t_a − t_tr, t_a]`, s.
-    pub fn breakpoints(&self) -> [f64; 2] {
-        [self.params.t_a - self.params.t_tr, self.params.t_a]
+    /// The thrust and mass breakpoints, increasing: `[t_a − t_tr, t_a]`,
+    /// or the thrust curve's points after 0, s.
+    pub fn breakpoints(&self) -> &[f64] {
+        &self.breaks
     }
 
     /// The stage of the interval that starts at `t` (right-continuous).
     pub fn stage_at(&self, t: f64) -> Stage {
-        let [b1, b2] = self.breakpoints();
+        if self.curve.is_some() {
+            return if t < self.burn {
+                Stage::Powered
+            } else {
+                Stage::Coast
+            };
+        }
+        let (b1, b2) = (self.params.t_a - self.params.t_tr, self.params.t_a);
         if t < b1 {
             Stage::Powered
         } else if t < b2 {
@@ -148,9 +216,7 @@ impl Vehicle {
         let [j, xi] = match stage {
             Stage::Coast => self.props_end,
             Stage::Powered | Stage::Transition => {
-                self.props
-                    .eval_hinted(t.clamp(0.0, self.params.t_a), hint)
-                    .0
+                self.props.eval_hinted(t.clamp(0.0, self.burn), hint).0
             }
         };
         VehicleState {
@@ -166,6 +232,16 @@ impl Vehicle {
     #[inline]
     pub fn mass_thrust(&self, t: f64, stage: Stage) -> (f64, f64) {
         let p = &self.params;
+        if let Some(c) = &self.curve {
+            crate::cold::rare();
+            return match stage {
+                Stage::Coast => (p.m_f, 0.0),
+                _ => {
+                    let (thrust, _, impulse) = c.at(t);
+                    (p.m0 * (1.0 - self.q_rate * impulse), thrust)
+                }
+            };
+        }
         match stage {
             Stage::Coast => (p.m_f, 0.0),
             Stage::Powered => (p.m0 * (1.0 - self.q_rate * t), p.thrust),
@@ -176,12 +252,23 @@ impl Vehicle {
         }
     }
 
-    /// The time derivatives of [`Vehicle::mass_thrust`] under the law of
-    /// `stage`: `([ṁ, m̈], [Ṫ, T̈])`, exact (the laws are linear in t on each
-    /// stage: ṁ = −m0 q over the burn, Ṫ = −T0/t_tr over the tail-off, all
-    /// else 0).
-    pub fn mass_thrust_rates(&self, stage: Stage) -> ([f64; 2], [f64; 2]) {
+    /// The time derivatives of [`Vehicle::mass_thrust`] at `t` under the law
+    /// of `stage`: `([ṁ, m̈], [Ṫ, T̈])`, exact (the laws are linear in t on
+    /// each stage: ṁ = −m0 q over the burn, Ṫ = −T0/t_tr over the tail-off,
+    /// all else 0; with a thrust curve, on its piece, Ṫ its slope, T̈ = 0,
+    /// ṁ = −m0 q T/T_ref and m̈ = −m0 q Ṫ/T_ref).
+    pub fn mass_thrust_rates(&self, t: f64, stage: Stage) -> ([f64; 2], [f64; 2]) {
         let p = &self.params;
+        if let Some(c) = &self.curve {
+            return match stage {
+                Stage::Coast => ([0.0; 2], [0.0; 2]),
+                _ => {
+                    let (thrust, slope, _) = c.at(t);
+                    let k = -p.m0 * self.q_rate;
+                    ([k * c.share(thrust), k * c.share(slope)], [slope, 0.0])
+                }
+            };
+        }
         match stage {
             Stage::Coast => ([0.0; 2], [0.0; 2]),
             Stage::Powered => ([-p.m0 * self.q_rate, 0.0], [0.0; 2]),
@@ -214,7 +301,7 @@ mod tests {
     #[test]
     fn thrust_and_mass_follow_eqs_2_to_5() {
         let v = vehicle();
-        assert_eq!(v.breakpoints(), [2.6, 3.0]);
+        assert_eq!(v.breakpoints(), &[2.6, 3.0]);
         assert_eq!(v.stage_at(0.0), Stage::Powered);
         assert_eq!(v.stage_at(2.6), Stage::Transition);
         assert_eq!(v.stage_at(3.0), Stage::Coast);
@@ -245,13 +332,13 @@ mod tests {
             let d = 0.01;
             let (m1, t1) = v.mass_thrust(t + d, stage);
             let (m0, t0) = v.mass_thrust(t - d, stage);
-            let ([dm, ddm], [dt, ddt]) = v.mass_thrust_rates(stage);
+            let ([dm, ddm], [dt, ddt]) = v.mass_thrust_rates(t, stage);
             assert!((dm - (m1 - m0) / (2.0 * d)).abs() < 1e-9, "{stage:?}: {dm}");
             assert!((dt - (t1 - t0) / (2.0 * d)).abs() < 1e-6, "{stage:?}: {dt}");
             assert_eq!((ddm, ddt), (0.0, 0.0));
         }
-        assert!((v.mass_thrust_rates(Stage::Powered).0[0] + 200.0 / 3.0).abs() < 1e-12);
-        assert!((v.mass_thrust_rates(Stage::Transition).1[0] + 23_000.0 / 0.4).abs() < 1e-9);
+        assert!((v.mass_thrust_rates(1.0, Stage::Powered).0[0] + 200.0 / 3.0).abs() < 1e-12);
+        assert!((v.mass_thrust_rates(2.8, Stage::Transition).1[0] + 23_000.0 / 0.4).abs() < 1e-9);
     }
 
     #[test]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RocketGuidance" instantiationToken="{86748788-a2dd-a5d7-668a-f3adc8abf61a}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RocketGuidance" instantiationToken="{37b0276f-8ea2-703c-a61b-1f87b5372a9f}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="2" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -108,6 +108,9 @@
     <String name="windTable" valueReference="204" description="Wind profile CSV (header h,w_x,w_z: altitude in m, strictly increasing, at least 4 rows; the wind&apos;s horizontal component along the downrange direction and its vertical one, m/s, positive downrange and upward; splined in h, the end rows held beyond), or empty for still air; wind.csv in the resources is the example shear" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
+    <String name="thrustTable" valueReference="205" description="Thrust curve: a RASP .eng motor file (by its extension) or a CSV with header t,T (time in s from 0, thrust in N &gt;= 0, at least 2 rows), linear between its points, zero after the last, which ends the burn (T0, t_a and t_tr are then unused; the mass falls with the impulse from m0 to m_f); or empty for the law of T0, t_a, t_tr; motor.eng in the resources is a notional progressive-regressive motor" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
     <Enumeration name="stateSource" valueReference="102" description="internal: the solver&apos;s own x and V; measured: x and V reset to x_in and V_in at the start of each step" causality="parameter" variability="fixed" initial="exact" declaredType="StateSource" start="1"/>
     <Float64 name="x_in" valueReference="20" description="Measured distance along the path (RocketPlant&apos;s x, the arc length of the foot of the normal): the solver&apos;s x when stateSource = measured, and where the line feedback reads the path&apos;s angle when lineFeedback = on" causality="input" variability="continuous" unit="m" start="0.0"/>
     <Float64 name="V_in" valueReference="21" description="Measured speed, used only when stateSource = measured (&gt; 0)" causality="input" variability="continuous" unit="m/s" start="900.0"/>
@@ -187,22 +190,22 @@
     <Output valueReference="130" dependencies=""/>
     <Output valueReference="150" dependencies=""/>
     <Output valueReference="131" dependencies=""/>
-    <InitialUnknown valueReference="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 40 41 42 43 44 45 46 47 101 201 202 203 204 205 102 103 24 25 26 64 61 62 19 300 301 302 303 304 305 306 307 308 309"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RocketPlant" instantiationToken="{a61d9fb3-6424-788d-53d8-776a1fd06398}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="RocketPlant" instantiationToken="{c26dcb8c-610c-7d7b-6598-9a2bf1d1efb1}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="RocketPlant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -94,6 +94,9 @@
     <String name="windTable" valueReference="204" description="Wind profile CSV (header h,w_x,w_z: altitude in m, strictly increasing, at least 4 rows; the wind&apos;s horizontal component along the downrange direction and its vertical one, m/s, positive downrange and upward; splined in h, the end rows held beyond), or empty for still air; wind.csv in the resources is the example shear" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
+    <String name="thrustTable" valueReference="205" description="Thrust curve: a RASP .eng motor file (by its extension) or a CSV with header t,T (time in s from 0, thrust in N &gt;= 0, at least 2 rows), linear between its points, zero after the last, which ends the burn (T0, t_a and t_tr are then unused; the mass falls with the impulse from m0 to m_f); or empty for the law of T0, t_a, t_tr; motor.eng in the resources is a notional progressive-regressive motor" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
     <Float64 name="thrustFactor" valueReference="16" description="Multiplicative thrust error of the real rocket (&gt;= 0; 1 = nominal)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
     <Float64 name="thrustScale" valueReference="60" description="Motor-to-motor thrust factor (&gt;= 0; 1 = nominal), multiplying thrustFactor: a dispersion&apos;s" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
     <Float64 name="servoFrequency" valueReference="61" description="Natural frequency of the canard servo, a second-order lag from the command beta to the deflection flown (&gt;= 0; 0 = ideal: the deflection is the command)" causality="parameter" variability="fixed" initial="exact" unit="Hz" start="0.0"/>
@@ -162,17 +165,17 @@
     <Output valueReference="39" dependencies=""/>
     <Output valueReference="80" dependencies=""/>
     <Output valueReference="81" dependencies=""/>
-    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
-    <InitialUnknown valueReference="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
+    <InitialUnknown valueReference="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 40 41 42 43 44 45 46 47 101 201 202 203 204 205 16 60 61 62 63 64 65 66 67 68 69 300 301 302 303 304 305 306 307 308 309"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -45,13 +45,14 @@ def _path(p):
     return None if p is None else os.fspath(p)
 
 
-def simulate(*, t_final=25.0, atmosphere="paper", aero=None, mass=None, path=None, wind=None, **parameters):
+def simulate(*, t_final=25.0, atmosphere="paper", aero=None, mass=None, path=None, wind=None, thrust_table=None,
+             **parameters):
     reals = []
     for name, value in parameters.items():
         if name not in _REAL:
             known = ", ".join(_REAL)
             raise ParameterError(name, f"'{name}' is not a parameter (the parameters: {known}, "
-                                       "atmosphere, aero, mass, path, wind, t_final)")
+                                       "atmosphere, aero, mass, path, wind, thrust_table, t_final)")
         try:
             reals.append((name, float(value)))
         except (TypeError, ValueError):
@@ -61,7 +62,7 @@ def simulate(*, t_final=25.0, atmosphere="paper", aero=None, mass=None, path=Non
     except (TypeError, ValueError):
         raise ParameterError("t_final", f"t_final = {t_final!r}: expected a number") from None
     names, data, n, failure = _native.simulate(reals, atmosphere, _path(aero), _path(mass), _path(path),
-                                               _path(wind), t_final)
+                                               _path(wind), _path(thrust_table), t_final)
     result = _columns(names, data, n)
     if failure is not None:
         raise SolverError(failure[0], failure[1], result)

@@ -113,7 +113,7 @@ fn parameters(
                 py,
                 name,
                 format!(
-                    "'{name}' is not a parameter (the parameters: {}, atmosphere, aero, mass, path, wind, t_final)",
+                    "'{name}' is not a parameter (the parameters: {}, atmosphere, aero, mass, path, wind, thrust_table, t_final)",
                     known.join(", ")
                 ),
             ));
@@ -168,7 +168,7 @@ fn column_bytes(samples: &[Sample]) -> Vec<u8> {
 /// values (bytes), the number of rows, and the failure `(time, reason)` if the
 /// solver stopped early (the rows end at its last good point).
 #[pyfunction]
-#[pyo3(signature = (reals, atmosphere, aero, mass, path, wind, t_final))]
+#[pyo3(signature = (reals, atmosphere, aero, mass, path, wind, thrust_table, t_final))]
 #[allow(clippy::too_many_arguments)]
 #[allow(clippy::type_complexity)]
 fn simulate<'py>(
@@ -179,6 +179,7 @@ fn simulate<'py>(
     mass: Option<PathBuf>,
     path: Option<PathBuf>,
     wind: Option<PathBuf>,
+    thrust_table: Option<PathBuf>,
     t_final: f64,
 ) -> PyResult<(
     [&'static str; 16],
@@ -205,11 +206,17 @@ fn simulate<'py>(
         None => WindProfile::still(),
         Some(f) => WindProfile::new(&tables::load_wind(f).map_err(|e| table_error(py, e))?),
     };
-    let model = Arc::new(
-        p.build_on(&aero, &mass, flight_path)
-            .map_err(|e| invalid(py, e))?
-            .with_wind(wind),
-    );
+    let mut model = p
+        .build_on(&aero, &mass, flight_path)
+        .map_err(|e| invalid(py, e))?
+        .with_wind(wind);
+    if let Some(f) = &thrust_table {
+        let (table, _) = tables::load_thrust(f).map_err(|e| table_error(py, e))?;
+        model = model
+            .with_thrust_curve(rocket_guidance::motor::ThrustCurve::new(&table))
+            .map_err(|e| invalid(py, e))?;
+    }
+    let model = Arc::new(model);
     let run = py.detach(|| {
         Guidance::new(model, p.solver).map(|mut g| {
             let tr = g.run(t_final);

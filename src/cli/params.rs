@@ -25,6 +25,8 @@ pub struct ParamArgs {
     pub path: Option<PathBuf>,
     /// `--wind FILE` (none: still air).
     pub wind: Option<PathBuf>,
+    /// `--thrust-table FILE` (none: the law of T0, t_a, t_tr).
+    pub thrust_table: Option<PathBuf>,
 }
 
 /// A number for display: at most 12 significant digits.
@@ -135,6 +137,7 @@ impl FromArgMatches for ParamArgs {
             mass: path(params::MASS_TABLE.flag),
             path: path(params::PATH_TABLE.flag),
             wind: path(params::WIND_TABLE.flag),
+            thrust_table: path(params::THRUST_TABLE.flag),
         })
     }
 

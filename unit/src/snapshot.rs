@@ -30,8 +30,8 @@ pub struct Envelope {
 /// whether `beta_hold` was asked for, for the anchor rule and the lazy
 /// look-ahead; RocketPlant's its servo's state and its wind table, and its
 /// settings the real rocket's departures; 9: the wind table is the
-/// registry's, one of both units' tables, and RocketGuidance's run carries
-/// the measured wind its solver flies in).
+/// registry's, one of both units' tables, with the thrust curve, and
+/// RocketGuidance's run carries the measured wind its solver flies in).
 pub const SNAPSHOT_VERSION: u32 = 9;
 
 /// Serializes a snapshot: a self-describing envelope (`magic`, format

@@ -368,7 +368,7 @@ impl Guidance {
             .unwrap_or([s.a, 0.0, 0.0]);
         let [a1, a2] = chain_rates([a_h, a_hh], r.h);
         r.mach = quotient_rates([v, v1, v2], [a, a1, a2]);
-        (r.mass, r.thrust) = m.vehicle.mass_thrust_rates(s.stage);
+        (r.mass, r.thrust) = m.vehicle.mass_thrust_rates(s.t, s.stage);
         r
     }
 

@@ -1,5 +1,5 @@
 //! The parameters that are not Real numbers: the atmosphere model (a
-//! choice, [`ATMOSPHERE`]) and the four table files ([`TABLES`]), with the
+//! choice, [`ATMOSPHERE`]) and the five table files ([`TABLES`]), with the
 //! bundled tables' text.
 
 use crate::atmosphere::Atmosphere;
@@ -98,6 +98,17 @@ pub const WIND_TABLE: TableParam = TableParam {
     description: "Wind profile CSV (header h,w_x,w_z: altitude in m, strictly increasing, at least 4 rows; the wind's horizontal component along the downrange direction and its vertical one, m/s, positive downrange and upward; splined in h, the end rows held beyond), or empty for still air; wind.csv in the resources is the example shear",
 };
 
+/// A motor's thrust curve (optional: empty is the law of T0, t_a, t_tr).
+pub const THRUST_TABLE: TableParam = TableParam {
+    name: "thrustTable",
+    flag: "thrust-table",
+    id: 205,
+    resource: "motor.eng",
+    start: "",
+    bundled: EXAMPLE_MOTOR_ENG,
+    description: "Thrust curve: a RASP .eng motor file (by its extension) or a CSV with header t,T (time in s from 0, thrust in N >= 0, at least 2 rows), linear between its points, zero after the last, which ends the burn (T0, t_a and t_tr are then unused; the mass falls with the impulse from m0 to m_f); or empty for the law of T0, t_a, t_tr; motor.eng in the resources is a notional progressive-regressive motor",
+};
+
 /// The bundled aerodynamic table of the example rocket (not the paper's
 /// values: the paper's figures 3-5 are lost; see `data/README.md`).
 pub const EXAMPLE_AERO_CSV: &str = include_str!("../../../data/aero.csv");
@@ -110,5 +121,9 @@ pub const EXAMPLE_PATH_CSV: &str = include_str!("../../../data/path.csv");
 /// wind of 3 m/s (`data/README.md`).
 pub const EXAMPLE_WIND_CSV: &str = include_str!("../../../data/wind.csv");
 
-/// The four tables.
-pub const TABLES: [TableParam; 4] = [AERO_TABLE, MASS_TABLE, PATH_TABLE, WIND_TABLE];
+/// The example's notional motor: 200 kg of propellant, 64.8 kN·s,
+/// progressive-regressive over 3 s (`data/README.md`).
+pub const EXAMPLE_MOTOR_ENG: &str = include_str!("../../../data/motor.eng");
+
+/// The five tables.
+pub const TABLES: [TableParam; 5] = [AERO_TABLE, MASS_TABLE, PATH_TABLE, WIND_TABLE, THRUST_TABLE];

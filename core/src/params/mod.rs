@@ -125,6 +125,7 @@ macro_rules! registry {
             pub const MASS_TABLE: u32 = super::MASS_TABLE.id;
             pub const PATH_TABLE: u32 = super::PATH_TABLE.id;
             pub const WIND_TABLE: u32 = super::WIND_TABLE.id;
+            pub const THRUST_TABLE: u32 = super::THRUST_TABLE.id;
         }
     };
 }
@@ -384,8 +385,9 @@ pub fn by_id(id: u32) -> Option<&'static Param> {
 
 mod choices;
 pub use choices::{
-    AERO_TABLE, ATMOSPHERE, ChoiceParam, EXAMPLE_AERO_CSV, EXAMPLE_MASS_CSV, EXAMPLE_PATH_CSV,
-    EXAMPLE_WIND_CSV, MASS_TABLE, PATH_TABLE, TABLES, TableParam, WIND_TABLE,
+    AERO_TABLE, ATMOSPHERE, ChoiceParam, EXAMPLE_AERO_CSV, EXAMPLE_MASS_CSV, EXAMPLE_MOTOR_ENG,
+    EXAMPLE_PATH_CSV, EXAMPLE_WIND_CSV, MASS_TABLE, PATH_TABLE, TABLES, THRUST_TABLE, TableParam,
+    WIND_TABLE,
 };
 
 // ----------------------------------------------------------- parameter groups

@@ -19,7 +19,7 @@ use rocket_guidance::params::{
     self, ATMOSPHERE, Param, Parameters, REAL, Scope, TABLES, TableParam,
 };
 use rocket_guidance::tables::{
-    self, AeroTable, MassTable, PathTable, Table, TableError, WindTable,
+    self, AeroTable, EngHeader, MassTable, PathTable, Table, TableError, ThrustTable, WindTable,
 };
 use rocket_guidance::wind::WindProfile;
 use serde::{Deserialize, Serialize};
@@ -510,11 +510,21 @@ impl Rocket {
                     .map_err(table_error(w))?,
             )
         };
+        let m = &params::THRUST_TABLE;
+        let (thrust, motor) = if self.table(m).is_empty() {
+            (None, None)
+        } else {
+            let (t, h) = tables::load_thrust(&resolve(resources, m.name, self.table(m))?)
+                .map_err(table_error(m))?;
+            (Some(t), h)
+        };
         Ok(Tables {
             aero,
             mass,
             path,
             wind,
+            thrust,
+            motor,
         })
     }
 
@@ -526,10 +536,23 @@ impl Rocket {
             Some(t) => rocket_guidance::path::Path::from_table(t)
                 .map_err(table_error(&params::PATH_TABLE))?,
         };
-        Ok(self
+        let model = self
             .params
             .build_on(&t.aero, &t.mass, path)?
-            .with_wind(t.wind_profile()))
+            .with_wind(t.wind_profile());
+        Ok(match &t.thrust {
+            None => model,
+            Some(c) => model.with_thrust_curve(rocket_guidance::motor::ThrustCurve::new(c))?,
+        })
+    }
+
+    /// What a user should know of the tables against the parameters: a
+    /// motor file's propellant mass that disagrees with m0 − m_f by more
+    /// than 1 %, the burn time a thrust curve sets in place of t_a.
+    pub fn warnings(&self, t: &Tables) -> Vec<String> {
+        t.thrust.as_ref().map_or_else(Vec::new, |c| {
+            rocket_guidance::motor::warnings(&self.params.vehicle, c, t.motor.as_ref())
+        })
     }
 }
 
@@ -553,6 +576,11 @@ pub struct Tables {
     pub path: Option<PathTable>,
     /// The wind table, if the air is not still.
     pub wind: Option<WindTable>,
+    /// The thrust curve, if a motor's replaces the law of T0, t_a, t_tr.
+    pub thrust: Option<ThrustTable>,
+    /// The motor file's header, if the curve came from a RASP file (not
+    /// saved: it serves the warnings at initialization).
+    pub motor: Option<EngHeader>,
 }
 
 /// [`Tables`] as plain data, for serialized states.
@@ -562,6 +590,7 @@ pub struct SavedTables {
     mass: (String, Vec<Vec<f64>>),
     path: Option<(String, Vec<Vec<f64>>)>,
     wind: Option<(String, Vec<Vec<f64>>)>,
+    thrust: Option<(String, Vec<Vec<f64>>)>,
 }
 
 impl Tables {
@@ -579,6 +608,7 @@ impl Tables {
             mass: table_out(&self.mass),
             path: self.path.as_ref().map(table_out),
             wind: self.wind.as_ref().map(table_out),
+            thrust: self.thrust.as_ref().map(table_out),
         }
     }
 
@@ -590,6 +620,8 @@ impl Tables {
             mass: mass_in(t.mass)?,
             path: t.path.map(path_in).transpose()?,
             wind: t.wind.map(wind_in).transpose()?,
+            thrust: t.thrust.map(thrust_in).transpose()?,
+            motor: None,
         })
     }
 
@@ -601,6 +633,9 @@ impl Tables {
         }
         if let Some(w) = &self.wind {
             s += &format!(", {}", w.source);
+        }
+        if let Some(t) = &self.thrust {
+            s += &format!(", {}", t.source);
         }
         s
     }
@@ -660,6 +695,13 @@ pub fn path_in(t: (String, Vec<Vec<f64>>)) -> Result<PathTable, RocketError> {
 pub fn wind_in(t: (String, Vec<Vec<f64>>)) -> Result<WindTable, RocketError> {
     let t = table_in(t)?;
     tables::check_wind(&t).map_err(saved("wind"))?;
+    Ok(t)
+}
+
+/// The inverse of [`table_out`] for a thrust curve, checked as a file would be.
+pub fn thrust_in(t: (String, Vec<Vec<f64>>)) -> Result<ThrustTable, RocketError> {
+    let t = table_in(t)?;
+    tables::check_thrust(&t).map_err(saved("thrust"))?;
     Ok(t)
 }
 

@@ -389,6 +389,11 @@ impl Model for RocketGuidance {
         }
         self.settings.feedback.design.validate()?;
         let mut run = self.build(start_time, resources)?;
+        if log.enabled("logStatusWarning") {
+            for w in self.settings.rocket.warnings(&run.tables) {
+                log.log(Status::Warning, "logStatusWarning", &w);
+            }
+        }
         report_saturation(&mut run, log);
         if log.enabled("logSolver") {
             let s = run.solver.current();

@@ -279,6 +279,7 @@ fn published_value_references_are_kept() {
         ("servoFrequency", 61),
         ("servoDamping", 62),
         ("windTable", 204),
+        ("thrustTable", 205),
         ("w_x", 70),
         ("w_z", 71),
         ("iterations", 130),

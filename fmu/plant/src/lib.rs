@@ -533,9 +533,14 @@ impl Model for RocketPlant {
         &mut self,
         start_time: f64,
         resources: Option<&Path>,
-        _log: &impl Log,
+        log: &impl Log,
     ) -> Result<(), RocketError> {
         let tables = self.settings.rocket.load(resources)?;
+        if log.enabled("logStatusWarning") {
+            for w in self.settings.rocket.warnings(&tables) {
+                log.log(fmi_unit::Status::Warning, "logStatusWarning", &w);
+            }
+        }
         self.run = Some(self.build(tables, start_time)?);
         Ok(())
     }

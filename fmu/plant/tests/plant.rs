@@ -293,6 +293,7 @@ fn published_value_references_are_kept() {
         ("airspeed", 80),
         ("beta_actual", 81),
         ("windTable", 204),
+        ("thrustTable", 205),
     ];
     for (name, vr) in published {
         let v = INFO.variables.iter().find(|v| v.name == *name);
