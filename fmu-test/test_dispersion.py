@@ -54,7 +54,8 @@ def test_the_closed_loop_sweep_is_the_fmus_under_a_jacobi_master(tmp_path):
                    check=True, capture_output=True)
     rows = list(csv.DictReader(open(out / "cases.csv")))
     case = rows[2]
-    names = [k for k in case if k not in ("case", "max_deviation", "final_deviation", "max_beta", "valid", "reason")]
+    names = [k for k in case if k not in ("case", "max_deviation", "final_deviation", "max_beta", "saturated",
+                                          "valid", "reason")]
     values = {k: float(case[k]) for k in names if k not in ("theta", "h0")}
     # The mass table stretched to the case's burn time (as the study does).
     t_a_nominal = 3.0
@@ -81,6 +82,61 @@ def test_the_closed_loop_sweep_is_the_fmus_under_a_jacobi_master(tmp_path):
     assert float(case["max_deviation"]) == pytest.approx(np.max(np.abs(dev)), rel=1e-9)
     assert float(case["final_deviation"]) == pytest.approx(dev[-1], rel=1e-6, abs=1e-9)
     assert float(case["max_deviation"]) > 1e-3  # a dispersed case, not the nominal one
+
+
+def test_a_real_flight_case_of_the_sweep_is_the_fmus_under_a_jacobi_master(tmp_path):
+    """The same for the real rocket's spec (data/real_flight.toml): a case
+    with a thrust scale, launch errors, a misaligned thrust, a servo, the
+    example wind scaled and a vertical gust, flown by the FMUs on fmpy:
+    RocketPlant with the case's parameters, the scaled wind as its windTable
+    and the gust into its w_z at each communication point; the guidance
+    nominal, the loop on at 3 rad/s. The same max deviation to 1e-9."""
+    import csv
+    import math
+    import subprocess
+    import rocketsim
+    out = tmp_path / "real"
+    spec = rocketsim.ROOT / "data" / "real_flight.toml"
+    subprocess.run([str(CLI), "loop-sweep", "--spec", str(spec), "--samples", "2", "--bandwidth", "3",
+                    "--out", str(out)], check=True, capture_output=True)
+    case = list(csv.DictReader(open(out / "cases.csv")))[1]
+    skip = ("case", "max_deviation", "final_deviation", "max_beta", "saturated", "valid", "reason", "theta", "h0")
+    values = {k: float(v) for k, v in case.items() if k not in skip}
+    nominal = {"servoDamping": 0.7, "servoRateLimit": 5.235987755982989, "canardLimit": 0.2617993877991494,
+               "nozzleArm": 1.5}
+    wind_scale = values.pop("windScale")
+    gust = [values.pop(k) for k in ("gustAmplitude", "gustTime", "gustLength")]
+    # The example wind scaled, as the study scales it.
+    rows = (rocketsim.ROOT / "data" / "wind.csv").read_text().splitlines()
+    scaled = [rows[0]] + [",".join([r.split(",")[0]] + [repr(float(x) * wind_scale) for x in r.split(",")[1:]])
+                          for r in rows[1:] if r.strip()]
+    wind = tmp_path / "wind.csv"
+    wind.write_text("\n".join(scaled) + "\n")
+    # The mass table stretched to the case's burn time.
+    k = values["t_a"] / 3.0
+    lines = (rocketsim.ROOT / "data" / "mass.csv").read_text().splitlines()
+    stretched = []
+    for line in lines:
+        if line.startswith("#") or line.startswith("t,") or not line.strip():
+            stretched.append(line)
+            continue
+        t, rest = line.split(",", 1)
+        t = float(t)
+        stretched.append(f"{values['t_a'] if t == 3.0 else t * k!r},{rest}")
+    mass = tmp_path / "mass.csv"
+    mass.write_text("\n".join(stretched) + "\n")
+
+    def w_z(t):
+        a, start, length = gust
+        on = start <= t <= start + length
+        return {"w_z": 0.5 * a * (1.0 - math.cos(2.0 * math.pi * (t - start) / length)) if on else 0.0}
+
+    o = rocketsim.closed_loop_fmpy(step=0.01, measured=True, hold=True, feedback=True,
+                                   plant_start={**values, **nominal, "massTable": str(mass), "windTable": str(wind)},
+                                   guidance_start={"holdStep": 0.01, "lineBandwidth": 3.0}, plant_inputs=w_z)
+    dev = o["deviation"]
+    assert float(case["max_deviation"]) == pytest.approx(np.max(np.abs(dev)), rel=1e-9)
+    assert float(case["max_deviation"]) > 0.05  # a real rocket, not the nominal one
 
 
 def test_the_closed_loop_dispersion_holds_the_line(tmp_path):

@@ -9,10 +9,14 @@
 //! this against the FMUs through fmpy.
 //!
 //! What is dispersed in the plant: everything of the spec but the line
-//! (`theta`, `h0`: they define the commanded line both units share; a
-//! launch-angle error would need an initial-attitude parameter the plant does
-//! not have). The guidance keeps the nominal values.
+//! (`theta`, `h0`: they define the commanded line both units share; the
+//! launch errors are `gammaError0`, `pitchError0`, `tipOffRate`), and the
+//! real rocket's departures ([`crate::real_flight`]: thrust scale, launch
+//! errors, misaligned thrust, servo, the example wind scaled, a vertical
+//! 1-cos gust through the plant's measured-wind input). The guidance keeps
+//! the nominal values and flies in still air (it is told of none of it).
 
+use crate::real_flight::RealFlight;
 use crate::{Case, Spec, set_parameter, stretch_mass_table};
 use rocket_guidance::GuidanceError;
 use rocket_guidance::guidance::hold::Hold;
@@ -36,6 +40,9 @@ pub struct LoopResult {
     pub final_deviation: f64,
     /// Largest |β| of the command at the guidance's points, rad.
     pub max_beta: f64,
+    /// Whether the command held at the plant went beyond its canards'
+    /// stop (canardLimit) at some step.
+    pub saturated: bool,
     /// Why the run stopped early, if it did.
     pub failure: Option<String>,
 }
@@ -62,6 +69,7 @@ pub fn run_loop_case(
         max_deviation: 0.0,
         final_deviation: f64::NAN,
         max_beta: 0.0,
+        saturated: false,
         failure: None,
     };
     if let Err(e) = fly(spec, aero, mass, case, options, &mut result) {
@@ -81,19 +89,31 @@ fn fly(
     let nominal = spec.nominal();
     let mut real = nominal;
     for (name, v) in &case.values {
-        if !LINE.contains(&name.as_str()) {
+        if !LINE.contains(&name.as_str()) && crate::real_flight::quantity(name).is_none() {
             set_parameter(&mut real, name, *v).expect("checked by Spec::parse");
         }
     }
+    let values = spec
+        .nominal
+        .iter()
+        .chain(case.values.iter().map(|(k, v)| (k, v)));
+    let rf = RealFlight::new(values.map(|(k, v)| (k.as_str(), *v)))?;
     let nominal_model = Arc::new(nominal.build(aero, mass)?);
     let real_mass = stretch_mass_table(mass, nominal.vehicle.t_a, real.vehicle.t_a);
     let real_model = Arc::new(real.build(aero, &real_mass)?);
     let mut g = Guidance::new(nominal_model, nominal.solver)?;
-    // RocketPlant starts at the trimmed incidence of its own rocket.
-    let alpha0 = Guidance::new(real_model.clone(), real.solver)?
-        .current()
-        .alpha;
-    let mut p = Plant::new(real_model, 1.0, real.solver.dt, alpha0)?;
+    // RocketPlant starts at the trimmed incidence of its own rocket in its
+    // wind, the servo at rest at the trim's deflection.
+    let trim_model = Arc::new(Arc::unwrap_or_clone(real_model.clone()).with_wind(rf.wind.clone()));
+    let start = *Guidance::new(trim_model, real.solver)?.current();
+    let limit = rf.departures.servo.limit;
+    let mut p = Plant::real(
+        real_model,
+        rf.departures,
+        Arc::new(rf.wind.clone()),
+        real.solver.dt,
+        [start.alpha, start.beta],
+    )?;
     let h = options.step;
     let n = (spec.t_final / h).round() as usize;
     let mut hold = Hold::default();
@@ -125,6 +145,8 @@ fn fly(
         hold.record(&meter.finish());
         let next = g.look_ahead(h)?.0;
         hold.set_next(next.mean(g.current().beta), h);
+        r.saturated |= limit > 0.0 && held.abs() > limit;
+        p.set_gust([0.0, rf.gust_at(t)]);
         p.step_to(t + h, held)?;
     }
     let o = p.outputs();

@@ -28,6 +28,7 @@
 #![forbid(unsafe_code)]
 
 pub mod closed_loop;
+pub mod real_flight;
 
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal, Uniform};
@@ -170,10 +171,14 @@ impl Spec {
         };
         let mut p = Parameters::paper_example(23_000.0);
         for (name, v) in spec.nominal.iter() {
-            set_parameter(&mut p, name, *v).map_err(not_a_parameter("nominal"))?;
+            if real_flight::quantity(name).is_none() {
+                set_parameter(&mut p, name, *v).map_err(not_a_parameter("nominal"))?;
+            }
         }
         for (name, d) in &spec.quantities {
-            set_parameter(&mut p, name, 0.0).map_err(not_a_parameter("quantities"))?;
+            if real_flight::quantity(name).is_none() {
+                set_parameter(&mut p, name, 0.0).map_err(not_a_parameter("quantities"))?;
+            }
             let ok = match *d {
                 Dist::Normal { sigma, mean } => {
                     sigma.is_finite() && sigma >= 0.0 && mean.is_none_or(f64::is_finite)
@@ -200,14 +205,21 @@ impl Spec {
     pub fn nominal(&self) -> Parameters {
         let mut p = Parameters::paper_example(23_000.0);
         for (name, v) in &self.nominal {
-            set_parameter(&mut p, name, *v).expect("checked by parse");
+            if real_flight::quantity(name).is_none() {
+                set_parameter(&mut p, name, *v).expect("checked by parse");
+            }
         }
         p
     }
 
-    /// The nominal value of a quantity (a name checked by [`Spec::parse`]).
+    /// The nominal value of a quantity (a name checked by [`Spec::parse`]):
+    /// a registry parameter's, or a real-flight quantity's
+    /// ([`real_flight::QUANTITIES`]) with the spec's override.
     fn nominal_of(&self, name: &str) -> f64 {
-        self.nominal().get(name).expect("checked by parse")
+        match real_flight::quantity(name) {
+            Some(q) => self.nominal.get(name).copied().unwrap_or(q.nominal),
+            None => self.nominal().get(name).expect("checked by parse"),
+        }
     }
 
     /// The sample set: `n` cases drawn from the seed.
@@ -274,6 +286,11 @@ pub fn run_case(spec: &Spec, aero: &AeroTable, mass: &MassTable, case: &Case) ->
         beta_trace: vec![f64::NAN; trace_len(spec.t_final)],
     };
     for (name, v) in &case.values {
+        if real_flight::quantity(name).is_some() {
+            return fail(format!(
+                "{name} is a departure of the real rocket: it acts in the closed loop only (rocket-guidance loop-sweep)"
+            ));
+        }
         if let Err(e) = set_parameter(&mut p, name, *v) {
             return fail(e.to_string());
         }
@@ -460,6 +477,33 @@ mod tests {
                 "spec.toml: [quantities] 'thrust' is not a parameter a dispersion can vary"
             ),
             "{e}"
+        );
+    }
+
+    /// The real rocket's quantities are a spec's too: their nominal values
+    /// are the defaults or the spec's, a normal's mean defaults to them, and
+    /// the open-loop sweep refuses a case that names one.
+    #[test]
+    fn real_flight_quantities_are_the_closed_loops() {
+        let toml = "seed = 3\n[nominal]\nwindScale = 0.5\n[quantities.windScale]\ndist = \"normal\"\nsigma = 0.0\n\
+                    [quantities.thrustScale]\ndist = \"normal\"\nsigma = 0.0\n";
+        let spec = Spec::parse(toml, "rf.toml").unwrap();
+        let case = &spec.sample(1)[0];
+        assert_eq!(
+            case.values,
+            vec![
+                ("thrustScale".to_string(), 1.0),
+                ("windScale".to_string(), 0.5)
+            ]
+        );
+        assert_eq!(spec.nominal(), Parameters::paper_example(23_000.0));
+        let (aero, mass) = rocket_guidance::model::example_tables();
+        let r = run_case(&spec, &aero, &mass, case);
+        assert!(
+            r.failure
+                .as_deref()
+                .is_some_and(|f| f.contains("closed loop only")),
+            "{r:?}"
         );
     }
 

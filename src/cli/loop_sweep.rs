@@ -39,7 +39,7 @@ pub fn run(
     for (name, _) in cases.first().map_or(&[][..], |c| &c.values[..]) {
         let _ = write!(csv, ",{name}");
     }
-    csv.push_str(",max_deviation,final_deviation,max_beta,valid,reason\n");
+    csv.push_str(",max_deviation,final_deviation,max_beta,saturated,valid,reason\n");
     for (c, r) in cases.iter().zip(&results) {
         let _ = write!(csv, "{}", c.index);
         for (_, v) in &c.values {
@@ -48,10 +48,11 @@ pub fn run(
         let reason = r.failure.as_deref().unwrap_or("").replace(['"', '\n'], "'");
         let _ = writeln!(
             csv,
-            ",{:?},{:?},{:?},{},\"{reason}\"",
+            ",{:?},{:?},{:?},{},{},\"{reason}\"",
             r.max_deviation,
             r.final_deviation,
             r.max_beta,
+            r.saturated as u8,
             r.failure.is_none() as u8
         );
     }
@@ -86,8 +87,10 @@ fn summary(r: &[LoopResult], n: usize, o: LoopOptions, threads: usize, elapsed: 
     );
     let _ = writeln!(
         t,
-        "Failed: {} of {n}.\n\n| percentile | max abs(deviation) [m] | max abs(beta) [deg] |\n|---|---|---|",
-        r.len() - ok.len()
+        "Failed: {} of {n}. Saturated (the command held at the plant beyond its canardLimit at some step): {} of {n}.\n\n\
+         | percentile | max abs(deviation) [m] | max abs(beta) [deg] |\n|---|---|---|",
+        r.len() - ok.len(),
+        r.iter().filter(|r| r.saturated).count()
     );
     for p in [50.0, 90.0, 99.0, 99.9, 100.0] {
         let _ = writeln!(
