@@ -118,6 +118,49 @@ impl Conditions {
     }
 }
 
+/// What the first Runge-Kutta stage of a step needs of the conditions at
+/// its start: the solver keeps it from the end of the previous step (a
+/// cache, checked against (t, x, V, stage) before use), half the size of
+/// the [`Conditions`] it is taken from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct StageStart {
+    pub(crate) t: f64,
+    pub(crate) x: f64,
+    pub(crate) v: f64,
+    pub(crate) stage: Stage,
+    /// Altitude and density: the atmosphere's reference for the inner stages.
+    pub(crate) h: f64,
+    pub(crate) rho: f64,
+    thrust: f64,
+    mass: f64,
+    qd: f64,
+    cd_zero: f64,
+    kd: f64,
+    path: PathPoint,
+    wind: [f64; 2],
+}
+
+impl From<&Conditions> for StageStart {
+    #[inline(always)]
+    fn from(c: &Conditions) -> Self {
+        StageStart {
+            t: c.t,
+            x: c.x,
+            v: c.v,
+            stage: c.stage,
+            h: c.h,
+            rho: c.rho,
+            thrust: c.veh.thrust,
+            mass: c.veh.mass,
+            qd: c.qd,
+            cd_zero: c.cd_zero,
+            kd: c.aero.kd,
+            path: c.path,
+            wind: c.wind,
+        }
+    }
+}
+
 /// The rocket, its aerodynamics, the atmosphere and the launch.
 #[derive(Debug, Clone)]
 pub struct FlightModel {
@@ -502,6 +545,33 @@ impl FlightModel {
     fn accel_in_wind(&self, thrust_drag: f64, path: &PathPoint, v: f64, rel: &AirRelative) -> f64 {
         let sin_gamma_a = path.sin * rel.cos_delta + path.cos * rel.sin_delta;
         (thrust_drag - self.g * sin_gamma_a - path.kappa * (v * v) * rel.sin_delta) / rel.cos_delta
+    }
+
+    /// [`FlightModel::v_dot_cos_in`] from a step's [`StageStart`]: the same
+    /// operands, the same value to the bit.
+    #[inline(always)]
+    pub(crate) fn v_dot_start<const WIND: bool>(
+        &self,
+        s: &StageStart,
+        alpha: f64,
+        cos_alpha: f64,
+    ) -> f64 {
+        let in_wind = WIND && s.wind != [0.0; 2];
+        let a = self.accel(
+            s.thrust,
+            s.mass,
+            s.qd,
+            s.cd_zero,
+            s.kd,
+            (alpha, cos_alpha),
+            if in_wind { 0.0 } else { s.path.sin },
+        );
+        if in_wind {
+            let rel = AirRelative::new(s.v, s.path.sin, s.path.cos, s.wind);
+            self.accel_in_wind(a, &s.path, s.v, &rel)
+        } else {
+            a
+        }
     }
 
     /// `(T cos α − qd C_D)/m − g sin γ` with `C_D = cd_zero + k_D α²` (7):

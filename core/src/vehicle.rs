@@ -233,14 +233,7 @@ impl Vehicle {
     pub fn mass_thrust(&self, t: f64, stage: Stage) -> (f64, f64) {
         let p = &self.params;
         if let Some(c) = &self.curve {
-            crate::cold::rare();
-            return match stage {
-                Stage::Coast => (p.m_f, 0.0),
-                _ => {
-                    let (thrust, _, impulse) = c.at(t);
-                    (p.m0 * (1.0 - self.q_rate * impulse), thrust)
-                }
-            };
+            return self.curve_mass_thrust(c, t, stage);
         }
         match stage {
             Stage::Coast => (p.m_f, 0.0),
@@ -249,6 +242,21 @@ impl Vehicle {
                 p.m0 * (1.0 - self.q_rate * t),
                 p.thrust * (1.0 - (t - p.t_a + p.t_tr) / p.t_tr),
             ),
+        }
+    }
+
+    /// [`Vehicle::mass_thrust`] on a thrust curve (out of line: the law's
+    /// look-up stays short).
+    #[cold]
+    #[inline(never)]
+    fn curve_mass_thrust(&self, c: &ThrustCurve, t: f64, stage: Stage) -> (f64, f64) {
+        let p = &self.params;
+        match stage {
+            Stage::Coast => (p.m_f, 0.0),
+            _ => {
+                let (thrust, _, impulse) = c.at(t);
+                (p.m0 * (1.0 - self.q_rate * impulse), thrust)
+            }
         }
     }
 

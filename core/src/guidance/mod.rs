@@ -61,7 +61,7 @@ pub mod steer;
 use crate::error::GuidanceError;
 use crate::grid;
 // Defined with the registry (`crate::params`).
-use crate::model::{Conditions, FlightModel, Hints};
+use crate::model::{Conditions, FlightModel, Hints, StageStart};
 pub use crate::params::SolverOptions;
 use crate::vehicle::Stage;
 use law::FixedPoint;
@@ -90,9 +90,10 @@ pub struct Guidance {
     model: Arc<FlightModel>,
     options: SolverOptions,
     state: State,
-    /// The conditions at the last point (a cache: the next step's first
-    /// Runge-Kutta stage starts there; checked against (t, x, V, stage) before use).
-    last: Option<Conditions>,
+    /// What the next step's first Runge-Kutta stage needs of the conditions
+    /// at the last point (a cache: checked against (t, x, V, stage) before
+    /// use).
+    last: Option<StageStart>,
     /// Table-interval hints of the last look-ups (change no value).
     hints: Hints,
     /// The measured wind added to the model's profile, m/s, held until
@@ -177,7 +178,7 @@ impl Guidance {
             },
             model,
             options,
-            last: Some(k),
+            last: Some(StageStart::from(&k)),
             hints: Hints::default(),
             gust: [0.0; 2],
         })
@@ -616,7 +617,7 @@ impl Guidance {
         }
         st.diagnostics.steps += 1;
         st.diagnostics.record(&k, iterations, sol.lambda);
-        self.last = Some(k);
+        self.last = Some(StageStart::from(&k));
         self.hints = hints;
         Ok(())
     }

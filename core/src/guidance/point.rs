@@ -7,7 +7,7 @@ use super::law::{self, Differences, FixedPoint, IterationOptions};
 use super::sample::Sample;
 use super::sincos::SinCos;
 use crate::error::GuidanceError;
-use crate::model::{Conditions, FlightModel, Hints};
+use crate::model::{Conditions, FlightModel, Hints, StageStart};
 use crate::vehicle::Stage;
 
 /// One Runge-Kutta-Gill step of (x, V) over `[t, t+h]`, with α given at the
@@ -24,7 +24,7 @@ pub(crate) fn rk_gill_step<const WIND: bool>(
     (t, x, v): (f64, f64, f64),
     h: f64,
     (sc0, a_mid, a1): (SinCos, f64, f64),
-    start: Option<&Conditions>,
+    start: Option<&StageStart>,
     gust: [f64; 2],
     hints: &mut Hints,
 ) -> Result<(f64, f64), GuidanceError> {
@@ -46,7 +46,8 @@ pub(crate) fn rk_gill_step<const WIND: bool>(
     let start = match start {
         Some(k) => k,
         None => {
-            evaluated = model.conditions_in::<WIND>(t, x, v, stage, gust, hints)?;
+            evaluated =
+                StageStart::from(&model.conditions_in::<WIND>(t, x, v, stage, gust, hints)?);
             &evaluated
         }
     };
@@ -65,7 +66,7 @@ pub(crate) fn rk_gill_step<const WIND: bool>(
         ))
     };
     let r = std::f64::consts::FRAC_1_SQRT_2;
-    let (k1x, k1v) = (h * v, h * model.v_dot_cos_in::<WIND>(start, a0.0, a0.1));
+    let (k1x, k1v) = (h * v, h * model.v_dot_start::<WIND>(start, a0.0, a0.1));
     let (k2x, k2v) = rate(t + 0.5 * h, x + 0.5 * k1x, v + 0.5 * k1v, a_mid)?;
     let (k3x, k3v) = rate(
         t + 0.5 * h,
