@@ -38,6 +38,24 @@ def test_native_and_dask_paths_agree(tmp_path):
             assert abs(x - y) <= tol * abs(x), f"case {k} {name}: {x} vs {y}"
 
 
+def stretched_mass_table(tmp_path, t_a, t_a_nominal=3.0):
+    """data/mass.csv with its times stretched to a burn of t_a seconds, as
+    the closed-loop study stretches it (dispersion::stretch_mass_table)."""
+    import rocketsim
+    k = t_a / t_a_nominal
+    out = []
+    for line in (rocketsim.ROOT / "data" / "mass.csv").read_text().splitlines():
+        if line.startswith("#") or line.startswith("t,") or not line.strip():
+            out.append(line)
+            continue
+        t, rest = line.split(",", 1)
+        t = float(t)
+        out.append(f"{t_a if t == t_a_nominal else t * k!r},{rest}")
+    mass = tmp_path / "mass.csv"
+    mass.write_text("\n".join(out) + "\n")
+    return mass
+
+
 def test_the_closed_loop_sweep_is_the_fmus_under_a_jacobi_master(tmp_path):
     """`rocket-guidance loop-sweep` runs the loop in Rust (the same library
     calls as the two FMUs); here a dispersed case of it is flown by the FMUs
@@ -58,19 +76,7 @@ def test_the_closed_loop_sweep_is_the_fmus_under_a_jacobi_master(tmp_path):
                                           "valid", "reason")]
     values = {k: float(case[k]) for k in names if k not in ("theta", "h0")}
     # The mass table stretched to the case's burn time (as the study does).
-    t_a_nominal = 3.0
-    k = values["t_a"] / t_a_nominal
-    lines = (rocketsim.ROOT / "data" / "mass.csv").read_text().splitlines()
-    stretched = []
-    for line in lines:
-        if line.startswith("#") or line.startswith("t,") or not line.strip():
-            stretched.append(line)
-            continue
-        t, rest = line.split(",", 1)
-        t = float(t)
-        stretched.append(f"{values['t_a'] if t == t_a_nominal else t * k!r},{rest}")
-    mass = tmp_path / "mass.csv"
-    mass.write_text("\n".join(stretched) + "\n")
+    mass = stretched_mass_table(tmp_path, values["t_a"])
     o = rocketsim.closed_loop_fmpy(step=0.01, measured=True, hold=True, feedback=True,
                                    plant_start={**values, "massTable": str(mass)}, guidance_start={"holdStep": 0.01})
     dev = o["deviation"]
@@ -112,19 +118,7 @@ def test_a_real_flight_case_of_the_sweep_is_the_fmus_under_a_jacobi_master(tmp_p
                           for r in rows[1:] if r.strip()]
     wind = tmp_path / "wind.csv"
     wind.write_text("\n".join(scaled) + "\n")
-    # The mass table stretched to the case's burn time.
-    k = values["t_a"] / 3.0
-    lines = (rocketsim.ROOT / "data" / "mass.csv").read_text().splitlines()
-    stretched = []
-    for line in lines:
-        if line.startswith("#") or line.startswith("t,") or not line.strip():
-            stretched.append(line)
-            continue
-        t, rest = line.split(",", 1)
-        t = float(t)
-        stretched.append(f"{values['t_a'] if t == 3.0 else t * k!r},{rest}")
-    mass = tmp_path / "mass.csv"
-    mass.write_text("\n".join(stretched) + "\n")
+    mass = stretched_mass_table(tmp_path, values["t_a"])
 
     def w_z(t):
         a, start, length = gust

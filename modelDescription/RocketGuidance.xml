@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{37b0276f-8ea2-703c-a61b-1f87b5372a9f}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{05ac8993-5938-f437-37a5-b1834d910b99}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -211,11 +211,11 @@
       <Real unit="m/s" start="900.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="w_x" valueReference="70" description="Measured wind added to windTable&apos;s, horizontal component along the downrange direction (as RocketPlant&apos;s w_x): the law flies in it from the start of each step, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="w_x" valueReference="70" description="Wind added to windTable&apos;s, horizontal component along the downrange direction (gusts, turbulence, a measured wind from another unit), held over each communication step: RocketPlant flies in it, RocketGuidance&apos;s law from the start of each step" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="w_z" valueReference="71" description="Measured wind added to windTable&apos;s, vertical component, positive upward (as RocketPlant&apos;s w_z), held over each step" causality="input" variability="continuous">
+    <ScalarVariable name="w_z" valueReference="71" description="Wind added to windTable&apos;s, vertical component (positive upward), held over each communication step, as w_x" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
@@ -295,15 +295,15 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="canardLimit" valueReference="64" description="Largest canard deflection, either side (&gt;= 0; 0 = none): where the law asks for more, beta and beta_hold are clipped, the loop&apos;s integral is held, and a warning is logged once" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="canardLimit" valueReference="64" description="Largest canard deflection, either side (&gt;= 0; 0 = none): RocketPlant clips its command there and its deflection stops there; RocketGuidance, where the law asks for more, clips beta and beta_hold there, holds the loop&apos;s integral, logs a warning once and sets saturated" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="servoFrequency" valueReference="61" description="Natural frequency of the canard servo the command goes through, as RocketPlant&apos;s (&gt;= 0; 0 = ideal): beta is then the command whose servo response is the law&apos;s deflection, beta + (2 zeta/omega) beta&apos; + beta&apos;&apos;/omega^2, and beta_hold its mean" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="servoFrequency" valueReference="61" description="Natural frequency of the canard servo, a second-order lag from the command to the deflection flown (&gt;= 0; 0 = ideal: the deflection is the command): RocketPlant flies it; RocketGuidance, told of it, sends the command whose servo response is the law&apos;s deflection, beta + (2 zeta/omega) beta&apos; + beta&apos;&apos;/omega^2, and beta_hold that command&apos;s mean" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="servoDamping" valueReference="62" description="Damping ratio zeta of the canard servo, as RocketPlant&apos;s (&gt; 0; used when servoFrequency &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="servoDamping" valueReference="62" description="Damping ratio zeta of the canard servo (&gt; 0; used when servoFrequency &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.7"/>
     </ScalarVariable>
     <!-- index 58 -->

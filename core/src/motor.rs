@@ -176,6 +176,12 @@ mod tests {
             w.len() == 1 && w[0].contains("150 kg") && w[0].contains("200 kg"),
             "{w:?}"
         );
+        // Within 1 % (199 of 200 kg): no warning.
+        let close = EngHeader {
+            propellant_mass: 199.0,
+            ..h.clone()
+        };
+        assert!(warnings(&v, &table, Some(&close)).is_empty());
         let long = parse_thrust("t,T\n0,10\n4,10\n", "m.csv").unwrap();
         let w = warnings(
             &v,

@@ -115,5 +115,8 @@ fn bad_motor_files_are_refused_with_their_line() {
     let e = Arc::unwrap_or_clone(example_model(23_000.0, 1.0))
         .with_thrust_curve(ThrustCurve::new(&long))
         .unwrap_err();
-    assert!(e.to_string().contains("[0, 9]"), "{e}");
+    assert!(
+        e.to_string().contains("[0, 9]") && e.to_string().contains("long.csv"),
+        "{e}"
+    );
 }

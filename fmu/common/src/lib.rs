@@ -7,6 +7,7 @@
 #![forbid(unsafe_code)]
 
 mod error;
+pub mod shared;
 
 pub use error::RocketError;
 

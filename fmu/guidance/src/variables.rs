@@ -8,7 +8,7 @@ use crate::{LineFeedbackMode, RocketGuidance, StateSource};
 use fmi_unit::description::{Enumeration, GuidCache, Kind, ModelInfo, Variable};
 use rocket_fmu_common::{
     ATMOSPHERE_ENUM, UNITS, concat, input, of_unit, output, param, parameter_count, parameters,
-    real,
+    real, shared,
 };
 use rocket_guidance::params::{Scope, SiUnit};
 
@@ -53,23 +53,9 @@ fmi_unit::declare! {
         |g| g.settings.v_in,
     )
     .set_real(|g, v| g.settings.v_in = v);
-    W_X = 70 => Declared::real(
-        input(
-            "w_x",
-            real(Some(0.0), "m/s"),
-            "Measured wind added to windTable's, horizontal component along the downrange direction (as RocketPlant's w_x): the law flies in it from the start of each step, held over the step",
-        ),
-        |g| g.settings.wind_in[0],
-    )
+    W_X = 70 => Declared::real(shared::W_X, |g| g.settings.wind_in[0])
     .set_real(|g, v| g.settings.wind_in[0] = v);
-    W_Z = 71 => Declared::real(
-        input(
-            "w_z",
-            real(Some(0.0), "m/s"),
-            "Measured wind added to windTable's, vertical component, positive upward (as RocketPlant's w_z), held over each step",
-        ),
-        |g| g.settings.wind_in[1],
-    )
+    W_Z = 71 => Declared::real(shared::W_Z, |g| g.settings.wind_in[1])
     .set_real(|g, v| g.settings.wind_in[1] = v);
     LINE_FEEDBACK = 103 => Declared::integer(
         param(
@@ -245,36 +231,11 @@ fmi_unit::declare! {
         RocketGuidance::beta_hold,
     )
     .rates(RocketGuidance::hold_rates);
-    CANARD_LIMIT = 64 => Declared::real(
-        param(
-            "canardLimit",
-            of_unit(Some(0.0), SiUnit::Rad),
-            "Largest canard deflection, either side (>= 0; 0 = none): where the law asks for more, beta and beta_hold are clipped, the loop's integral is held, and a warning is logged once",
-        ),
-        |g| g.settings.canard_limit,
-    )
+    CANARD_LIMIT = 64 => Declared::real(shared::CANARD_LIMIT, |g| g.settings.canard_limit)
     .set_real(|g, v| g.settings.canard_limit = v);
-    SERVO_FREQUENCY = 61 => Declared::real(
-        param(
-            "servoFrequency",
-            of_unit(Some(0.0), SiUnit::Hz),
-            "Natural frequency of the canard servo the command goes through, as RocketPlant's (>= 0; 0 = ideal): beta is then the command whose servo response is the law's deflection, beta + (2 zeta/omega) beta' + beta''/omega^2, and beta_hold its mean",
-        ),
-        |g| g.settings.servo[0],
-    )
+    SERVO_FREQUENCY = 61 => Declared::real(shared::SERVO_FREQUENCY, |g| g.settings.servo[0])
     .set_real(|g, v| g.settings.servo[0] = v);
-    SERVO_DAMPING = 62 => Declared::real(
-        param(
-            "servoDamping",
-            Kind::Real {
-                start: Some(0.7),
-                unit: None,
-                display_unit: None,
-            },
-            "Damping ratio zeta of the canard servo, as RocketPlant's (> 0; used when servoFrequency > 0)",
-        ),
-        |g| g.settings.servo[1],
-    )
+    SERVO_DAMPING = 62 => Declared::real(shared::SERVO_DAMPING, |g| g.settings.servo[1])
     .set_real(|g, v| g.settings.servo[1] = v);
     HOLD_STEP = 19 => Declared::real(
         param(

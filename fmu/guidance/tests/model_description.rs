@@ -2,6 +2,7 @@
 //! table generates (regenerate with `cargo xtask model-description`).
 
 use rocket_guidance_fmu::INFO;
+use fmi_unit::description::Variable;
 
 #[test]
 fn committed_model_description_is_up_to_date() {
@@ -470,5 +471,28 @@ fn every_variable_name_follows_the_one_naming_rule() {
         "line-feedback",
     ] {
         assert!(!follows_the_naming_rule(bad, &outputs), "{bad}");
+    }
+}
+
+/// The variables both units carry with one meaning are one declaration
+/// (`rocket_fmu_common::shared`): the same variable, at the same value
+/// reference, in both descriptions.
+#[test]
+fn the_shared_variables_are_the_same_in_both_units() {
+    use rocket_fmu_common::shared;
+    for v in [
+        shared::SERVO_FREQUENCY,
+        shared::SERVO_DAMPING,
+        shared::CANARD_LIMIT,
+        shared::W_X,
+        shared::W_Z,
+    ] {
+        let find = |info: &fmi_unit::description::ModelInfo| {
+            info.variables.iter().find(|x| x.name == v.name).copied()
+        };
+        let (g, p) = (find(&INFO), find(&rocket_plant_fmu::INFO));
+        let (g, p) = (g.expect(v.name), p.expect(v.name));
+        assert_eq!(g, p, "{}", v.name);
+        assert_eq!(Variable { vr: g.vr, ..v }, g, "{}", v.name);
     }
 }

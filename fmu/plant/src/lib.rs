@@ -46,7 +46,7 @@ use fmi_unit::description::{Enumeration, GuidCache, Kind, ModelInfo, Variable};
 use fmi_unit::{Log, Model, Status, StepOutcome};
 use rocket_fmu_common::{
     ATMOSPHERE_ENUM, Rocket, RocketError, SavedTables, Tables, UNITS, concat, decode, encode,
-    input, of_unit, output, param, parameter_count, parameters, real,
+    input, of_unit, output, param, parameter_count, parameters, real, shared,
 };
 use rocket_guidance::guidance::Guidance;
 use rocket_guidance::params::{Scope, SiUnit};
@@ -88,27 +88,9 @@ fmi_unit::declare! {
         |p| p.settings.thrust_scale,
     )
     .set_real(|p, v| p.settings.thrust_scale = v);
-    SERVO_FREQUENCY = 61 => Declared::real(
-        param(
-            "servoFrequency",
-            of_unit(Some(0.0), SiUnit::Hz),
-            "Natural frequency of the canard servo, a second-order lag from the command beta to the deflection flown (>= 0; 0 = ideal: the deflection is the command)",
-        ),
-        |p| p.settings.departures.servo.frequency,
-    )
+    SERVO_FREQUENCY = 61 => Declared::real(shared::SERVO_FREQUENCY, |p| p.settings.departures.servo.frequency)
     .set_real(|p, v| p.settings.departures.servo.frequency = v);
-    SERVO_DAMPING = 62 => Declared::real(
-        param(
-            "servoDamping",
-            Kind::Real {
-                start: Some(0.7),
-                unit: None,
-                display_unit: None,
-            },
-            "Damping ratio of the canard servo (> 0)",
-        ),
-        |p| p.settings.departures.servo.damping,
-    )
+    SERVO_DAMPING = 62 => Declared::real(shared::SERVO_DAMPING, |p| p.settings.departures.servo.damping)
     .set_real(|p, v| p.settings.departures.servo.damping = v);
     SERVO_RATE_LIMIT = 63 => Declared::real(
         param(
@@ -119,14 +101,7 @@ fmi_unit::declare! {
         |p| p.settings.departures.servo.rate_limit,
     )
     .set_real(|p, v| p.settings.departures.servo.rate_limit = v);
-    CANARD_LIMIT = 64 => Declared::real(
-        param(
-            "canardLimit",
-            of_unit(Some(0.0), SiUnit::Rad),
-            "Largest canard deflection, either side (>= 0; 0 = none): the command is clipped there and the deflection stops there",
-        ),
-        |p| p.settings.departures.servo.limit,
-    )
+    CANARD_LIMIT = 64 => Declared::real(shared::CANARD_LIMIT, |p| p.settings.departures.servo.limit)
     .set_real(|p, v| p.settings.departures.servo.limit = v);
     GAMMA_ERROR0 = 65 => Declared::real(
         param(
@@ -173,23 +148,9 @@ fmi_unit::declare! {
         |p| p.settings.departures.nozzle_arm,
     )
     .set_real(|p, v| p.settings.departures.nozzle_arm = v);
-    W_X = 70 => Declared::real(
-        input(
-            "w_x",
-            real(Some(0.0), "m/s"),
-            "Wind added to windTable's, horizontal component along the downrange direction (gusts, turbulence from another unit): held over each communication step",
-        ),
-        |p| p.settings.gust[0],
-    )
+    W_X = 70 => Declared::real(shared::W_X, |p| p.settings.gust[0])
     .set_real(|p, v| p.settings.gust[0] = v);
-    W_Z = 71 => Declared::real(
-        input(
-            "w_z",
-            real(Some(0.0), "m/s"),
-            "Wind added to windTable's, vertical component (positive upward): held over each communication step",
-        ),
-        |p| p.settings.gust[1],
-    )
+    W_Z = 71 => Declared::real(shared::W_Z, |p| p.settings.gust[1])
     .set_real(|p, v| p.settings.gust[1] = v);
     BETA = 20 => Declared::real(
         input(
