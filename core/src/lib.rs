@@ -15,15 +15,20 @@
 //! * [`params`]: the parameter registry (every parameter once: name, unit,
 //!   range, default, description) and [`params::Parameters`].
 //! * [`atmosphere`]: density and sound speed, the paper's law or the 1976 standard.
-//! * [`tables`]: CSV loading and validation of the aerodynamic and mass tables.
+//! * [`tables`]: loading and validation of the tables (aerodynamic, mass,
+//!   path, wind, thrust curve; CSV, and RASP `.eng` motor files).
 //! * [`spline`]: not-a-knot cubic splines.
 //! * [`aero`], [`vehicle`]: coefficients over Mach; mass, thrust, J, ξ over time.
+//! * [`motor`]: a motor's thrust curve, the impulse and the mass it burns.
 //! * [`path`]: the commanded path: the straight line, or a curve θ(s) from a table.
-//! * [`model`]: the look-ups of one instant, and the paper's example.
-//! * [`guidance`]: the paper's solver, the step halving and the naive method.
+//! * [`wind`]: the wind over altitude, the air-relative velocity, the air path's rates.
+//! * [`model`]: the look-ups of one instant (in a wind, the air's), and the paper's example.
+//! * [`guidance`]: the paper's solver (in still air or a known wind), the step
+//!   halving and the naive method.
 //! * `grid` (internal): the step grid, landing on the breakpoints (the
 //!   solver's and the forward model's).
-//! * [`plant`]: the rocket flown forward in time from the force and moment balance.
+//! * [`plant`]: the rocket flown forward in time from the force and moment
+//!   balance, the real one too (wind, servo, launch errors, misaligned thrust).
 //!
 //! ```
 //! use rocket_guidance::{guidance::{Guidance, SolverOptions}, model::FlightModel};

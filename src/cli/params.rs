@@ -1,7 +1,7 @@
 //! The registry's parameters as command-line flags: one flag per Real
 //! parameter (`--thrust`, `--theta-deg`, …, named by the registry), the
-//! atmosphere and the three tables (`--aero`, `--mass`, `--path`). Every numeric flag takes negative values the
-//! usual way (`--theta-deg -30`). A flag not given leaves the registry's
+//! atmosphere and the five tables (`--aero`, `--mass`, `--path`, `--wind`,
+//! `--thrust-table`). Every numeric flag takes negative values the usual way (`--theta-deg -30`). A flag not given leaves the registry's
 //! default, bit for bit.
 
 use clap::{Arg, ArgMatches, Command, FromArgMatches, value_parser};

@@ -11,7 +11,7 @@
 //!
 //! * [`REAL`]: the Real parameters ([`Param`]), in the order of their ids.
 //! * [`ATMOSPHERE`]: the atmosphere model, an enumeration ([`Atmosphere::ALL`]).
-//! * [`TABLES`]: the two table files ([`TableParam`]).
+//! * [`TABLES`]: the five table files ([`TableParam`]).
 //!
 //! SI units inside; angles in rad ([`SiUnit::Rad`], displayed in degrees). The
 //! defaults are the paper's example (section 6) with T0 = 23 000 N on the

@@ -489,8 +489,9 @@ impl Rocket {
         Ok((aero, mass))
     }
 
-    /// Loads the four tables (the path and the wind only if one is given:
-    /// empty is the straight line, still air).
+    /// Loads the five tables (the path, the wind and the thrust curve only
+    /// if one is given: empty is the straight line, still air, the law of
+    /// T0, t_a and t_tr).
     pub fn load(&self, resources: Option<&Path>) -> Result<Tables, RocketError> {
         let (aero, mass) = self.load_tables(resources)?;
         let p = &params::PATH_TABLE;

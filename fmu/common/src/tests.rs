@@ -77,7 +77,7 @@ fn the_variables_are_the_registry() {
             }
         }
     }
-    // The Real parameters in scope, the atmosphere and the three tables.
+    // The Real parameters in scope, the atmosphere and the tables.
     assert_eq!(G.len(), REAL.len() + 1 + TABLES.len());
     let both = REAL.iter().filter(|p| p.scope == Scope::Both).count();
     assert_eq!(B.len(), both + 1 + TABLES.len());

@@ -1,8 +1,8 @@
 //! The committed modelDescription/RocketGuidance.xml is the one the variable
 //! table generates (regenerate with `cargo xtask model-description`).
 
-use rocket_guidance_fmu::INFO;
 use fmi_unit::description::Variable;
+use rocket_guidance_fmu::INFO;
 
 #[test]
 fn committed_model_description_is_up_to_date() {
