@@ -141,3 +141,53 @@ def test_a_motor_curve_in_both_units_is_flown_open_loop(version):
     print(f"FMI {version}: the motor in both {worst:.2e} m, in the plant only {off:.2f} m")
     assert worst <= 0.005
     assert off > 1.0
+
+
+def stop_flight(told, version, stop=0.0405, seconds=6.0):
+    """The closed loop (loop on, measured state, beta_hold, 10 ms, 23 kN)
+    with both units' canards stopping at `stop` (the law passes it for the
+    first half second); RocketGuidance told of the stop or not. The
+    deviation, the times, and the last time `saturated` was true."""
+    path = (rocketsim.GUIDANCE, rocketsim.PLANT) if version == 2 else (rocketsim.GUIDANCE3, rocketsim.PLANT3)
+    g = rocketsim.Unit(path[0], "g", {"stateSource": 2, "lineFeedback": 2, **({"canardLimit": stop} if told else {})})
+    p = rocketsim.Unit(path[1], "p", {"canardLimit": stop})
+    g.initialize(seconds)
+    p.initialize(seconds)
+    vr = g.vr["saturated"]
+    t_dev, last_saturated = [], 0.0
+    for k in range(int(round(seconds / H))):
+        t = k * H
+        x, v, dev, gamma = p.get("x", "V", "deviation", "gamma")
+        t_dev.append((t, dev))
+        for name, value in (("x_in", x), ("V_in", v), ("deviation_in", dev), ("gamma_in", gamma)):
+            g.set(name, value)
+        if g.fmu.getBoolean([vr])[0]:
+            last_saturated = t
+        p.set("beta", g.get("beta_hold")[0])
+        g.step(t, H)
+        p.step(t, H)
+    g.close()
+    p.close()
+    return np.array(t_dev), last_saturated
+
+
+@pytest.mark.parametrize("version", (2, 3))
+def test_the_loop_recovers_from_the_canards_stop_without_windup(version):
+    """canardLimit below what the law needs for its first half second, in
+    both units: told of it (saturated says when), the loop recovers the line
+    within 2 s of the stop's end (measured 4.4 mm, from a 27 mm peak), and
+    overshoots less than the same loop not told (its integral winds up
+    through the stop: measured 7.9 mm against 10.3 mm)."""
+    told, end = stop_flight(True, version)
+    blind, _ = stop_flight(False, version)
+    assert 0.3 <= end <= 0.7, end
+    peak = told[np.argmax(np.abs(told[:, 1]))]
+    sign = np.sign(peak[1])
+    late = told[told[:, 0] >= end + 2.0, 1]
+    over_told = np.max(-sign * told[told[:, 0] >= end, 1])
+    over_blind = np.max(-sign * blind[blind[:, 0] >= end, 1])
+    print(f"FMI {version}: saturated until {end:.2f} s, peak {abs(peak[1]):.3e} m, 2 s after "
+          f"{np.max(np.abs(late)):.2e} m, overshoot told {over_told:.2e} m, not told {over_blind:.2e} m")
+    assert abs(peak[1]) > 0.01
+    assert np.max(np.abs(late)) <= 0.2 * abs(peak[1])
+    assert over_told <= 0.8 * over_blind
