@@ -179,6 +179,16 @@ mod tests {
         assert!(!w.is_still() && w.source() == "wind.csv");
         assert!(WindProfile::still().is_still());
         assert_eq!(WindProfile::still().at(1234.0), [0.0, 0.0]);
+        // Its rates in h: the linear data's slopes, none beyond the ends.
+        let [v, d1, d2] = w.derivatives(1500.0);
+        assert!((v[0] - 15.0).abs() < 1e-12 && (v[1] - 1.5).abs() < 1e-12);
+        assert!(
+            (d1[0] - 0.01).abs() < 1e-15 && (d1[1] - 0.001).abs() < 1e-15,
+            "{d1:?}"
+        );
+        assert!(d2[0].abs() < 1e-15 && d2[1].abs() < 1e-15, "{d2:?}");
+        assert_eq!(w.derivatives(9000.0), [[30.0, 3.0], [0.0; 2], [0.0; 2]]);
+        assert_eq!(WindProfile::still().derivatives(10.0), [[0.0; 2]; 3]);
     }
 
     #[test]
