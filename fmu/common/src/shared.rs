@@ -25,6 +25,13 @@ pub const SERVO_DAMPING: Variable = param(
     "Damping ratio zeta of the canard servo (> 0; used when servoFrequency > 0)",
 );
 
+/// `servoRateLimit` (63).
+pub const SERVO_RATE_LIMIT: Variable = param(
+    "servoRateLimit",
+    of_unit(Some(0.0), SiUnit::RadPerS),
+    "Largest deflection rate of the canard servo (>= 0; 0 = none): RocketPlant's servo moves no faster (with servoFrequency > 0); RocketGuidance warns, once per episode, where the law's beta changes faster (the servo cannot follow; the command is not changed)",
+);
+
 /// `canardLimit` (64).
 pub const CANARD_LIMIT: Variable = param(
     "canardLimit",

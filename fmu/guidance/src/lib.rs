@@ -84,8 +84,9 @@ struct Settings {
     /// `canardLimit`, rad (0: none).
     canard_limit: f64,
     /// `servoFrequency` (Hz, 0: ideal) and `servoDamping`: the servo the
-    /// command is fed forward through.
-    servo: [f64; 2],
+    /// command is fed forward through; `servoRateLimit` (rad/s, 0: none):
+    /// the rate it cannot pass.
+    servo: [f64; 3],
     x_in: f64,
     v_in: f64,
     feedback: Feedback,
@@ -133,6 +134,7 @@ struct SavedRun {
     /// computes its look-ahead again: the same numbers).
     asked: bool,
     saturated: bool,
+    too_fast: bool,
     /// The measured wind the solver flies in (the last step's inputs).
     gust: [f64; 2],
 }
@@ -235,8 +237,10 @@ impl RocketGuidance {
             look_aheads: Cell::new(0),
             passes: Cell::new(0),
             limit: self.settings.canard_limit,
+            rate_limit: self.settings.servo[2],
             feed: self.feed_forward()?,
             saturated: false,
+            too_fast: false,
         })
     }
 
@@ -264,7 +268,7 @@ impl RocketGuidance {
     /// The servo's feed-forward, if servoFrequency > 0; refused with the
     /// variable's name unless valid.
     fn feed_forward(&self) -> Result<Option<FeedForward>, RocketError> {
-        let [frequency, damping] = self.settings.servo;
+        let [frequency, damping, _] = self.settings.servo;
         Ok(FeedForward::new(frequency, damping)?)
     }
 
@@ -291,7 +295,7 @@ impl Model for RocketGuidance {
                 state_source: StateSource::Internal,
                 hold_step: 0.0,
                 canard_limit: 0.0,
-                servo: [0.0, 0.7],
+                servo: [0.0, 0.7, 0.0],
                 x_in: p.launch.x0,
                 v_in: p.launch.v0,
                 feedback: Feedback {
@@ -384,6 +388,15 @@ impl Model for RocketGuidance {
                 name: "canardLimit",
                 value: ParameterValue::Real(limit),
                 expected: "a finite deflection >= 0 rad (0: none)".into(),
+            }
+            .into());
+        }
+        let rate = self.settings.servo[2];
+        if !(rate.is_finite() && rate >= 0.0) {
+            return Err(InvalidParameter {
+                name: "servoRateLimit",
+                value: ParameterValue::Real(rate),
+                expected: "a finite rate >= 0 rad/s (0: none)".into(),
             }
             .into());
         }
@@ -554,6 +567,7 @@ impl Model for RocketGuidance {
                 look_aheads: r.look_aheads.get(),
                 passes: r.passes.get(),
                 saturated: r.saturated,
+                too_fast: r.too_fast,
             }
         }))
     }
@@ -580,6 +594,7 @@ impl Model for RocketGuidance {
         run.look_aheads.set(c.look_aheads);
         run.passes.set(c.passes);
         run.saturated = c.saturated;
+        run.too_fast = c.too_fast;
     }
 
     fn to_bytes(&self) -> Vec<u8> {
@@ -595,6 +610,7 @@ impl Model for RocketGuidance {
                 next_h: r.next_h,
                 asked: r.ahead.get().is_some(),
                 saturated: r.saturated,
+                too_fast: r.too_fast,
                 gust: r.solver.gust(),
             }),
         };
@@ -632,10 +648,12 @@ impl Model for RocketGuidance {
                 look_aheads: Cell::new(0),
                 passes: Cell::new(0),
                 limit: m.settings.canard_limit,
+                rate_limit: m.settings.servo[2],
                 feed: m
                     .feed_forward()
                     .map_err(|e| RocketError::SavedParameters(Box::new(e)))?,
                 saturated: r.saturated,
+                too_fast: r.too_fast,
             };
             if r.asked {
                 run.ahead();

@@ -53,6 +53,11 @@ pub(crate) struct Run {
     /// Whether the law's command is beyond the limit at the current point
     /// (an episode's warning is logged once, where it starts).
     pub(crate) saturated: bool,
+    /// servoRateLimit, rad/s (0: none): where the law's β̇ passes it, the
+    /// servo cannot follow (a warning, once per episode).
+    pub(crate) rate_limit: f64,
+    /// Whether the law's β̇ at the current point is beyond `rate_limit`.
+    pub(crate) too_fast: bool,
 }
 
 impl Clone for Run {
@@ -74,6 +79,8 @@ impl Clone for Run {
             limit: self.limit,
             feed: self.feed,
             saturated: self.saturated,
+            rate_limit: self.rate_limit,
+            too_fast: self.too_fast,
         }
     }
 }
@@ -97,6 +104,7 @@ pub(crate) struct RunCheckpoint {
     pub(crate) look_aheads: u64,
     pub(crate) passes: u64,
     pub(crate) saturated: bool,
+    pub(crate) too_fast: bool,
 }
 
 /// `beta_hold` at the current point, from the solver's look-ahead.
@@ -198,6 +206,31 @@ pub(super) fn report_saturation(run: &mut Run, log: &impl Log) {
         saturation_warning(run, log);
     }
     run.saturated = beyond;
+    if run.rate_limit > 0.0 {
+        let rate = run.solver.output_rates().beta[0];
+        let fast = rate.abs() > run.rate_limit;
+        if fast && !run.too_fast {
+            rate_warning(run, rate, log);
+        }
+        run.too_fast = fast;
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn rate_warning(run: &Run, rate: f64, log: &impl Log) {
+    if log.enabled("logStatusWarning") {
+        let s = run.solver.current();
+        log.log(
+            Status::Warning,
+            "logStatusWarning",
+            &format!(
+                "at t = {} s the law's beta changes at {rate} rad/s, faster than servoRateLimit = {} rad/s: the servo cannot follow the command until the rate is back inside",
+                s.t + run.start_time,
+                run.rate_limit
+            ),
+        );
+    }
 }
 
 #[cold]

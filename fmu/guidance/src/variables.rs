@@ -15,7 +15,7 @@ use rocket_guidance::params::{Scope, SiUnit};
 fmi_unit::declare! {
     RocketGuidance, reexport rocket_fmu_common::vr;
     // Value references: unique across all types, as FMI 3.0 asks (Real
-    // 19-54, 61-62, 64 and 70-71 (as RocketPlant's) beside the registry's 1-47; Integer and
+    // 19-54, 61-64 and 70-71 (as RocketPlant's) beside the registry's 1-47; Integer and
     // Enumeration 100 + n, the registry's atmosphere is 101; Boolean 150;
     // the registry's Strings 201-204).
     STATE_SOURCE = 102 => Declared::integer(
@@ -237,6 +237,8 @@ fmi_unit::declare! {
     .set_real(|g, v| g.settings.servo[0] = v);
     SERVO_DAMPING = 62 => Declared::real(shared::SERVO_DAMPING, |g| g.settings.servo[1])
     .set_real(|g, v| g.settings.servo[1] = v);
+    SERVO_RATE_LIMIT = 63 => Declared::real(shared::SERVO_RATE_LIMIT, |g| g.settings.servo[2])
+    .set_real(|g, v| g.settings.servo[2] = v);
     HOLD_STEP = 19 => Declared::real(
         param(
             "holdStep",
@@ -402,7 +404,8 @@ velocity, alpha is the incidence to the air and mach the airspeed's; the same so
 the paper's law to the bit.</li>
 <li>Servo: with <code>servoFrequency</code> f &gt; 0 and <code>servoDamping</code> zeta (RocketPlant's servo, omega = 2 pi f), beta is the command
 whose response through that servo is the law's deflection, beta_law + (2 zeta/omega) beta_law' + beta_law''/omega^2 (the rates from the
-output derivatives), and beta_hold that command's mean over the hold step (its impulse exact from beta_law and beta_law' at the step's ends).</li>
+output derivatives), and beta_hold that command's mean over the hold step (its impulse exact from beta_law and beta_law' at the step's ends).
+With <code>servoRateLimit</code>, a warning once per episode where beta_law changes faster than the servo can (the command is not changed).</li>
 <li>A curvature the rocket cannot fly makes alpha leave |alpha| &lt; 0.2 rad: a discard, as below.</li>
 <li>Moments about the fixed body point F; xi (mass table) is the distance from F to the centre of mass, positive when F lies aft of it.</li>
 <li>stateSource = measured: at the start of each step the solver's x and V are replaced by x_in and V_in; the alpha history is the solver's own.</li>

@@ -279,6 +279,7 @@ fn published_value_references_are_kept() {
         ("canardLimit", 64),
         ("servoFrequency", 61),
         ("servoDamping", 62),
+        ("servoRateLimit", 63),
         ("windTable", 204),
         ("thrustTable", 205),
         ("w_x", 70),
@@ -483,6 +484,7 @@ fn the_shared_variables_are_the_same_in_both_units() {
     for v in [
         shared::SERVO_FREQUENCY,
         shared::SERVO_DAMPING,
+        shared::SERVO_RATE_LIMIT,
         shared::CANARD_LIMIT,
         shared::W_X,
         shared::W_Z,

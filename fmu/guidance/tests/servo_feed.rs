@@ -127,6 +127,7 @@ fn frequency_zero_is_the_ideal_servo_and_bad_values_are_refused() {
         (vr::SERVO_FREQUENCY, -1.0, "servoFrequency"),
         (vr::SERVO_FREQUENCY, f64::NAN, "servoFrequency"),
         (vr::SERVO_DAMPING, 0.0, "servoDamping"),
+        (vr::SERVO_RATE_LIMIT, -1.0, "servoRateLimit"),
     ] {
         let mut g = RocketGuidance::new();
         g.set_real(r, bad);
@@ -135,4 +136,56 @@ fn frequency_zero_is_the_ideal_servo_and_bad_values_are_refused() {
             .unwrap_err();
         assert!(e.to_string().contains(name), "{e}");
     }
+}
+
+/// Collects the warnings.
+#[derive(Default)]
+struct Warnings(std::cell::RefCell<Vec<String>>);
+
+impl Log for Warnings {
+    fn enabled(&self, category: &str) -> bool {
+        category == "logStatusWarning"
+    }
+    fn log(&self, status: Status, _: &str, message: &str) {
+        if status == Status::Warning {
+            self.0.borrow_mut().push(message.to_string());
+        }
+    }
+}
+
+/// servoRateLimit: where the law's β̇ passes it, one warning per episode
+/// (at 0.001 rad/s, 23 kN: from the first step, and ten episodes in all
+/// over 5 s, most while the tail-off's pitch oscillation swings β̇ through
+/// the limit: never one a step); none above the law's rates; the command
+/// is not changed.
+#[test]
+fn a_rate_the_servo_cannot_follow_is_a_warning_once_per_episode() {
+    let fly = |rate: f64| {
+        let log = Warnings::default();
+        let mut g = RocketGuidance::new();
+        g.set_real(vr::SERVO_RATE_LIMIT, rate);
+        g.exit_initialization(0.0, Some(&resources()), &log)
+            .unwrap();
+        let mut beta = Vec::new();
+        for k in 0..500 {
+            beta.push(g.get_real(vr::BETA));
+            assert_eq!(g.do_step(k as f64 * H, H, &log), StepOutcome::Done);
+        }
+        (log.0.take(), beta)
+    };
+    let (slow, b_slow) = fly(0.001);
+    let (fast, b_fast) = fly(100.0);
+    let (_, b_none) = fly(0.0);
+    assert!(
+        !slow.is_empty() && slow[0].contains("servoRateLimit"),
+        "{slow:?}"
+    );
+    assert!(slow[0].starts_with("at t = 0.01 s"), "{slow:?}");
+    assert!(
+        (2..=20).contains(&slow.len()),
+        "one warning per episode: {slow:?}"
+    );
+    assert!(fast.is_empty(), "{fast:?}");
+    assert_eq!(b_slow, b_none);
+    assert_eq!(b_fast, b_none);
 }

@@ -92,14 +92,7 @@ fmi_unit::declare! {
     .set_real(|p, v| p.settings.departures.servo.frequency = v);
     SERVO_DAMPING = 62 => Declared::real(shared::SERVO_DAMPING, |p| p.settings.departures.servo.damping)
     .set_real(|p, v| p.settings.departures.servo.damping = v);
-    SERVO_RATE_LIMIT = 63 => Declared::real(
-        param(
-            "servoRateLimit",
-            of_unit(Some(0.0), SiUnit::RadPerS),
-            "Largest deflection rate of the canard servo (>= 0; 0 = none; needs servoFrequency > 0)",
-        ),
-        |p| p.settings.departures.servo.rate_limit,
-    )
+    SERVO_RATE_LIMIT = 63 => Declared::real(shared::SERVO_RATE_LIMIT, |p| p.settings.departures.servo.rate_limit)
     .set_real(|p, v| p.settings.departures.servo.rate_limit = v);
     CANARD_LIMIT = 64 => Declared::real(shared::CANARD_LIMIT, |p| p.settings.departures.servo.limit)
     .set_real(|p, v| p.settings.departures.servo.limit = v);
