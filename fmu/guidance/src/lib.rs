@@ -256,6 +256,8 @@ impl RocketGuidance {
     }
 
     /// `beta`'s derivatives: the law's, or zero while clipped.
+    /// **Approximation** with a servo fed forward: the law's β's, not the
+    /// command's (which would need β⃛ and β⁗).
     fn beta_rates(&self) -> Option<[f64; 2]> {
         let run = self.run.as_ref()?;
         Some(if run.beyond_limit() {
