@@ -121,3 +121,23 @@ fn a_measured_wind_is_a_constant_profile() {
     assert!(gust.set_gust([f64::NAN, 0.0]).is_err());
     assert_eq!(gust.gust(), w, "a refused wind changes nothing");
 }
+
+/// The naive formulation has no wind's terms: it refuses a model with a
+/// wind profile, by the table's name, rather than fly it as still air.
+#[test]
+fn the_naive_method_refuses_a_wind() {
+    let model = in_wind(23_000.0, shear());
+    let tr = rocket_guidance::guidance::naive::run(&model, &SolverOptions::default(), 1.0);
+    let e = tr.error.expect("refused");
+    assert!(
+        e.to_string().contains("windTable") && e.to_string().contains("shear.csv"),
+        "{e}"
+    );
+    assert!(tr.samples.is_empty());
+    let still = example_model(23_000.0, 1.0);
+    assert!(
+        rocket_guidance::guidance::naive::run(&still, &SolverOptions::default(), 1.0)
+            .error
+            .is_none()
+    );
+}
