@@ -669,5 +669,7 @@ impl Model for RocketGuidance {
 #[cfg(test)]
 mod tests;
 
+#[cfg(feature = "exports")]
 fmi_export::export_fmi2!(crate::RocketGuidance);
+#[cfg(feature = "exports")]
 fmi_export::export_fmi3!(crate::RocketGuidance);

@@ -633,5 +633,7 @@ impl Model for RocketPlant {
     }
 }
 
+#[cfg(feature = "exports")]
 fmi_export::export_fmi2!(crate::RocketPlant);
+#[cfg(feature = "exports")]
 fmi_export::export_fmi3!(crate::RocketPlant);

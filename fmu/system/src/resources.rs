@@ -1,0 +1,46 @@
+//! The bundled tables as a folder, for the units' relative table names
+//! (their defaults, `aero.csv` and `mass.csv`, name files of the FMUs'
+//! `resources/`).
+
+use std::io;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+/// A folder holding the bundled tables (the files the FMUs carry in
+/// `resources/`), written once per process under the system's temporary
+/// folder: `rocket-guidance-VERSION-tables-UID` by the tables' content,
+/// each file written to a temporary name and renamed, so that concurrent
+/// processes share it safely. A file that is there with other content is
+/// written again.
+pub fn bundled_resources() -> io::Result<PathBuf> {
+    static DIR: OnceLock<Result<PathBuf, String>> = OnceLock::new();
+    DIR.get_or_init(|| write().map_err(|e| e.to_string()))
+        .clone()
+        .map_err(io::Error::other)
+}
+
+fn write() -> io::Result<PathBuf> {
+    let tables = rocket_plant_fmu::bundled_tables();
+    // FNV-1a of the contents: another version's tables get another folder.
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for (name, text) in &tables {
+        for b in name.bytes().chain(text.bytes()) {
+            hash = (hash ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    let dir = std::env::temp_dir().join(format!(
+        "rocket-guidance-{}-tables-{hash:016x}",
+        env!("CARGO_PKG_VERSION")
+    ));
+    std::fs::create_dir_all(&dir)?;
+    for (name, text) in tables {
+        let file = dir.join(name);
+        if std::fs::read_to_string(&file).is_ok_and(|t| t == text) {
+            continue;
+        }
+        let part = dir.join(format!(".{name}.{}", std::process::id()));
+        std::fs::write(&part, text)?;
+        std::fs::rename(&part, &file)?;
+    }
+    Ok(dir)
+}
