@@ -5,11 +5,15 @@ path (A. Codoban's method), from Python.
     r = rg.simulate(T0=50000.0)              # the paper's example at 50 kN
     r["beta"]                                 # the command, rad, at r["t"]
     rg.fmu_path("RocketGuidance")             # the FMI 2.0 unit, for fmpy
+    s = rg.closed_loop(H=0.01, plant=dict(servoFrequency=15.0))
+    s["deviation"]                            # the plant off the line, m
 
 * ``simulate(**parameters)``: one run, as ``rocket-guidance simulate``.
+* ``closed_loop(H, ..., plant=dict(...), **guidance)``: RocketGuidance
+  flying RocketPlant (the two units' models under a fixed-step master).
 * ``sample(n, spec)`` and ``run_cases(samples, spec)``: a dispersion study's
   cases, as ``rocket-guidance sweep``, with the interpreter released.
-* ``fmu_path(name)``: the FMUs shipped in the package.
+* ``fmu_path(name, fmi_version)``: the FMUs shipped in the package.
 
 Units are SI and angles radians, as in the FMUs; the parameter names are the
 FMU variables'. Errors are the exceptions of ``rocket_guidance.errors``.
@@ -23,14 +27,24 @@ import numpy as np
 from . import _native
 from .errors import Error, ParameterError, SolverError, SpecError, TableError
 
-__all__ = ["simulate", "sample", "run_cases", "fmu_path", "PARAMETERS", "COLUMNS",
+__all__ = ["simulate", "closed_loop", "sample", "run_cases", "fmu_path", "PARAMETERS", "COLUMNS", "LOOP_COLUMNS",
            "Error", "ParameterError", "TableError", "SpecError", "SolverError"]
 __version__ = _native.__version__
 
 #: The registry's parameters: a dict each (name, kind, unit, default, description, ...).
 PARAMETERS = tuple(_native.registry())
 _REAL = {p["name"]: p for p in PARAMETERS if p["kind"] == "real"}
+_TABLES = [p["name"] for p in PARAMETERS if p["kind"] == "table"]
 _UNITS = ["RocketGuidance", "RocketPlant"]
+#: The keywords of 0.1.0 that are now named as the FMU variables.
+_RENAMED = {"aero": "aeroTable", "mass": "massTable", "path": "pathTable", "wind": "windTable",
+            "thrust_table": "thrustTable"}
+
+
+def _refuse_renamed(call, names):
+    for old in names:
+        if old in _RENAMED:
+            raise ParameterError(old, f"{call}: '{old}' is now '{_RENAMED[old]}' (the FMU variable's name)")
 
 
 def _columns(names, data, n):
@@ -45,14 +59,14 @@ def _path(p):
     return None if p is None else os.fspath(p)
 
 
-def simulate(*, t_final=25.0, atmosphere="paper", aero=None, mass=None, path=None, wind=None, thrust_table=None,
-             **parameters):
+def simulate(*, t_final=25.0, atmosphere="paper", **parameters):
+    _refuse_renamed("simulate", parameters)
+    files = {name: _path(parameters.pop(name)) for name in _TABLES if name in parameters}
     reals = []
     for name, value in parameters.items():
         if name not in _REAL:
-            known = ", ".join(_REAL)
-            raise ParameterError(name, f"'{name}' is not a parameter (the parameters: {known}, "
-                                       "atmosphere, aero, mass, path, wind, thrust_table, t_final)")
+            known = ", ".join([*_REAL, "atmosphere", *_TABLES, "t_final"])
+            raise ParameterError(name, f"'{name}' is not a parameter (the parameters: {known})")
         try:
             reals.append((name, float(value)))
         except (TypeError, ValueError):
@@ -61,8 +75,7 @@ def simulate(*, t_final=25.0, atmosphere="paper", aero=None, mass=None, path=Non
         t_final = float(t_final)
     except (TypeError, ValueError):
         raise ParameterError("t_final", f"t_final = {t_final!r}: expected a number") from None
-    names, data, n, failure = _native.simulate(reals, atmosphere, _path(aero), _path(mass), _path(path),
-                                               _path(wind), _path(thrust_table), t_final)
+    names, data, n, failure = _native.simulate(reals, atmosphere, *(files.get(t) for t in _TABLES), t_final)
     result = _columns(names, data, n)
     if failure is not None:
         raise SolverError(failure[0], failure[1], result)
@@ -89,7 +102,7 @@ def sample(n, spec=None):
     return out
 
 
-def run_cases(samples, spec=None, *, aero=None, mass=None):
+def run_cases(samples, spec=None, *, aeroTable=None, massTable=None, **renamed):
     """Runs a block of dispersion cases, as ``rocket-guidance sweep`` does, with
     the interpreter released (threads run blocks in parallel).
 
@@ -98,7 +111,11 @@ def run_cases(samples, spec=None, *, aero=None, mass=None):
     returns. Returns a dict: ``case``, ``max_alpha``, ``max_beta`` (rad),
     ``max_beta_rate`` (rad/s), ``final_V`` (m/s), ``valid`` (bool) and
     ``reason`` (a list of str, "" for a valid case): the native sweep's
-    cases.csv columns, bit for bit."""
+    cases.csv columns, bit for bit. ``aeroTable``, ``massTable``: the
+    tables' files (default: the bundled ones)."""
+    _refuse_renamed("run_cases", renamed)
+    if renamed:
+        raise TypeError(f"run_cases() got an unexpected keyword argument '{next(iter(renamed))}'")
     names = [k for k in samples if k != "case"]
     columns = [np.asarray(samples[k], dtype=np.float64) for k in names]
     n = len(columns[0]) if columns else len(samples.get("case", []))
@@ -106,7 +123,8 @@ def run_cases(samples, spec=None, *, aero=None, mass=None):
         raise ValueError("run_cases: the sample columns differ in length")
     cases = np.asarray(samples["case"], dtype=np.int64) if "case" in samples else np.arange(n)
     values = np.column_stack(columns).ravel().tolist() if columns else []
-    data, reasons = _native.run_cases(names, cases.tolist(), values, _spec_text(spec), _path(aero), _path(mass))
+    data, reasons = _native.run_cases(names, cases.tolist(), values, _spec_text(spec), _path(aeroTable),
+                                      _path(massTable))
     out = {"case": cases}
     out.update(_columns(["max_alpha", "max_beta", "max_beta_rate", "final_V"], data, n))
     out["valid"] = np.array([r == "" for r in reasons], dtype=bool)
@@ -114,15 +132,100 @@ def run_cases(samples, spec=None, *, aero=None, mass=None):
     return out
 
 
-def fmu_path(name="RocketGuidance"):
+def fmu_path(name="RocketGuidance", fmi_version="2.0"):
     """The path of an FMU shipped in the package: ``RocketGuidance`` or
-    ``RocketPlant`` (FMI 2.0 Co-Simulation, linux64 and win64)."""
+    ``RocketPlant``, Co-Simulation, FMI ``"2.0"`` (linux64, win64) or
+    ``"3.0"`` (x86_64-linux, x86_64-windows, aarch64-linux)."""
     if name not in _UNITS:
         raise ValueError(f"fmu_path: '{name}' is not a unit of the package ({', '.join(_UNITS)})")
-    p = Path(__file__).resolve().parent / "fmus" / f"{name}.fmu"
+    folders = {"2.0": "fmus", "3.0": "fmus/fmi3"}
+    if fmi_version not in folders:
+        raise ValueError(f"fmu_path: fmi_version = {fmi_version!r}: expected '2.0' or '3.0'")
+    p = Path(__file__).resolve().parent / folders[fmi_version] / f"{name}.fmu"
     if not p.is_file():
         raise FileNotFoundError(f"{p}: this installation has no FMUs (built without `cargo xtask fmu`?)")
     return str(p)
+
+
+def _inputs(inputs, n, H):
+    """Time-varying inputs: name -> a value per communication point (an
+    array of at least n) or a function of t called at t_k = k H."""
+    out = []
+    for name, v in (inputs or {}).items():
+        if callable(v):
+            values = [float(v(k * H)) for k in range(n)]
+        else:
+            values = np.asarray(v, dtype=np.float64).ravel().tolist()
+        out.append((name, values))
+    return out
+
+
+def closed_loop(*, H=0.01, t_final=25.0, connect="beta_hold", state_source="measured", line_feedback=True,
+                plant=None, guidance_inputs=None, plant_inputs=None, progress=None, **guidance):
+    """RocketGuidance flying RocketPlant: the two units' models (the code of
+    the FMUs) under a fixed-step Jacobi master of step ``H`` to ``t_final``,
+    as an FMI master runs the two FMUs (the same numbers as the FMUs under
+    fmpy; ``write_ssp`` is the same system for FMI tools).
+
+    At each communication point t_k = k H the guidance's ``connect``
+    (``"beta_hold"``, the mean command over the coming step, or ``"beta"``)
+    goes to the plant's ``beta``; the plant's ``x``, ``V``, ``deviation``,
+    ``gamma`` to the guidance's ``x_in``, ``V_in``, ``deviation_in``,
+    ``gamma_in``; then both step.
+
+    * ``**guidance``: RocketGuidance's start values, named as its variables
+      (``T0``, ``windTable``, ``canardLimit``, ``lineBandwidth``, ...). Those
+      RocketPlant also has (the rocket, the tables, the wind, the servo) go
+      to it too: the same rocket, the wind and the servo known to both.
+    * ``plant``: RocketPlant's own start values (they win): the real rocket
+      (``thrustScale``, ``gammaError0``, ``servoFrequency``, ``windTable``,
+      ...).
+    * ``state_source``: ``"measured"`` (x and V from the plant) or
+      ``"internal"``; ``line_feedback``: the loop on the deviation, on or off
+      (the guidance's ``stateSource`` and ``lineFeedback``).
+    * ``guidance_inputs``, ``plant_inputs``: inputs that change over time, a
+      dict of name to an array (a value per communication point, held over
+      its step) or a function of t (a gust into the plant's ``w_z``, say).
+    * ``progress``: a function called as ``progress(k, n)`` every 64 steps.
+
+    Returns a dict of arrays at t_k: ``t``, ``deviation`` (m), ``beta``
+    (the guidance's command at t_k), ``command`` (what the plant was given
+    for the step from t_k; NaN at the end), ``beta_actual`` (the deflection
+    the plant's servo flies), ``alpha`` (the plant's incidence to the air),
+    ``V``, ``x``, ``gamma`` (rad) and ``saturated`` (bool); the units'
+    warnings are issued as RuntimeWarning. Raises ParameterError naming the
+    variable a unit does not have or refuses, and SolverError (with the
+    points before it as ``partial``) if a step fails. Ctrl-C stops it
+    (KeyboardInterrupt)."""
+    _refuse_renamed("closed_loop", [*guidance, *(plant or {})])
+    for name, keyword in (("stateSource", "state_source"), ("lineFeedback", "line_feedback")):
+        if name in guidance:
+            raise ParameterError(name, f"closed_loop: give {name} as {keyword}=")
+    try:
+        H, t_final = float(H), float(t_final)
+    except (TypeError, ValueError):
+        raise ParameterError("H", f"closed_loop: H = {H!r}, t_final = {t_final!r}: expected numbers") from None
+    n = int(round(t_final / H)) if H > 0 and np.isfinite(t_final / H) else 0
+    if not isinstance(line_feedback, bool):
+        raise ParameterError("line_feedback", f"line_feedback = {line_feedback!r}: expected True or False")
+    start = {"stateSource": state_source, "lineFeedback": "on" if line_feedback else "off", **guidance}
+    files = set(_TABLES)
+    g = [(k, _path(v) if k in files else v) for k, v in start.items()]
+    p = [(k, _path(v) if k in files else v) for k, v in (plant or {}).items()]
+    data, rows, warned, failure = _native.closed_loop(
+        H, t_final, connect, g, p, _inputs(guidance_inputs, n, H),
+        _inputs(plant_inputs, n, H), progress)
+    out = _columns(LOOP_COLUMNS, data, rows)
+    out["saturated"] = out["saturated"].astype(bool)
+    import warnings
+    for w in warned:
+        warnings.warn(w, RuntimeWarning, stacklevel=2)
+    if failure is not None:
+        kind, unit, time, message = failure
+        if kind == "initialization":
+            raise ParameterError(unit, f"{unit}: {message}")
+        raise SolverError(time, f"{unit}: {message}", out)
+    return out
 
 
 def _unit_text(p):
@@ -153,18 +256,22 @@ def _simulate_doc():
     lines += [
         "    atmosphere: 'paper' or 'isa76', default 'paper'; " + next(
             p["description"] for p in PARAMETERS if p["name"] == "atmosphere"),
-        "    aero, mass, path: table files (str or path), default the bundled tables and the straight line:",
+        "    the tables' files (str or path; default: the bundled tables, the straight line, still air,",
+        "    the thrust law of T0, t_a and t_tr):",
     ]
-    for arg, p in zip(["aero", "mass", "path"], [p for p in PARAMETERS if p["kind"] == "table"]):
-        lines.append(f"        {arg} (the FMUs' {p['name']}): {p['description']}")
+    for p in PARAMETERS:
+        if p["kind"] == "table":
+            lines.append(f"        {p['name']}: {p['description']}")
     lines.append("    t_final: s, default 25.0; the end time")
     return "\n".join(lines)
 
 
 #: The columns of a run (the command line's CSV header).
 COLUMNS = tuple(_native.COLUMNS)
+#: The arrays ``closed_loop`` returns.
+LOOP_COLUMNS = tuple(_native.LOOP_COLUMNS)
 simulate.__doc__ = _simulate_doc()
 simulate.__signature__ = inspect.Signature(
     [inspect.Parameter(n, inspect.Parameter.KEYWORD_ONLY, default=p["default"]) for n, p in _REAL.items()]
     + [inspect.Parameter(n, inspect.Parameter.KEYWORD_ONLY, default=d)
-       for n, d in [("atmosphere", "paper"), ("aero", None), ("mass", None), ("path", None), ("t_final", 25.0)]])
+       for n, d in [("atmosphere", "paper"), *((t, None) for t in _TABLES), ("t_final", 25.0)]])

@@ -14,15 +14,19 @@
 
 #![forbid(unsafe_code)]
 
+mod errors;
+mod system;
+
+use errors::{error, invalid, parameter_error, table_error};
+
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyList};
 use rocket_guidance::atmosphere::Atmosphere;
-use rocket_guidance::error::InvalidParameter;
 use rocket_guidance::guidance::{Guidance, Sample};
 use rocket_guidance::params::{self, Parameters, REAL};
 use rocket_guidance::path::Path as FlightPath;
-use rocket_guidance::tables::{self, AeroTable, MassTable, TableError};
+use rocket_guidance::tables::{self, AeroTable, MassTable};
 use rocket_guidance::wind::WindProfile;
 use rocket_guidance_dispersion::{Case, Spec, run_case};
 use std::path::PathBuf;
@@ -30,38 +34,6 @@ use std::sync::Arc;
 
 /// The default dispersion specification (the command line's).
 const DEFAULT_SPEC: &str = include_str!("../../data/dispersion.toml");
-
-/// An exception class of `rocket_guidance.errors`, constructed with `args`.
-fn error<'py, A>(py: Python<'py>, class: &str, args: A) -> PyErr
-where
-    A: pyo3::call::PyCallArgs<'py>,
-{
-    let made = py
-        .import("rocket_guidance.errors")
-        .and_then(|m| m.getattr(class))
-        .and_then(|c| c.call1(args));
-    match made {
-        Ok(e) => PyErr::from_value(e),
-        Err(e) => e,
-    }
-}
-
-fn parameter_error(py: Python<'_>, name: &str, message: String) -> PyErr {
-    error(py, "ParameterError", (name.to_string(), message))
-}
-
-fn invalid(py: Python<'_>, e: InvalidParameter) -> PyErr {
-    parameter_error(py, e.name, e.to_string())
-}
-
-fn table_error(py: Python<'_>, e: TableError) -> PyErr {
-    let message = e.to_string();
-    error(
-        py,
-        "TableError",
-        (e.file, e.line, e.column, e.problem, message),
-    )
-}
 
 /// The registry's parameters, for the package's signature, help and stubs:
 /// a dict per Real parameter, then the atmosphere and the tables.
@@ -348,6 +320,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(sample, m)?)?;
     m.add_function(wrap_pyfunction!(run_cases, m)?)?;
+    m.add_function(wrap_pyfunction!(system::closed_loop, m)?)?;
+    m.add("LOOP_COLUMNS", system::COLUMNS.to_vec())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("COLUMNS", Sample::COLUMNS.to_vec())?;
     Ok(())

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from fmpy import read_model_description
 
 import rocket_guidance as rg
 from conftest import ROOT, read_csv
@@ -52,7 +53,7 @@ def test_simulate_equals_the_command_line_to_the_bit(cli, flags, kwargs):
 def test_simulate_with_table_files_equals_the_command_line(cli, tmp_path):
     aero, mass, path = (ROOT / "data" / f for f in ["aero.csv", "mass.csv", "path.csv"])
     _, out = cli("simulate", "--aero", str(aero), "--mass", str(mass), "--path", str(path), "--t-final", "8")
-    r = rg.simulate(aero=aero, mass=str(mass), path=path, t_final=8.0)
+    r = rg.simulate(aeroTable=aero, massTable=str(mass), pathTable=path, t_final=8.0)
     same_bits(r, as_columns(out))
     assert np.max(np.abs(r["kappa"])) > 0  # the curved path was flown
 
@@ -104,16 +105,16 @@ def test_a_bad_table_raises_table_error_with_file_line_and_column(tmp_path):
     bad = tmp_path / "bad aero.csv"
     bad.write_text("\n".join(lines) + "\n")
     with pytest.raises(rg.TableError) as e:
-        rg.simulate(aero=bad)
+        rg.simulate(aeroTable=bad)
     assert e.value.file == str(bad) and e.value.line == header + 4 and e.value.column == "CLa"
     assert "oops" in e.value.problem and f"line {header + 4}" in str(e.value)
     with pytest.raises(rg.TableError) as e:
-        rg.simulate(mass=tmp_path / "missing.csv")
+        rg.simulate(massTable=tmp_path / "missing.csv")
     assert e.value.file.endswith("missing.csv") and e.value.line is None
     short = tmp_path / "path.csv"
     short.write_text("s,theta\n0,0.2\n100,0.2\n")
     with pytest.raises(rg.TableError) as e:
-        rg.simulate(path=short)
+        rg.simulate(pathTable=short)
     assert e.value.file == str(short) and "rows" in str(e.value)
 
 
@@ -172,8 +173,9 @@ def test_help_lists_every_parameter_with_its_unit():
     for p in reals:
         assert f"{p['name']}: {p['unit']}" in text, p["name"]
         assert f"{p['name']}={p['default']!r}" in text, p["name"]
-    for arg in ["atmosphere", "aero", "mass", "path", "t_final"]:
-        assert f"{arg}:" in text or f"{arg} (" in text, arg
+    for arg in ["atmosphere", "aeroTable", "massTable", "pathTable", "windTable", "thrustTable", "t_final"]:
+        assert f"{arg}:" in text, arg
+        assert f"{arg}=" in text, arg
     assert "theta: rad, shown in deg" in text
 
 
@@ -199,6 +201,23 @@ def test_the_wheels_fmus_are_valid_and_fly(tmp_path):
     assert abs(r["beta"][-1] - lib["beta"][-1]) < 1e-12
     with pytest.raises(ValueError, match="RocketGuidance, RocketPlant"):
         rg.fmu_path("NullUnit")
+    for unit in ["RocketGuidance", "RocketPlant"]:
+        p = rg.fmu_path(unit, fmi_version="3.0")
+        assert Path(p).parent.name == "fmi3" and validate_fmu(p) == []
+        assert read_model_description(p).fmiVersion == "3.0"
+    with pytest.raises(ValueError, match="'2.0' or '3.0'"):
+        rg.fmu_path("RocketPlant", fmi_version="1.0")
+
+
+@pytest.mark.parametrize("call", [rg.simulate, rg.closed_loop])
+def test_the_old_table_keywords_are_refused_with_the_new_name(call):
+    for old, new in [("aero", "aeroTable"), ("mass", "massTable"), ("path", "pathTable"), ("wind", "windTable"),
+                     ("thrust_table", "thrustTable")]:
+        with pytest.raises(rg.ParameterError) as e:
+            call(**{old: "x.csv"})
+        assert e.value.parameter == old and f"'{new}'" in str(e.value), str(e.value)
+    with pytest.raises(rg.ParameterError, match="'massTable'"):
+        rg.run_cases(rg.sample(1), mass="x.csv")
 
 
 def test_the_example_runs_as_a_script(tmp_path):
