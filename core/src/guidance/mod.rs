@@ -388,6 +388,21 @@ impl Guidance {
         target: f64,
         mut on_sample: impl FnMut(&Sample),
     ) -> Result<(), GuidanceError> {
+        self.step_while(target, |s| {
+            on_sample(s);
+            true
+        })
+        .map(drop)
+    }
+
+    /// [`Guidance::step_to`], asking `keep_going` after each new point:
+    /// `Ok(false)` if it said stop (the solver stays at that point, short
+    /// of `target`), `Ok(true)` at `target`.
+    pub fn step_while(
+        &mut self,
+        target: f64,
+        mut keep_going: impl FnMut(&Sample) -> bool,
+    ) -> Result<bool, GuidanceError> {
         let from = self.state.t;
         if !target.is_finite() {
             return Err(GuidanceError::BadStep {
@@ -412,10 +427,12 @@ impl Guidance {
         ) {
             for k in 1..=stretch.steps {
                 self.step(stretch.time(k), stretch.stage)?;
-                on_sample(&self.state.sample);
+                if !keep_going(&self.state.sample) {
+                    return Ok(false);
+                }
             }
         }
-        Ok(())
+        Ok(true)
     }
 
     /// Looks `h` seconds ahead without moving: [`Guidance::look_ahead_to`]
@@ -436,13 +453,32 @@ impl Guidance {
 
     /// Runs from the current point to `t_final`, keeping every point.
     pub fn run(&mut self, t_final: f64) -> Trajectory {
+        self.run_while(t_final, |_| true).0
+    }
+
+    /// [`Guidance::run`], asking `keep_going` after each new point (a
+    /// caller's interruption: false ends the run there); with whether it
+    /// ended at `t_final` or at an error (`false`: stopped by `keep_going`).
+    pub fn run_while(
+        &mut self,
+        t_final: f64,
+        mut keep_going: impl FnMut(&Sample) -> bool,
+    ) -> (Trajectory, bool) {
         let mut samples = vec![self.state.sample];
-        let error = self.step_to(t_final, |s| samples.push(*s)).err();
-        Trajectory {
+        let run = self.step_while(t_final, |s| {
+            samples.push(*s);
+            keep_going(s)
+        });
+        let (finished, error) = match run {
+            Ok(finished) => (finished, None),
+            Err(e) => (true, Some(e)),
+        };
+        let trajectory = Trajectory {
             samples,
             diagnostics: self.state.diagnostics,
             error,
-        }
+        };
+        (trajectory, finished)
     }
 
     /// One internal step to `t_new` in `stage`; commits only on success.

@@ -407,3 +407,28 @@ fn the_shortcuts_engage_on_the_example() {
     g.step_to(25.004, |_| {}).unwrap();
     assert_eq!(shortcuts::take(&REUSE), (1, 1));
 }
+
+/// `run_while` stops where it is told, on the points the whole run flies
+/// (the stop changes no step), and reports that it stopped.
+#[test]
+fn run_while_stops_where_told_on_the_whole_runs_points() {
+    let model = Arc::new(FlightModel::paper_example(50_000.0).unwrap());
+    let whole = Guidance::new(model.clone(), SolverOptions::default())
+        .unwrap()
+        .run(4.0);
+    assert!(whole.error.is_none());
+    let mut g = Guidance::new(model.clone(), SolverOptions::default()).unwrap();
+    let mut asked = 0;
+    let (part, finished) = g.run_while(4.0, |_| {
+        asked += 1;
+        asked < 3000
+    });
+    assert!(!finished);
+    assert_eq!((asked, part.samples.len()), (3000, 3001));
+    assert_eq!(part.samples[..], whole.samples[..3001]);
+    assert_eq!(g.current(), &whole.samples[3000]);
+    let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
+    let (all, finished) = g.run_while(4.0, |_| true);
+    assert!(finished && all.error.is_none());
+    assert_eq!(all.samples, whole.samples);
+}
