@@ -86,7 +86,8 @@ def run_block(block, spec=None, die_once=None):
         Path(die_once).touch()
         os._exit(1)
     started = time.perf_counter()
-    r = rocket_guidance.run_cases(block, spec)
+    # One thread: Dask runs a block per worker thread already.
+    r = rocket_guidance.run_cases(block, spec, threads=1, progress=False)
     rows = [(int(r["case"][k]), float(r["max_alpha"][k]), float(r["max_beta"][k]), float(r["max_beta_rate"][k]),
              float(r["final_V"][k]), int(r["valid"][k]), r["reason"][k].replace('"', "'").replace("\n", "'"))
             for k in range(len(r["case"]))]

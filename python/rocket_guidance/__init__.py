@@ -20,6 +20,8 @@ FMU variables'. Errors are the exceptions of ``rocket_guidance.errors``.
 """
 import inspect
 import os
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -82,6 +84,63 @@ def simulate(*, t_final=25.0, atmosphere="paper", **parameters):
     return result
 
 
+def _interactive():
+    """Whether a person is likely watching: stderr is a terminal, or this
+    is a Jupyter kernel."""
+    try:
+        if sys.stderr is not None and sys.stderr.isatty():
+            return True
+    except (AttributeError, ValueError):
+        pass
+    ipython = sys.modules.get("IPython")
+    shell = ipython.get_ipython() if ipython is not None and hasattr(ipython, "get_ipython") else None
+    return type(shell).__name__ == "ZMQInteractiveShell"
+
+
+class _Plain:
+    """A progress line on stderr, from the call's second second on."""
+
+    def __init__(self, total, unit):
+        self.total, self.unit, self.start, self.shown = total, unit, time.monotonic(), False
+
+    def __call__(self, done, total):
+        if not self.shown and time.monotonic() - self.start < 2.0:
+            return
+        self.shown = True
+        sys.stderr.write(f"\r{done}/{total} {self.unit}s ({100.0 * done / max(total, 1):.0f} %)")
+        sys.stderr.flush()
+
+    def close(self):
+        if self.shown:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def _progress(progress, total, unit):
+    """What the native call reports to, ``f(done, total)`` or None, and what
+    closes it. ``progress``: None (on when a person is likely watching),
+    True, False, or a function called as ``progress(done, total)``. On:
+    tqdm's bar if tqdm is installed (shown after 2 s), else a plain line."""
+    if progress is None:
+        progress = _interactive()
+    if progress is False:
+        return None, lambda: None
+    if progress is not True:
+        if not callable(progress):
+            raise ParameterError("progress", f"progress = {progress!r}: expected None, True, False or a function")
+        return progress, lambda: None
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:
+        plain = _Plain(total, unit)
+        return plain, plain.close
+    bar = tqdm(total=total, unit=unit, delay=2.0)
+
+    def update(done, _total):
+        bar.update(done - bar.n)
+    return update, bar.close
+
+
 def _spec_text(spec):
     """A spec: None (the default study), TOML text, or a file's path."""
     if spec is None:
@@ -102,9 +161,15 @@ def sample(n, spec=None):
     return out
 
 
-def run_cases(samples, spec=None, *, aeroTable=None, massTable=None, **renamed):
-    """Runs a block of dispersion cases, as ``rocket-guidance sweep`` does, with
-    the interpreter released (threads run blocks in parallel).
+def run_cases(samples, spec=None, *, aeroTable=None, massTable=None, threads=None, progress=None, **renamed):
+    """Runs dispersion cases, as ``rocket-guidance sweep`` does: on a pool of
+    ``threads`` workers (None: one per core, as the command line's; 1: on one
+    thread, as a Dask worker's block), the interpreter released. The results
+    are the same to the bit whatever the number of threads. ``progress``:
+    None (a bar when stderr is a terminal or in a notebook: tqdm's if tqdm
+    is installed, shown after 2 s), True, False, or a function called as
+    ``progress(done, total)`` every 50 ms. Ctrl-C stops the workers between
+    two cases and raises KeyboardInterrupt.
 
     ``samples``: a dict of equal-length arrays, one per quantity of ``spec``,
     and optionally ``case`` (the indices; default 0, 1, ...), as ``sample``
@@ -123,8 +188,14 @@ def run_cases(samples, spec=None, *, aeroTable=None, massTable=None, **renamed):
         raise ValueError("run_cases: the sample columns differ in length")
     cases = np.asarray(samples["case"], dtype=np.int64) if "case" in samples else np.arange(n)
     values = np.column_stack(columns).ravel().tolist() if columns else []
-    data, reasons = _native.run_cases(names, cases.tolist(), values, _spec_text(spec), _path(aeroTable),
-                                      _path(massTable))
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or threads < 1):
+        raise ParameterError("threads", f"threads = {threads!r}: expected None (one per core) or a count >= 1")
+    report, close = _progress(progress, n, "case")
+    try:
+        data, reasons = _native.run_cases(names, cases.tolist(), values, _spec_text(spec), _path(aeroTable),
+                                          _path(massTable), threads, report)
+    finally:
+        close()
     out = {"case": cases}
     out.update(_columns(["max_alpha", "max_beta", "max_beta_rate", "final_V"], data, n))
     out["valid"] = np.array([r == "" for r in reasons], dtype=bool)
@@ -186,7 +257,9 @@ def closed_loop(*, H=0.01, t_final=25.0, connect="beta_hold", state_source="meas
     * ``guidance_inputs``, ``plant_inputs``: inputs that change over time, a
       dict of name to an array (a value per communication point, held over
       its step) or a function of t (a gust into the plant's ``w_z``, say).
-    * ``progress``: a function called as ``progress(k, n)`` every 64 steps.
+    * ``progress``: None (a bar when stderr is a terminal or in a notebook,
+      shown after 2 s), True, False, or a function called as
+      ``progress(k, n)`` every 64 steps.
 
     Returns a dict of arrays at t_k: ``t``, ``deviation`` (m), ``beta``
     (the guidance's command at t_k), ``command`` (what the plant was given
@@ -212,9 +285,14 @@ def closed_loop(*, H=0.01, t_final=25.0, connect="beta_hold", state_source="meas
     files = set(_TABLES)
     g = [(k, _path(v) if k in files else v) for k, v in start.items()]
     p = [(k, _path(v) if k in files else v) for k, v in (plant or {}).items()]
-    data, rows, warned, failure = _native.closed_loop(
-        H, t_final, connect, g, p, _inputs(guidance_inputs, n, H),
-        _inputs(plant_inputs, n, H), progress)
+    report, close = _progress(progress, n, "step")
+    try:
+        data, rows, warned, failure = _native.closed_loop(
+            H, t_final, connect, g, p, _inputs(guidance_inputs, n, H), _inputs(plant_inputs, n, H), report)
+        if report is not None and failure is None:
+            report(n, n)
+    finally:
+        close()
     out = _columns(LOOP_COLUMNS, data, rows)
     out["saturated"] = out["saturated"].astype(bool)
     import warnings
@@ -246,7 +324,8 @@ def _simulate_doc():
         "    " + ", ".join(COLUMNS),
         "(SI units, radians; one row per internal step). Raises ParameterError",
         "naming the parameter, TableError naming the file, line and column, and",
-        "SolverError with the time, the reason and the partial solution.",
+        "SolverError with the time, the reason and the partial solution. Ctrl-C",
+        "stops it within a few milliseconds (KeyboardInterrupt).",
         "",
         "Parameters (name: unit, default; what it is):",
     ]

@@ -58,7 +58,7 @@ def closed_loop(
     plant: Optional[Mapping[str, Union[float, str]]] = ...,
     guidance_inputs: Optional[Mapping[str, Union[npt.ArrayLike, Callable[[float], float]]]] = ...,
     plant_inputs: Optional[Mapping[str, Union[npt.ArrayLike, Callable[[float], float]]]] = ...,
-    progress: Optional[Callable[[int, int], None]] = ...,
+    progress: Union[None, bool, Callable[[int, int], None]] = ...,
     **guidance: Union[float, str],
 ) -> Dict[str, np.ndarray]: ...
 def sample(n: int, spec: Optional[Union[str, os.PathLike]] = ...) -> Dict[str, np.ndarray]: ...
@@ -68,5 +68,7 @@ def run_cases(
     *,
     aeroTable: Optional[_File] = ...,
     massTable: Optional[_File] = ...,
+    threads: Optional[int] = ...,  # None: one per core
+    progress: Union[None, bool, Callable[[int, int], None]] = ...,
 ) -> Dict[str, Union[np.ndarray, List[str]]]: ...
 def fmu_path(name: str = ..., fmi_version: str = ...) -> str: ...

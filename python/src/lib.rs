@@ -16,12 +16,14 @@
 
 mod errors;
 mod system;
+mod watch;
 
 use errors::{error, invalid, parameter_error, table_error};
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyList};
+use rayon::prelude::*;
 use rocket_guidance::atmosphere::Atmosphere;
 use rocket_guidance::guidance::{Guidance, Sample};
 use rocket_guidance::params::{self, Parameters, REAL};
@@ -189,9 +191,20 @@ fn simulate<'py>(
             .map_err(|e| invalid(py, e))?;
     }
     let model = Arc::new(model);
+    // Ctrl-C: checked every 4096 points (a few milliseconds).
+    let mut raised: Option<PyErr> = None;
     let run = py.detach(|| {
         Guidance::new(model, p.solver).map(|mut g| {
-            let tr = g.run(t_final);
+            let mut points = 0u32;
+            let (tr, _) = g.run_while(t_final, |_| {
+                points = points.wrapping_add(1);
+                if !points.is_multiple_of(4096) {
+                    return true;
+                }
+                Python::attach(|py| py.check_signals())
+                    .map_err(|e| raised = Some(e))
+                    .is_ok()
+            });
             let last = tr.samples.last().map_or(0.0, |s| s.t);
             let failure = tr
                 .error
@@ -200,6 +213,9 @@ fn simulate<'py>(
             (column_bytes(&tr.samples), tr.samples.len(), failure)
         })
     });
+    if let Some(e) = raised {
+        return Err(e);
+    }
     match run {
         Ok((bytes, n, failure)) => Ok((Sample::COLUMNS, PyBytes::new(py, &bytes), n, failure)),
         Err(e) => Ok((
@@ -242,13 +258,16 @@ fn sample<'py>(
 }
 
 /// Runs the cases `(index, values)` (values in the order of `names`) of the
-/// spec, as `rocket-guidance sweep` does, with the interpreter released.
+/// spec, as `rocket-guidance sweep` does, on a pool of `threads` workers
+/// (`None`: one per core), watched ([`watch::watched`]: Ctrl-C stops it
+/// between cases, `progress(done, total)` is called every 50 ms).
 /// Returns, per case in the order given: max_alpha, max_beta, max_beta_rate,
 /// final_V (bytes, a column each), and the failure reasons ("" for a valid
 /// case).
 #[pyfunction]
-#[pyo3(signature = (names, indices, values, spec, aero, mass))]
+#[pyo3(signature = (names, indices, values, spec, aero, mass, threads, progress))]
 #[allow(clippy::type_complexity)]
+#[allow(clippy::too_many_arguments)]
 fn run_cases<'py>(
     py: Python<'py>,
     names: Vec<String>,
@@ -257,7 +276,20 @@ fn run_cases<'py>(
     spec: Option<&str>,
     aero: Option<PathBuf>,
     mass: Option<PathBuf>,
+    threads: Option<usize>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<(Bound<'py, PyBytes>, Vec<String>)> {
+    if threads == Some(0) {
+        return Err(parameter_error(
+            py,
+            "threads",
+            "threads = 0: expected None (one per core) or a count >= 1".into(),
+        ));
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| PyValueError::new_err(format!("run_cases: no thread pool: {e}")))?;
     let s = self::spec(py, spec)?;
     let m = names.len();
     if values.len() != m * indices.len() {
@@ -289,12 +321,23 @@ fn run_cases<'py>(
                 .collect(),
         })
         .collect();
-    let results = py.detach(|| {
-        cases
-            .iter()
-            .map(|c| run_case(&s, &aero, &mass, c))
-            .collect::<Vec<_>>()
-    });
+    let results = watch::watched(py, cases.len(), progress, |w| {
+        pool.install(|| {
+            cases
+                .par_iter()
+                .map(|c| {
+                    if w.stopped() {
+                        return None;
+                    }
+                    let r = run_case(&s, &aero, &mass, c);
+                    w.tick();
+                    Some(r)
+                })
+                .collect::<Vec<_>>()
+        })
+    })?;
+    // A case is skipped only after a signal, which `watched` raised.
+    let results: Vec<_> = results.into_iter().flatten().collect();
     let mut out = Vec::with_capacity(results.len() * 4 * 8);
     let metrics: [fn(&rocket_guidance_dispersion::CaseResult) -> f64; 4] = [
         |r| r.max_alpha,

@@ -163,4 +163,4 @@ def test_the_units_warnings_are_issued_and_progress_is_reported():
         rg.closed_loop(t_final=2.0, servoFrequency=15.0, servoRateLimit=0.01,
                        progress=lambda k, n: seen.append((k, n)))
     assert any(str(x.message).startswith("RocketGuidance: ") for x in w), [str(x.message) for x in w]
-    assert seen == [(0, 200), (64, 200), (128, 200), (192, 200)]
+    assert seen == [(0, 200), (64, 200), (128, 200), (192, 200), (200, 200)]

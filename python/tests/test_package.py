@@ -3,6 +3,7 @@ command line it stands for, bit for bit, and every refusal with its message."""
 import concurrent.futures
 import os
 import pydoc
+import subprocess
 import sys
 from pathlib import Path
 
@@ -249,3 +250,9 @@ def test_the_readmes_python_example_runs():
     code = section[section.index("```python\n") + 10:section.index("```\n", section.index("```python\n") + 10)]
     assert "rg.simulate(" in code and "rg.run_cases(" in code and "rg.fmu_path(" in code
     exec(compile(code, "README.md", "exec"), {})
+
+
+def test_the_committed_stub_is_the_generators_output_for_the_installed_package():
+    r = subprocess.run([sys.executable, str(ROOT / "python" / "generate_stub.py"), "--check"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
