@@ -8,6 +8,8 @@
 //! * `rocket-guidance loop-design`: the loop on the measured deviation,
 //!   linearised (the poles).
 //! * `rocket-guidance loop-sweep`: a closed-loop dispersion study.
+//! * `rocket-guidance fly`: one closed loop of the two units, every variable
+//!   of either by name (the real rocket's departures among them).
 //!
 //! Exit codes of `simulate`: 0 success; 1 the solver stopped early (the CSV
 //! holds the points up to the last good one, and the reason is printed); 2
@@ -114,6 +116,42 @@ enum Command {
         /// Worker threads (default: all cores).
         #[arg(long)]
         threads: Option<usize>,
+    },
+    /// One closed loop: RocketGuidance flying RocketPlant under a fixed-step master (the two units' own code), every variable of either set by name; the trace as CSV
+    #[command(
+        long_about = "One closed loop: RocketGuidance flying RocketPlant under a fixed-step Jacobi master (the two units' own code, as the Python package's closed_loop: the FMUs' numbers). At each communication point the guidance's --connect output goes to the plant's beta, the plant's x, V, deviation and gamma to the guidance's x_in, V_in, deviation_in and gamma_in; then both step.\n\n--guidance NAME=VALUE sets a variable of RocketGuidance; those RocketPlant also has (the rocket, the tables, the wind, the servo) go to it too. --plant NAME=VALUE sets RocketPlant's own (they win): the real rocket's thrustScale, gammaError0, pitchError0, tipOffRate, thrustAngle, nozzleArm, servoFrequency, servoDamping, servoRateLimit, canardLimit, windTable. `fly --variables` lists every name, its unit and start value.\n\nExit codes: 0 done; 1 a unit could not complete a step (the CSV holds the points before it); 2 bad input."
+    )]
+    Fly {
+        /// A variable of RocketGuidance (and of RocketPlant if it has it), NAME=VALUE; repeatable.
+        #[arg(long = "guidance", value_name = "NAME=VALUE", value_parser = cli::fly::parse_setting)]
+        guidance: Vec<(String, rocket_system::Value)>,
+        /// A variable of RocketPlant, NAME=VALUE; repeatable.
+        #[arg(long = "plant", value_name = "NAME=VALUE", value_parser = cli::fly::parse_setting)]
+        plant: Vec<(String, rocket_system::Value)>,
+        /// Communication step of the master, s.
+        #[arg(long, default_value_t = 0.01)]
+        step: f64,
+        /// End time, s.
+        #[arg(long, default_value_t = 25.0)]
+        t_final: f64,
+        /// The guidance output that drives the plant's beta.
+        #[arg(long, default_value = "beta_hold", value_parser = ["beta_hold", "beta"])]
+        connect: String,
+        /// Where the guidance takes x and V from (stateSource).
+        #[arg(long, default_value = "measured", value_parser = ["measured", "internal"])]
+        state_source: String,
+        /// The loop on the measured deviation (lineFeedback).
+        #[arg(long, value_enum, default_value_t = OnOff::On)]
+        feedback: OnOff,
+        /// A vertical 1-cos gust into the plant's w_z: AMPLITUDE,START,LENGTH (m/s, s, s).
+        #[arg(long, value_name = "A,START,LENGTH")]
+        gust: Option<String>,
+        /// The trace: t, deviation, beta, command, beta_actual, alpha, V, x, gamma, saturated.
+        #[arg(long, default_value = "results/fly.csv")]
+        out: PathBuf,
+        /// Lists every variable of both units that can be set, and exits.
+        #[arg(long)]
+        variables: bool,
     },
 }
 
@@ -228,6 +266,41 @@ fn main() -> ExitCode {
             &out,
             threads,
         ),
+        Command::Fly {
+            guidance,
+            plant,
+            step,
+            t_final,
+            connect,
+            state_source,
+            feedback,
+            gust,
+            out,
+            variables,
+        } => {
+            if variables {
+                print!("{}", cli::fly::variables());
+                Ok(())
+            } else {
+                let mut system = rocket_system::System::new(step, t_final);
+                system.command = cli::fly::command(&connect);
+                system.guidance = vec![
+                    (
+                        "stateSource".into(),
+                        rocket_system::Value::Text(state_source),
+                    ),
+                    (
+                        "lineFeedback".into(),
+                        rocket_system::Value::Text(
+                            if feedback == OnOff::On { "on" } else { "off" }.into(),
+                        ),
+                    ),
+                ];
+                system.guidance.extend(guidance);
+                system.plant = plant;
+                run_fly(system, gust.as_deref(), &out)
+            }
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -414,6 +487,39 @@ fn run_loop_sweep(
         .map_err(input_error)?;
     println!("{summary}");
     Ok(())
+}
+
+fn run_fly(
+    mut system: rocket_system::System,
+    gust: Option<&str>,
+    out: &Path,
+) -> Result<(), Failure> {
+    if let Some(g) = gust {
+        let n = system.steps();
+        let w_z = cli::fly::gust(g, n, system.step).map_err(input_error)?;
+        system.plant_inputs.push(("w_z".into(), w_z));
+    }
+    match rocket_system::run(&system, &mut |_, _| true) {
+        Ok(trace) => {
+            for w in &trace.warnings {
+                eprintln!("warning: {w}");
+            }
+            cli::fly::write(&trace, out).map_err(input_error)?;
+            println!("{}", cli::fly::summary(&trace));
+            println!("wrote {}", out.display());
+            Ok(())
+        }
+        Err(e) => match cli::fly::partial(&e) {
+            Some(trace) => {
+                cli::fly::write(trace, out).map_err(input_error)?;
+                Err(Failure {
+                    code: 1,
+                    message: format!("{e} (the points before it: {})", out.display()),
+                })
+            }
+            None => Err(input_error(e)),
+        },
+    }
 }
 
 fn solve(

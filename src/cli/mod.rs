@@ -3,6 +3,7 @@
 
 pub mod csv_out;
 pub mod error;
+pub mod fly;
 pub mod loop_design;
 pub mod loop_sweep;
 pub mod params;

@@ -81,6 +81,15 @@ impl Unit {
         }
     }
 
+    /// The variables a master may set: parameters and inputs, in the
+    /// description's order.
+    pub fn settable(self) -> impl Iterator<Item = &'static Variable> {
+        self.info()
+            .variables
+            .iter()
+            .filter(|v| v.causality != Causality::Output)
+    }
+
     /// The unit's variable called `name`, if it has one.
     pub fn variable(self, name: &str) -> Option<&'static Variable> {
         self.info().variables.iter().find(|v| v.name == name)
@@ -106,8 +115,10 @@ pub struct System {
     pub guidance_inputs: Vec<(String, Vec<f64>)>,
     /// The same for RocketPlant (a gust through `w_z`, say).
     pub plant_inputs: Vec<(String, Vec<f64>)>,
-    /// Where relative table names are found (the FMUs' `resources/`): by
-    /// default [`bundled_resources`], the bundled tables.
+    /// Where the units' own relative table names (their defaults,
+    /// `aero.csv` and `mass.csv`) are found, as an FMU's in `resources/`:
+    /// by default [`bundled_resources`], the bundled tables. A relative
+    /// name given as a start value is taken from the current directory.
     pub resources: Option<PathBuf>,
 }
 
@@ -294,7 +305,20 @@ impl<M: Model> Instance<M> {
         match (v.kind, value) {
             (Kind::Real { .. }, Value::Real(x)) => self.model.set_real(v.vr, *x),
             (Kind::Real { .. }, Value::Integer(i)) => self.model.set_real(v.vr, *i as f64),
-            (Kind::String { .. }, Value::Text(s)) => self.model.set_string(v.vr, s),
+            (Kind::String { .. }, Value::Text(s)) => {
+                // A file named relative to where the user is (the units'
+                // own defaults stay relative: the bundled tables).
+                let p = Path::new(s);
+                let file = if s.is_empty() || p.is_absolute() {
+                    s.clone()
+                } else {
+                    std::path::absolute(p)
+                        .map_err(|e| self.error(name, format!("{name} = '{s}': {e}")))?
+                        .display()
+                        .to_string()
+                };
+                self.model.set_string(v.vr, &file);
+            }
             (Kind::Integer { .. } | Kind::Enumeration { .. }, _) => {
                 let x = self
                     .integer(v, value)
