@@ -13,7 +13,9 @@ path (A. Codoban's method), from Python.
   flying RocketPlant (the two units' models under a fixed-step master).
 * ``sample(n, spec)`` and ``run_cases(samples, spec)``: a dispersion study's
   cases, as ``rocket-guidance sweep``, with the interpreter released.
-* ``fmu_path(name, fmi_version)``: the FMUs shipped in the package.
+* ``fmu_path(name, fmi_version)``: the FMUs shipped in the package;
+  ``parameterize_fmu`` a copy with other start values, ``write_ssp`` the
+  closed loop as an SSP package for FMI tools.
 
 Units are SI and angles radians, as in the FMUs; the parameter names are the
 FMU variables'. Errors are the exceptions of ``rocket_guidance.errors``.
@@ -29,7 +31,8 @@ import numpy as np
 from . import _native
 from .errors import Error, ParameterError, SolverError, SpecError, TableError
 
-__all__ = ["simulate", "closed_loop", "sample", "run_cases", "fmu_path", "PARAMETERS", "COLUMNS", "LOOP_COLUMNS",
+__all__ = ["simulate", "closed_loop", "sample", "run_cases", "fmu_path", "parameterize_fmu", "write_ssp",
+           "PARAMETERS", "COLUMNS", "LOOP_COLUMNS",
            "Error", "ParameterError", "TableError", "SpecError", "SolverError"]
 __version__ = _native.__version__
 
@@ -344,6 +347,8 @@ def _simulate_doc():
     lines.append("    t_final: s, default 25.0; the end time")
     return "\n".join(lines)
 
+
+from .ssp import parameterize_fmu, write_ssp  # noqa: E402 (they use the functions above)
 
 #: The columns of a run (the command line's CSV header).
 COLUMNS = tuple(_native.COLUMNS)

@@ -72,3 +72,17 @@ def run_cases(
     progress: Union[None, bool, Callable[[int, int], None]] = ...,
 ) -> Dict[str, Union[np.ndarray, List[str]]]: ...
 def fmu_path(name: str = ..., fmi_version: str = ...) -> str: ...
+def parameterize_fmu(name_or_path: _File, dst: _File, *, fmi_version: str = ...,
+                     **start_values: Union[float, int, str, os.PathLike]) -> str: ...
+def write_ssp(
+    path: _File,
+    *,
+    H: float = ...,
+    t_final: float = ...,
+    connect: str = ...,
+    state_source: str = ...,
+    line_feedback: bool = ...,
+    plant: Optional[Mapping[str, Union[float, str]]] = ...,
+    fmi_version: str = ...,
+    **guidance: Union[float, str],
+) -> str: ...
