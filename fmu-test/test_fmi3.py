@@ -60,7 +60,8 @@ def test_every_function_of_the_header_is_exported_and_the_layout_is_3_0(unit, tm
     with zipfile.ZipFile(FMI3[unit]) as z:
         names = z.namelist()
     for entry in ["modelDescription.xml", f"binaries/x86_64-linux/{unit}.so", "resources/aero.csv",
-                  "documentation/index.html"] + (["documentation/fig10_beta.png", "terminalsAndIcons/icon.png"]
+                  "documentation/index.html", "documentation/licenses/LICENSE-MIT",
+                  "documentation/licenses/LICENSE-APACHE", "documentation/licenses/THIRD-PARTY-NOTICES.txt"] + (["documentation/fig10_beta.png", "terminalsAndIcons/icon.png"]
                                                  if unit != "NullUnit" else []):
         assert entry in names, names
     assert not any(n.startswith(("binaries/linux64", "binaries/win64")) for n in names), names

@@ -63,7 +63,9 @@ def test_all_34_functions_are_exported_and_zip_names_use_slashes(fmu, tmp_path):
         names = z.namelist()
     assert all("\\" not in n for n in names), names
     for entry in ["modelDescription.xml", f"binaries/linux64/{fmu.stem}.so", "resources/aero.csv",
-                  "resources/mass.csv", "documentation/index.html", "documentation/fig10_beta.png", "model.png"]:
+                  "resources/mass.csv", "documentation/index.html", "documentation/fig10_beta.png", "model.png",
+                  "documentation/licenses/LICENSE-MIT", "documentation/licenses/LICENSE-APACHE",
+                  "documentation/licenses/THIRD-PARTY-NOTICES.txt"]:
         assert entry in names
     d = extract(str(fmu), str(tmp_path))
     nm = subprocess.run(["nm", "-D", "--defined-only", os.path.join(d, "binaries", "linux64", fmu.stem + ".so")],
@@ -71,6 +73,22 @@ def test_all_34_functions_are_exported_and_zip_names_use_slashes(fmu, tmp_path):
     symbols = {line.split()[-1] for line in nm.splitlines() if line.strip()}
     missing = [f for f in FUNCTIONS if f not in symbols]
     assert len(FUNCTIONS) == 34 and not missing, missing
+
+
+@pytest.mark.parametrize("fmu", UNITS, ids=lambda p: p.stem)
+def test_each_fmu_carries_the_licences_and_every_linked_crates_notice(fmu):
+    """The project's two licences as in the repository, and for each
+    third-party crate the binary links its licence files (none missing)."""
+    with zipfile.ZipFile(fmu) as z:
+        for name in ["LICENSE-MIT", "LICENSE-APACHE"]:
+            assert z.read(f"documentation/licenses/{name}") == (rocketsim.ROOT / name).read_bytes()
+        notices = z.read("documentation/licenses/THIRD-PARTY-NOTICES.txt").decode()
+    listed = [line.split()[0] for line in notices.split("\n\n")[2].splitlines()]
+    assert "serde" in listed and "quick-xml" in listed and "sha2" in listed, listed
+    for crate in listed:
+        section = notices.split(f"\n{crate} ", 1)[1].split("=" * 72 + "\n\n", 1)[1].split("=" * 72)[0]
+        assert "--- LICEN" in section or "--- COPYING" in section, crate
+    assert "ships no licence file" not in notices
 
 
 @pytest.mark.parametrize("thrust", THRUSTS)

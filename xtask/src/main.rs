@@ -16,6 +16,7 @@
 mod cross;
 mod docs;
 mod error;
+mod licenses;
 mod package;
 mod workspace;
 

@@ -127,6 +127,7 @@ pub fn fmu(out: Option<PathBuf>) -> Result<Vec<PathBuf>, TaskError> {
     let mut out_paths = Vec::new();
     for ((u, so), xml_paths) in native.into_iter().zip(md.chunks(2)) {
         let doc = crate::docs::documentation(u.id, &texts(&so)?.doc)?;
+        let licenses = crate::licenses::files(u.package)?;
         for (version, xml_path) in [
             (Version::Fmi2, &xml_paths[0]),
             (Version::Fmi3, &xml_paths[1]),
@@ -136,7 +137,7 @@ pub fn fmu(out: Option<PathBuf>) -> Result<Vec<PathBuf>, TaskError> {
                 Version::Fmi2 => out_dir.join(format!("{}.fmu", u.id)),
                 Version::Fmi3 => out_dir.join("fmi3").join(format!("{}.fmu", u.id)),
             };
-            write_fmu(&out, u, version, &xml, &doc, &platforms)?;
+            write_fmu(&out, u, version, &xml, (&doc, &licenses), &platforms)?;
             out_paths.push(out);
         }
     }
@@ -145,13 +146,15 @@ pub fn fmu(out: Option<PathBuf>) -> Result<Vec<PathBuf>, TaskError> {
 
 /// One `.fmu`: the description, each platform's binary (one binary serves
 /// both versions: it exports the 2.0 and the 3.0 functions), the bundled
-/// tables, the documentation.
+/// tables, the documentation with the licences (`documentation/licenses/`,
+/// where FMI 3.0 puts them; FMI 2.0 leaves the documentation folder's
+/// content to the exporter, so the same folder).
 fn write_fmu(
     out: &Path,
     u: &Unit,
     version: Version,
     xml: &[u8],
-    doc: &str,
+    (doc, licenses): (&str, &[(String, Vec<u8>)]),
     platforms: &[Binaries],
 ) -> Result<(), TaskError> {
     std::fs::create_dir_all(out.parent().unwrap()).map_err(TaskError::io(out.parent().unwrap()))?;
@@ -181,6 +184,9 @@ fn write_fmu(
         add(&format!("resources/{}", t.resource), t.bundled.as_bytes())?;
     }
     add("documentation/index.html", doc.as_bytes())?;
+    for (name, data) in licenses {
+        add(&format!("documentation/licenses/{name}"), data)?;
+    }
     if u.id != "NullUnit" {
         // The example's β(t), shown by index.html, and the icon where each
         // version looks for it.
