@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{f8ff848a-e409-0cc6-ee76-0b3013b26ac9}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketGuidance" guid="{40b7e17e-1880-c63c-402e-964958c98f6a}" description="Command law of a canard rocket on a straight line (A. Codoban&apos;s method) or a curved path through the atmosphere: the canard deflection beta(t), incidence alpha(t) and speed V(t) through the powered stage, the thrust tail-off and the coast" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketGuidance" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="2" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -80,7 +80,7 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="theta" valueReference="1" description="Angle of the commanded line above the horizontal (-90 deg &lt; theta &lt; 90 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.2617993877991494"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948963" max="1.5707963267948963" start="0.2617993877991494"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="h0" valueReference="2" description="Altitude of the line at x = 0" causality="parameter" variability="fixed" initial="exact">
@@ -92,7 +92,7 @@
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="V0" valueReference="4" description="Initial speed (V0 &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="900.0"/>
+      <Real unit="m/s" min="5e-324" start="900.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="q0" valueReference="5" description="Initial pitch rate at t = 0 (d(alpha)/dt on the straight line; d(alpha)/dt + kappa V on a path)" causality="parameter" variability="fixed" initial="exact">
@@ -104,43 +104,43 @@
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="T0" valueReference="7" description="Full thrust (T0 &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="23000.0"/>
+      <Real unit="N" min="0.0" start="23000.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="t_a" valueReference="8" description="Burn time, tail-off included (t_a &gt; 0); the mass table must cover [0, t_a]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="3.0"/>
+      <Real unit="s" min="5e-324" start="3.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="t_tr" valueReference="9" description="Duration of the linear thrust tail-off (0 &lt;= t_tr &lt;= t_a)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.4"/>
+      <Real unit="s" min="0.0" start="0.4"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="m0" valueReference="10" description="Initial mass (m0 &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="600.0"/>
+      <Real unit="kg" min="5e-324" start="600.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="m_f" valueReference="11" description="Mass after burn-out (0 &lt; m_f &lt;= m0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="400.0"/>
+      <Real unit="kg" min="5e-324" start="400.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="S" valueReference="12" description="Reference area of the aerodynamic coefficients (S &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="1.0"/>
+      <Real unit="m2" min="5e-324" start="1.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="l" valueReference="13" description="Reference length of the moment coefficients (l &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.7"/>
+      <Real unit="m" min="5e-324" start="0.7"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="g" valueReference="14" description="Gravity (g &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.80665"/>
+      <Real unit="m/s2" min="5e-324" start="9.80665"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="dt" valueReference="15" description="Largest internal step (dt &gt; 0); each communication step is split into steps no larger than this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.001"/>
+      <Real unit="s" min="5e-324" start="0.001"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="alphaTolerance" valueReference="16" description="Stopping tolerance of the fixed-point iteration for alpha, the error bound of eq. (22) (alphaTolerance &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1e-12"/>
+      <Real unit="rad" displayUnit="deg" min="5e-324" start="1e-12"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="cd0Factor" valueReference="40" description="Factor on the CD0 column of the aerodynamic table (dispersion, model error)" causality="parameter" variability="fixed" initial="exact">
@@ -168,7 +168,7 @@
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="JFactor" valueReference="46" description="Factor on the J column of the mass table (JFactor &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="5e-324" start="1.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="xiFactor" valueReference="47" description="Factor on the xi column of the mass table" causality="parameter" variability="fixed" initial="exact">
@@ -208,7 +208,7 @@
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="V_in" valueReference="21" description="Measured speed, used only when stateSource = measured (&gt; 0)" causality="input" variability="continuous">
-      <Real unit="m/s" start="900.0"/>
+      <Real unit="m/s" min="5e-324" start="900.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="w_x" valueReference="70" description="Wind added to windTable&apos;s, horizontal component along the downrange direction (gusts, turbulence, a measured wind from another unit), held over each communication step: RocketPlant flies in it, RocketGuidance&apos;s law from the start of each step" causality="input" variability="continuous">
@@ -232,15 +232,15 @@
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="lineBandwidth" valueReference="24" description="The loop&apos;s natural frequency omega, rad/s (&gt; 0); its command filter sits at 10 omega" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="2.0"/>
+      <Real unit="rad/s" min="5e-324" start="2.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="lineDamping" valueReference="25" description="The loop&apos;s damping ratio zeta (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.7"/>
+      <Real min="5e-324" start="0.7"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="lineIntegral" valueReference="26" description="The loop&apos;s integral pole a, rad/s (&gt;= 0; 0: no integral action)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.6666666666666666"/>
+      <Real unit="rad/s" min="0.0" start="0.6666666666666666"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="kappa_loop" valueReference="54" description="The loop&apos;s share of the curvature flown (kappa minus the path&apos;s), rad/m; 0 with lineFeedback = off" causality="output" variability="continuous" initial="calculated">
@@ -296,23 +296,23 @@
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="canardLimit" valueReference="64" description="Largest canard deflection, either side (&gt;= 0; 0 = none): RocketPlant clips its command there and its deflection stops there; RocketGuidance, where the law asks for more, clips beta and beta_hold there, holds the loop&apos;s integral, logs a warning once and sets saturated" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="servoFrequency" valueReference="61" description="Natural frequency of the canard servo, a second-order lag from the command to the deflection flown (&gt;= 0; 0 = ideal: the deflection is the command): RocketPlant flies it; RocketGuidance, told of it, sends the command whose servo response is the law&apos;s deflection, beta + (2 zeta/omega) beta&apos; + beta&apos;&apos;/omega^2, and beta_hold that command&apos;s mean" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="0.0"/>
+      <Real unit="Hz" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="servoDamping" valueReference="62" description="Damping ratio zeta of the canard servo (&gt; 0; used when servoFrequency &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.7"/>
+      <Real min="5e-324" start="0.7"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="servoRateLimit" valueReference="63" description="Largest deflection rate of the canard servo (&gt;= 0; 0 = none): RocketPlant&apos;s servo moves no faster (with servoFrequency &gt; 0); RocketGuidance warns, once per episode, where the law&apos;s beta changes faster (the servo cannot follow; the command is not changed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="holdStep" valueReference="19" description="The communication step beta_hold averages over, s (&gt;= 0; 0: the size of the last communication step, and before the first one the default experiment&apos;s step)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="downrange" valueReference="52" description="Horizontal distance from the start of the path" causality="output" variability="continuous" initial="calculated">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RocketPlant" guid="{66d4b599-a960-e822-ddce-c86b6145dd78}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RocketPlant" guid="{2fb001ba-dd83-948d-eaee-e598acb311e4}" description="The canard rocket flown forward in time (planar rigid body: position, speed, flight-path angle, attitude, pitch rate) under a canard deflection from outside" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RocketPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -61,7 +61,7 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="theta" valueReference="1" description="Angle of the commanded line above the horizontal (-90 deg &lt; theta &lt; 90 deg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.2617993877991494"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948963" max="1.5707963267948963" start="0.2617993877991494"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="h0" valueReference="2" description="Altitude of the line at x = 0" causality="parameter" variability="fixed" initial="exact">
@@ -73,7 +73,7 @@
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="V0" valueReference="4" description="Initial speed (V0 &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="900.0"/>
+      <Real unit="m/s" min="5e-324" start="900.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="q0" valueReference="5" description="Initial pitch rate at t = 0 (d(alpha)/dt on the straight line; d(alpha)/dt + kappa V on a path)" causality="parameter" variability="fixed" initial="exact">
@@ -85,39 +85,39 @@
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="T0" valueReference="7" description="Full thrust (T0 &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="23000.0"/>
+      <Real unit="N" min="0.0" start="23000.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="t_a" valueReference="8" description="Burn time, tail-off included (t_a &gt; 0); the mass table must cover [0, t_a]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="3.0"/>
+      <Real unit="s" min="5e-324" start="3.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="t_tr" valueReference="9" description="Duration of the linear thrust tail-off (0 &lt;= t_tr &lt;= t_a)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.4"/>
+      <Real unit="s" min="0.0" start="0.4"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="m0" valueReference="10" description="Initial mass (m0 &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="600.0"/>
+      <Real unit="kg" min="5e-324" start="600.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="m_f" valueReference="11" description="Mass after burn-out (0 &lt; m_f &lt;= m0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="400.0"/>
+      <Real unit="kg" min="5e-324" start="400.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="S" valueReference="12" description="Reference area of the aerodynamic coefficients (S &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="1.0"/>
+      <Real unit="m2" min="5e-324" start="1.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="l" valueReference="13" description="Reference length of the moment coefficients (l &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.7"/>
+      <Real unit="m" min="5e-324" start="0.7"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="g" valueReference="14" description="Gravity (g &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.80665"/>
+      <Real unit="m/s2" min="5e-324" start="9.80665"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="dt" valueReference="15" description="Largest internal step (dt &gt; 0); each communication step is split into steps no larger than this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.001"/>
+      <Real unit="s" min="5e-324" start="0.001"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="cd0Factor" valueReference="40" description="Factor on the CD0 column of the aerodynamic table (dispersion, model error)" causality="parameter" variability="fixed" initial="exact">
@@ -145,7 +145,7 @@
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="JFactor" valueReference="46" description="Factor on the J column of the mass table (JFactor &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="5e-324" start="1.0"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="xiFactor" valueReference="47" description="Factor on the xi column of the mass table" causality="parameter" variability="fixed" initial="exact">
@@ -177,27 +177,27 @@
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="thrustFactor" valueReference="16" description="Multiplicative thrust error of the real rocket (&gt;= 0; 1 = nominal)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="thrustScale" valueReference="60" description="Motor-to-motor thrust factor (&gt;= 0; 1 = nominal), multiplying thrustFactor: a dispersion&apos;s" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.0"/>
+      <Real min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="servoFrequency" valueReference="61" description="Natural frequency of the canard servo, a second-order lag from the command to the deflection flown (&gt;= 0; 0 = ideal: the deflection is the command): RocketPlant flies it; RocketGuidance, told of it, sends the command whose servo response is the law&apos;s deflection, beta + (2 zeta/omega) beta&apos; + beta&apos;&apos;/omega^2, and beta_hold that command&apos;s mean" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="0.0"/>
+      <Real unit="Hz" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="servoDamping" valueReference="62" description="Damping ratio zeta of the canard servo (&gt; 0; used when servoFrequency &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.7"/>
+      <Real min="5e-324" start="0.7"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="servoRateLimit" valueReference="63" description="Largest deflection rate of the canard servo (&gt;= 0; 0 = none): RocketPlant&apos;s servo moves no faster (with servoFrequency &gt; 0); RocketGuidance warns, once per episode, where the law&apos;s beta changes faster (the servo cannot follow; the command is not changed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="canardLimit" valueReference="64" description="Largest canard deflection, either side (&gt;= 0; 0 = none): RocketPlant clips its command there and its deflection stops there; RocketGuidance, where the law asks for more, clips beta and beta_hold there, holds the loop&apos;s integral, logs a warning once and sets saturated" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="gammaError0" valueReference="65" description="Launch error: the flight-path angle at t = 0 minus the path&apos;s" causality="parameter" variability="fixed" initial="exact">
@@ -213,7 +213,7 @@
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="thrustAngle" valueReference="68" description="Thrust misalignment in the plane of flight, positive towards the body&apos;s upper side (|thrustAngle| &lt; 90 deg): a nose-down moment nozzleArm T sin(thrustAngle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948963" max="1.5707963267948963" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="nozzleArm" valueReference="69" description="Distance of the nozzle aft of the centre of mass, the misaligned thrust&apos;s arm" causality="parameter" variability="fixed" initial="exact">

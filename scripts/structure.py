@@ -19,8 +19,8 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CRATES = ["core/src", "export/src", "unit/src", "fmu/common/src", "fmu/guidance/src",
-          "fmu/plant/src", "fmu/null/src", "dispersion/src", "src", "xtask/src",
+CRATES = ["core/src", "export/src", "unit/src", "fmu/common/src", "fmu/guidance-unit/src", "fmu/guidance/src",
+          "fmu/plant-unit/src", "fmu/plant/src", "fmu/null/src", "fmu/system/src", "dispersion/src", "src", "xtask/src",
           "import/src", "python/src"]
 MAX_LINES = 800
 
@@ -111,7 +111,7 @@ def long_files(root):
 
 def vr_arms(root):
     out = []
-    for unit in ("fmu/guidance/src", "fmu/plant/src", "fmu/null/src", "fmu/common/src"):
+    for unit in ("fmu/guidance-unit/src", "fmu/plant-unit/src", "fmu/null/src", "fmu/common/src"):
         for d, _, fs in os.walk(os.path.join(root, unit)):
             for f in fs:
                 path = os.path.join(d, f)

@@ -388,6 +388,8 @@ mod tests {
         start: None,
         unit: None,
         display_unit: None,
+        min: None,
+        max: None,
     };
 
     crate::declare! {

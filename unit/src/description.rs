@@ -73,6 +73,11 @@ pub enum Kind {
         unit: Option<&'static str>,
         /// Display unit (e.g. `deg` for a `rad` variable).
         display_unit: Option<&'static str>,
+        /// The smallest value allowed (`min`), if bounded below: an open
+        /// bound is the nearest representable value inside it.
+        min: Option<f64>,
+        /// The largest value allowed (`max`), if bounded above.
+        max: Option<f64>,
     },
     /// An Integer.
     Integer {
@@ -517,6 +522,7 @@ impl ModelInfo {
                     start,
                     unit,
                     display_unit,
+                    ..
                 } => (
                     "Real",
                     format!(

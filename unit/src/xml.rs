@@ -141,12 +141,20 @@ pub fn kind_attributes(e: &mut BytesStart, kind: Kind) -> Option<&'static str> {
             start,
             unit,
             display_unit,
+            min,
+            max,
         } => {
             if let Some(u) = unit {
                 e.push_attribute(("unit", u));
             }
             if let Some(d) = display_unit {
                 e.push_attribute(("displayUnit", d));
+            }
+            if let Some(m) = min {
+                e.push_attribute(("min", format!("{m:?}").as_str()));
+            }
+            if let Some(m) = max {
+                e.push_attribute(("max", format!("{m:?}").as_str()));
             }
             if let Some(s) = start {
                 e.push_attribute(("start", format!("{s:?}").as_str()));

@@ -196,7 +196,7 @@ fn section(xml2: &str, xml3: &str) -> Result<String, TaskError> {
         .collect();
     let id = &info.id;
     let mut s = format!(
-        "## {id}\n\n{}\n\n| name | vr | FMI 2.0 | FMI 3.0 | causality | variability | set | unit (display) | start | description |\n|---|---|---|---|---|---|---|---|---|---|\n",
+        "## {id}\n\n{}\n\n| name | vr | FMI 2.0 | FMI 3.0 | causality | variability | set | unit (display) | start | min | max | description |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
         cell(&info.description)
     );
     for v in &v3 {
@@ -231,14 +231,23 @@ fn section(xml2: &str, xml3: &str) -> Result<String, TaskError> {
                 }
             }
         };
+        // The description's own min and max (an open bound is the nearest
+        // double inside it: 5e-324 for > 0).
+        let bound = |b: &str| match b {
+            "" => String::new(),
+            "5e-324" => "5e-324 (> 0)".into(),
+            b => b.to_string(),
+        };
         s.push_str(&format!(
-            "| `{name}` | {} | {ty2} | {ty3} | {} | {} | {} | {} | {} | {} |\n",
+            "| `{name}` | {} | {ty2} | {ty3} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             v.get("valueReference"),
             v.get("causality"),
             v.get("variability"),
             when(v),
             cell(&unit),
             cell(&start),
+            bound(v.get("min")),
+            bound(v.get("max")),
             cell(v.get("description")),
         ));
     }
@@ -293,7 +302,12 @@ pub fn variables_page() -> Result<String, TaskError> {
          (`fmi3ExitInitializationMode`), an input at each communication point, `aero.n` in FMI\n\
          3.0's configuration mode. FMI 3.0 adds `time` (value reference 0), the structural\n\
          parameter `aero.n` and the aerodynamic table as arrays (`aero.*`); FMI 2.0 reads the\n\
-         same table from `aeroTable`.\n\n",
+         same table from `aeroTable`.\n\n\
+         \"min\" and \"max\" are the descriptions' own attributes, inclusive, and exactly what\n\
+         the units accept (a test, `fmu/system/tests/bounds.rs`): an open bound is the nearest\n\
+         double inside it (5e-324 for a value that must be > 0; theta's 90 deg less one ulp). A\n\
+         bound that is another parameter's value (t_tr <= t_a, m_f <= m0) is in the description's\n\
+         words only, as are conditions such as servoRateLimit > 0 only with servoFrequency > 0.\n\n",
     );
     for unit in UNITS {
         let [xml2, xml3] = descriptions(unit)?;

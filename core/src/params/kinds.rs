@@ -158,6 +158,21 @@ impl Range {
         }
     }
 
+    /// The range as an FMU variable's `min` and `max` (inclusive): an open
+    /// bound is the nearest double inside it (`v > 0` is `min = 5e-324`,
+    /// the smallest positive double), so that the description allows
+    /// exactly the doubles [`Range::allows`] does. A bound that is another
+    /// parameter's value (`t_tr <= t_a`) has no attribute: the description's
+    /// words say it.
+    pub const fn bounds(&self) -> (Option<f64>, Option<f64>) {
+        match *self {
+            Range::Finite => (None, None),
+            Range::Positive | Range::PositiveAtMost(_) => (Some(f64::from_bits(1)), None),
+            Range::NonNegative | Range::NonNegativeAtMost(_) => (Some(0.0), None),
+            Range::Open { min, max, .. } => (Some(min.next_up()), Some(max.next_down())),
+        }
+    }
+
     /// The parameter an `AtMost` range names.
     pub fn bound(&self) -> Option<&'static str> {
         match *self {

@@ -477,6 +477,8 @@ impl<M: Model> Instance<M> {
                     start: None,
                     unit: a.unit,
                     display_unit: None,
+                    min: None,
+                    max: None,
                 },
             },
             Entry::Scalar(v) => v,

@@ -39,6 +39,8 @@ pub const fn real(start: Option<f64>, unit: &'static str) -> Kind {
         start,
         unit: Some(unit),
         display_unit: None,
+        min: None,
+        max: None,
     }
 }
 
@@ -51,6 +53,8 @@ pub const fn of_unit(start: Option<f64>, u: params::SiUnit) -> Kind {
             Some((d, _)) => Some(d),
             None => None,
         },
+        min: None,
+        max: None,
     }
 }
 
@@ -98,11 +102,38 @@ pub const fn input(name: &'static str, kind: Kind, description: &'static str) ->
     }
 }
 
-/// A registry parameter as a fixed FMI parameter.
+/// A registry parameter as a fixed FMI parameter, its range as `min` and
+/// `max` ([`rocket_guidance::params::Range::bounds`]).
 pub const fn real_parameter(p: &Param) -> Variable {
+    let (min, max) = p.range.bounds();
+    let kind = bounded(of_unit(Some(p.default), p.unit), min, max);
     Variable {
         vr: p.id,
-        ..param(p.name, of_unit(Some(p.default), p.unit), p.description)
+        ..param(p.name, kind, p.description)
+    }
+}
+
+/// The smallest positive double, 5e-324: the `min` of a variable that
+/// must be > 0 (the nearest representable value inside the open bound).
+pub const POSITIVE: f64 = f64::from_bits(1);
+
+/// `kind` (a Real) bounded below by `min` and above by `max` (inclusive;
+/// `None`: unbounded that side).
+pub const fn bounded(kind: Kind, min: Option<f64>, max: Option<f64>) -> Kind {
+    match kind {
+        Kind::Real {
+            start,
+            unit,
+            display_unit,
+            ..
+        } => Kind::Real {
+            start,
+            unit,
+            display_unit,
+            min,
+            max,
+        },
+        other => other,
     }
 }
 

@@ -3,14 +3,14 @@
 //! in its `declare!` list, at the same value reference
 //! (`fmu/guidance/tests/model_description.rs` checks they agree).
 
-use crate::{input, of_unit, param, real};
+use crate::{POSITIVE, bounded, input, of_unit, param, real};
 use fmi_unit::description::{Kind, Variable};
 use rocket_guidance::params::SiUnit;
 
 /// `servoFrequency` (value reference 61).
 pub const SERVO_FREQUENCY: Variable = param(
     "servoFrequency",
-    of_unit(Some(0.0), SiUnit::Hz),
+    bounded(of_unit(Some(0.0), SiUnit::Hz), Some(0.0), None),
     "Natural frequency of the canard servo, a second-order lag from the command to the deflection flown (>= 0; 0 = ideal: the deflection is the command): RocketPlant flies it; RocketGuidance, told of it, sends the command whose servo response is the law's deflection, beta + (2 zeta/omega) beta' + beta''/omega^2, and beta_hold that command's mean",
 );
 
@@ -21,6 +21,8 @@ pub const SERVO_DAMPING: Variable = param(
         start: Some(0.7),
         unit: None,
         display_unit: None,
+        min: Some(POSITIVE),
+        max: None,
     },
     "Damping ratio zeta of the canard servo (> 0; used when servoFrequency > 0)",
 );
@@ -28,14 +30,14 @@ pub const SERVO_DAMPING: Variable = param(
 /// `servoRateLimit` (63).
 pub const SERVO_RATE_LIMIT: Variable = param(
     "servoRateLimit",
-    of_unit(Some(0.0), SiUnit::RadPerS),
+    bounded(of_unit(Some(0.0), SiUnit::RadPerS), Some(0.0), None),
     "Largest deflection rate of the canard servo (>= 0; 0 = none): RocketPlant's servo moves no faster (with servoFrequency > 0); RocketGuidance warns, once per episode, where the law's beta changes faster (the servo cannot follow; the command is not changed)",
 );
 
 /// `canardLimit` (64).
 pub const CANARD_LIMIT: Variable = param(
     "canardLimit",
-    of_unit(Some(0.0), SiUnit::Rad),
+    bounded(of_unit(Some(0.0), SiUnit::Rad), Some(0.0), None),
     "Largest canard deflection, either side (>= 0; 0 = none): RocketPlant clips its command there and its deflection stops there; RocketGuidance, where the law asks for more, clips beta and beta_hold there, holds the loop's integral, logs a warning once and sets saturated",
 );
 

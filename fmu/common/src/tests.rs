@@ -65,6 +65,7 @@ fn the_variables_are_the_registry() {
                 start,
                 unit,
                 display_unit,
+                ..
             } = v.kind
             else {
                 panic!("{} is not Real", p.name)

@@ -8,7 +8,7 @@
 
 use fmi_unit::{Log, Model, Status, StepOutcome};
 use rocket_guidance_fmu::{RocketGuidance, vr};
-use rocket_plant_fmu::RocketPlant;
+use rocket_plant_unit::RocketPlant;
 use std::cell::RefCell;
 
 mod common;
@@ -59,9 +59,9 @@ fn fly(told: bool, integral: bool) -> Flight {
     }
     g.exit_initialization(0.0, Some(&res), &log).unwrap();
     let mut p = RocketPlant::new();
-    p.set_real(rocket_plant_fmu::vr::CANARD_LIMIT, STOP);
+    p.set_real(rocket_plant_unit::vr::CANARD_LIMIT, STOP);
     p.exit_initialization(0.0, Some(&res), &log).unwrap();
-    use rocket_plant_fmu::vr as pv;
+    use rocket_plant_unit::vr as pv;
     let mut f = Flight {
         t: Vec::new(),
         deviation: Vec::new(),

@@ -10,7 +10,7 @@
 use fmi_export::ffi::fmi3 as f3;
 use fmi_export::fmi3::types::fmi3Status::{self, *};
 use rocket_guidance_fmu::{RocketGuidance as G, vr};
-use rocket_plant_fmu::RocketPlant as P;
+use rocket_plant_unit::RocketPlant as P;
 use std::ffi::{CStr, CString, c_void};
 use std::sync::Mutex;
 
@@ -853,7 +853,7 @@ fn the_description_says_what_the_functions_do() {
     ] {
         assert!(xml.contains(needle), "{needle}");
     }
-    let plant = fmi_export::fmi3::description::model_description(&rocket_plant_fmu::INFO);
+    let plant = fmi_export::fmi3::description::model_description(&rocket_plant_unit::INFO);
     assert!(plant.contains(r#"providesIntermediateUpdate="true""#));
     assert!(
         plant.contains(r#"causality="input" variability="continuous" intermediateUpdate="true""#)
@@ -895,7 +895,7 @@ unsafe extern "C" fn update(
     s.statuses.push(get_status(c, tau));
     if let Some(b) = s.beta {
         s.statuses
-            .push(set::<P>(c, &[rocket_plant_fmu::vr::BETA], &[b]));
+            .push(set::<P>(c, &[rocket_plant_unit::vr::BETA], &[b]));
     }
     s.statuses.push(set::<P>(c, &[vr::T0], &[1.0]));
     s.statuses.push(step::<P>(c, tau, 1e-3).0);
@@ -909,7 +909,7 @@ fn get_status(c: *mut c_void, tau: f64) -> fmi3Status {
 }
 
 fn plant_flight(callback: Update, beta: Option<f64>) -> (Vec<f64>, Vec<f64>, Vec<fmi3Status>) {
-    let c = new!(P, rocket_plant_fmu::INFO.guid(), callback);
+    let c = new!(P, rocket_plant_unit::INFO.guid(), callback);
     assert!(!c.is_null());
     *SEEN.lock().unwrap() = Some(SeenCell(Seen {
         instance: c,
@@ -918,14 +918,14 @@ fn plant_flight(callback: Update, beta: Option<f64>) -> (Vec<f64>, Vec<f64>, Vec
         beta,
     }));
     init::<P>(c, None);
-    assert_eq!(set::<P>(c, &[rocket_plant_fmu::vr::BETA], &[0.02]), fmi3OK);
+    assert_eq!(set::<P>(c, &[rocket_plant_unit::vr::BETA], &[0.02]), fmi3OK);
     for k in 0..100 {
         let (s, flags, last) = step::<P>(c, k as f64 * 1e-2, 1e-2);
         assert_eq!((s, flags), (fmi3OK, [false; 3]));
         // The importer's own t + h.
         assert_eq!(last, k as f64 * 1e-2 + 1e-2);
     }
-    let out = get::<P>(c, &[rocket_plant_fmu::vr::X, rocket_plant_fmu::vr::ALPHA]);
+    let out = get::<P>(c, &[rocket_plant_unit::vr::X, rocket_plant_unit::vr::ALPHA]);
     unsafe { f3::fmi3FreeInstance::<P>(c) };
     let s = SEEN.lock().unwrap().take().unwrap().0;
     (out, s.times, s.statuses)
@@ -959,13 +959,13 @@ fn the_plant_takes_beta_at_its_substeps() {
     // beta set at every inner point to the same value as before the step:
     // the flight with beta = 0.03 held from the start of each step... only
     // after the first substep: closer to 0.03 held than to 0.02 held.
-    let c = new!(P, rocket_plant_fmu::INFO.guid(), None);
+    let c = new!(P, rocket_plant_unit::INFO.guid(), None);
     init::<P>(c, None);
-    assert_eq!(set::<P>(c, &[rocket_plant_fmu::vr::BETA], &[0.03]), fmi3OK);
+    assert_eq!(set::<P>(c, &[rocket_plant_unit::vr::BETA], &[0.03]), fmi3OK);
     for k in 0..100 {
         step::<P>(c, k as f64 * 1e-2, 1e-2);
     }
-    let high = get::<P>(c, &[rocket_plant_fmu::vr::X, rocket_plant_fmu::vr::ALPHA]);
+    let high = get::<P>(c, &[rocket_plant_unit::vr::X, rocket_plant_unit::vr::ALPHA]);
     unsafe { f3::fmi3FreeInstance::<P>(c) };
     assert!(
         (moved[1] - high[1]).abs() < (moved[1] - held[1]).abs(),
@@ -993,7 +993,7 @@ unsafe extern "C" fn poison(
     if POISON_CALLS.fetch_add(1, SeqCst) == 4 {
         let c = POISONED.load(SeqCst);
         assert_eq!(
-            set::<P>(c, &[rocket_plant_fmu::vr::BETA], &[f64::NAN]),
+            set::<P>(c, &[rocket_plant_unit::vr::BETA], &[f64::NAN]),
             fmi3OK
         );
     }
@@ -1006,10 +1006,10 @@ unsafe extern "C" fn poison(
 /// bits.
 #[test]
 fn a_step_discarded_between_intermediate_updates_is_undone_whole() {
-    use rocket_plant_fmu::vr as pv;
+    use rocket_plant_unit::vr as pv;
     use std::sync::atomic::Ordering::SeqCst;
     let _serial = serial();
-    let c = new!(P, rocket_plant_fmu::INFO.guid(), Some(poison));
+    let c = new!(P, rocket_plant_unit::INFO.guid(), Some(poison));
     POISONED.store(c, SeqCst);
     init::<P>(c, None);
     assert_eq!(set::<P>(c, &[pv::BETA], &[0.02]), fmi3OK);
@@ -1031,7 +1031,7 @@ fn a_step_discarded_between_intermediate_updates_is_undone_whole() {
     );
     // The retry (the callback now sets nothing: its count is past 4).
     assert_eq!(step::<P>(c, 1e-2, 1e-2).0, fmi3OK);
-    let plain = new!(P, rocket_plant_fmu::INFO.guid(), None);
+    let plain = new!(P, rocket_plant_unit::INFO.guid(), None);
     init::<P>(plain, None);
     assert_eq!(set::<P>(plain, &[pv::BETA], &[0.02]), fmi3OK);
     for k in 0..2 {

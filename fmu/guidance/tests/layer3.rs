@@ -43,6 +43,8 @@ static INFO: ModelInfo = ModelInfo {
                 start: Some(0.0),
                 unit: Some("m"),
                 display_unit: None,
+                min: None,
+                max: None,
             },
         },
         Variable {
@@ -55,6 +57,8 @@ static INFO: ModelInfo = ModelInfo {
                 start: None,
                 unit: None,
                 display_unit: None,
+                min: None,
+                max: None,
             },
         },
     ],

@@ -190,6 +190,8 @@ fn the_descriptions_are_consistent_and_the_check_can_fail() {
             start: Some(1.0),
             unit: Some("furlong"),
             display_unit: None,
+            min: None,
+            max: None,
         },
     );
     assert!(e.contains("T0 has the undeclared unit furlong"), "{e}");
@@ -492,7 +494,7 @@ fn the_shared_variables_are_the_same_in_both_units() {
         let find = |info: &fmi_unit::description::ModelInfo| {
             info.variables.iter().find(|x| x.name == v.name).copied()
         };
-        let (g, p) = (find(&INFO), find(&rocket_plant_fmu::INFO));
+        let (g, p) = (find(&INFO), find(&rocket_plant_unit::INFO));
         let (g, p) = (g.expect(v.name), p.expect(v.name));
         assert_eq!(g, p, "{}", v.name);
         assert_eq!(Variable { vr: g.vr, ..v }, g, "{}", v.name);

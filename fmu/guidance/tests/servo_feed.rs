@@ -7,7 +7,7 @@
 
 use fmi_unit::{Log, Model, Status, StepOutcome};
 use rocket_guidance_fmu::{RocketGuidance, vr};
-use rocket_plant_fmu::RocketPlant;
+use rocket_plant_unit::RocketPlant;
 
 mod common;
 use common::resources;
@@ -38,7 +38,7 @@ fn guidance(told: bool) -> RocketGuidance {
 }
 
 fn plant() -> RocketPlant {
-    use rocket_plant_fmu::vr as pv;
+    use rocket_plant_unit::vr as pv;
     let mut p = RocketPlant::new();
     for (r, v) in [
         pv::SERVO_FREQUENCY,
@@ -59,7 +59,7 @@ fn plant() -> RocketPlant {
 /// `steps` of the loop from `g`, `p`; the largest |deviation| and the
 /// guidance's `beta_hold` at each point.
 fn fly(g: &mut RocketGuidance, p: &mut RocketPlant, from: usize, steps: usize) -> (f64, Vec<f64>) {
-    use rocket_plant_fmu::vr as pv;
+    use rocket_plant_unit::vr as pv;
     let (mut worst, mut held) = (0.0f64, Vec::new());
     for k in from..from + steps {
         let t = k as f64 * H;

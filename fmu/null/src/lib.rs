@@ -25,6 +25,8 @@ const fn real(
             start,
             unit: None,
             display_unit: None,
+            min: None,
+            max: None,
         },
     }
 }

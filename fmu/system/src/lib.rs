@@ -19,8 +19,8 @@
 
 use fmi_unit::description::{Causality, Kind, ModelInfo, Variable};
 use fmi_unit::{Log, Model, Status, StepOutcome};
-pub use rocket_guidance_fmu::RocketGuidance;
-pub use rocket_plant_fmu::RocketPlant;
+pub use rocket_guidance_unit::RocketGuidance;
+pub use rocket_plant_unit::RocketPlant;
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 

@@ -20,7 +20,7 @@ pub fn bundled_resources() -> io::Result<PathBuf> {
 }
 
 fn write() -> io::Result<PathBuf> {
-    let tables = rocket_plant_fmu::bundled_tables();
+    let tables = rocket_plant_unit::bundled_tables();
     // FNV-1a of the contents: another version's tables get another folder.
     let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
     for (name, text) in &tables {

@@ -7,8 +7,8 @@
 use crate::{LineFeedbackMode, RocketGuidance, StateSource};
 use fmi_unit::description::{Enumeration, GuidCache, Kind, ModelInfo, Variable};
 use rocket_fmu_common::{
-    ATMOSPHERE_ENUM, UNITS, concat, input, of_unit, output, param, parameter_count, parameters,
-    real, shared,
+    ATMOSPHERE_ENUM, POSITIVE, UNITS, bounded, concat, input, of_unit, output, param,
+    parameter_count, parameters, real, shared,
 };
 use rocket_guidance::params::{Scope, SiUnit};
 
@@ -47,7 +47,7 @@ fmi_unit::declare! {
     V_IN = 21 => Declared::real(
         input(
             "V_in",
-            real(Some(900.0), "m/s"),
+            bounded(real(Some(900.0), "m/s"), Some(POSITIVE), None),
             "Measured speed, used only when stateSource = measured (> 0)",
         ),
         |g| g.settings.v_in,
@@ -95,6 +95,7 @@ fmi_unit::declare! {
         loop_parameter(
             "lineBandwidth",
             2.0,
+            Some(POSITIVE),
             Some("rad/s"),
             "The loop's natural frequency omega, rad/s (> 0); its command filter sits at 10 omega",
         ),
@@ -102,7 +103,13 @@ fmi_unit::declare! {
     )
     .set_real(|g, v| g.settings.feedback.design.bandwidth = v);
     LINE_DAMPING = 25 => Declared::real(
-        loop_parameter("lineDamping", 0.7, None, "The loop's damping ratio zeta (> 0)"),
+        loop_parameter(
+            "lineDamping",
+            0.7,
+            Some(POSITIVE),
+            None,
+            "The loop's damping ratio zeta (> 0)",
+        ),
         |g| g.settings.feedback.design.damping,
     )
     .set_real(|g, v| g.settings.feedback.design.damping = v);
@@ -110,6 +117,7 @@ fmi_unit::declare! {
         loop_parameter(
             "lineIntegral",
             2.0 / 3.0,
+            Some(0.0),
             Some("rad/s"),
             "The loop's integral pole a, rad/s (>= 0; 0: no integral action)",
         ),
@@ -175,6 +183,8 @@ fmi_unit::declare! {
                 start: None,
                 unit: None,
                 display_unit: None,
+                min: None,
+                max: None,
             },
             "Mach number (of the airspeed in a wind)",
         ),
@@ -246,6 +256,8 @@ fmi_unit::declare! {
                 start: Some(0.0),
                 unit: Some("s"),
                 display_unit: None,
+                min: Some(0.0),
+                max: None,
             },
             "The communication step beta_hold averages over, s (>= 0; 0: the size of the last communication step, and before the first one the default experiment's step)",
         ),
@@ -294,6 +306,7 @@ fmi_unit::declare! {
 const fn loop_parameter(
     name: &'static str,
     start: f64,
+    min: Option<f64>,
     unit: Option<&'static str>,
     description: &'static str,
 ) -> Variable {
@@ -301,6 +314,8 @@ const fn loop_parameter(
         start: Some(start),
         unit,
         display_unit: None,
+        min,
+        max: None,
     };
     param(name, kind, description)
 }
