@@ -19,7 +19,7 @@ use std::path::PathBuf;
 
 /// One `<ModelVariables>` entry, by its attributes.
 #[derive(Debug, Default, Clone)]
-struct Var {
+pub(crate) struct Var {
     tag: String,
     attrs: BTreeMap<String, String>,
     /// The `<Dimension>` of an array: the value reference of its length.
@@ -29,7 +29,7 @@ struct Var {
 }
 
 impl Var {
-    fn get(&self, key: &str) -> &str {
+    pub(crate) fn get(&self, key: &str) -> &str {
         self.attrs.get(key).map(String::as_str).unwrap_or("")
     }
 }
@@ -51,7 +51,7 @@ fn attributes(e: &BytesStart) -> Result<BTreeMap<String, String>, TaskError> {
 }
 
 /// The variables of a modelDescription, in their order.
-fn variables(xml: &str) -> Result<Vec<Var>, TaskError> {
+pub(crate) fn variables(xml: &str) -> Result<Vec<Var>, TaskError> {
     let mut r = Reader::from_str(xml);
     let (mut inside, mut out, mut open) = (false, Vec::new(), None::<Var>);
     loop {
@@ -278,7 +278,7 @@ fn section(xml2: &str, xml3: &str) -> Result<String, TaskError> {
 const UNITS: [&str; 2] = ["RocketGuidance", "RocketPlant"];
 
 /// A unit's committed FMI 2.0 and FMI 3.0 descriptions.
-fn descriptions(unit: &str) -> Result<[String; 2], TaskError> {
+pub(crate) fn descriptions(unit: &str) -> Result<[String; 2], TaskError> {
     let dir = crate::workspace::root().join("modelDescription");
     let read = |p: PathBuf| std::fs::read_to_string(&p).map_err(TaskError::io(&p));
     Ok([
@@ -368,9 +368,13 @@ pub fn variables_path() -> PathBuf {
     crate::workspace::root().join("docs").join("variables.md")
 }
 
-/// Writes `docs/variables.md`.
+/// Writes `docs/variables.md` and `docs/names.md` ([`crate::names`]).
 pub fn write() -> Result<Vec<PathBuf>, TaskError> {
-    write_to(variables_path())
+    let mut out = write_to(variables_path())?;
+    let names = crate::names::path();
+    std::fs::write(&names, crate::names::page()?).map_err(TaskError::io(&names))?;
+    out.push(names);
+    Ok(out)
 }
 
 /// Writes the variables page to `path`.

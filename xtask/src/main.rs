@@ -5,7 +5,8 @@
 //!   (`modelDescription.xml`, `binaries/linux64/<Unit>.so` for glibc 2.17 and
 //!   `binaries/win64/<Unit>.dll`, see [`cross`]; `resources/`, `documentation/index.html`).
 //! * `model-description`: only regenerates `modelDescription/`.
-//! * `docs`: regenerates `docs/variables.md` (the units' variables, [`docs`]).
+//! * `docs`: regenerates `docs/variables.md` (the units' variables, [`docs`])
+//!   and `docs/names.md` (every name of each thing, [`names`]).
 //! * `bench`: `fmu`, the release CLI, the unit of the commit before
 //!   `beta_hold` (in `target/bench-base`, the step's cost reference), then
 //!   the benchmark figures (`benches/figures.rs`, `benches/step.rs`).
@@ -17,6 +18,7 @@ mod cross;
 mod docs;
 mod error;
 mod licenses;
+mod names;
 mod package;
 mod workspace;
 
