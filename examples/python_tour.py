@@ -5,8 +5,10 @@
 # (`rocket_guidance.simulate`), the FMU through fmpy (`rocket_guidance.fmu_path`),
 # and a dispersion study on a local Dask cluster (`run_cases`). Runs as a
 # script (`python examples/python_tour.py [OUT_DIR]`) and cell by cell in
-# Jupyter or VS Code. Needs: `pip install rocket-guidance matplotlib fmpy
-# "dask[distributed]"`.
+# Jupyter or VS Code. Needs the package's wheel (not on PyPI: `bash
+# python/build-wheel.sh` writes it to target/wheels/, and the release bundle
+# of `cargo xtask dist` carries it) and matplotlib, fmpy and Dask:
+# `pip install target/wheels/rocket_guidance-*.whl matplotlib fmpy "dask[distributed]"`.
 
 # %%
 import sys
