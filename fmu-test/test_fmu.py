@@ -268,7 +268,8 @@ def test_cross_check_package_is_valid(tmp_path, cli_run):
         cli = cli_run(thrust=thrust)
         for fmi, platforms in cross_check.PLATFORMS.items():
             for platform in platforms:
-                d = tmp_path / "fmus" / fmi / "cs" / platform / "rocket-guidance" / "0.1.0" / model
+                version = read_model_description(str(rocketsim.GUIDANCE)).version
+                d = tmp_path / "fmus" / fmi / "cs" / platform / "rocket-guidance" / version / model
                 assert validate_test_fmu(str(d)) == [], d
                 assert read_model_description(str(d / f"{model}.fmu")).fmiVersion == fmi
                 ref = np.genfromtxt(d / f"{model}_ref.csv", delimiter=",", names=True)

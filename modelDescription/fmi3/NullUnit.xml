@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="NullUnit" instantiationToken="{85afbeab-c3c4-3c11-182f-feb7d79fd8c9}" description="Does no work: y = u (a benchmark floor)" version="0.1.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="NullUnit" instantiationToken="{dafc301f-a5e3-3ff6-5268-a181877ff0e8}" description="Does no work: y = u (a benchmark floor)" version="0.2.0" generationTool="fmi-export (rocket-guidance workspace)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="NullUnit" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <LogCategories>
     <Category name="logStatusError" description="Errors"/>
