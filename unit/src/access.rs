@@ -20,7 +20,7 @@
 //!         description: "",
 //!         causality,
 //!         variability,
-//!         kind: Kind::Real { start: None, unit: Some("W"), display_unit: None },
+//!         kind: Kind::Real { start: None, unit: Some("W"), display_unit: None, min: None, max: None },
 //!     }
 //! }
 //!
