@@ -70,11 +70,26 @@ def run_libcosim(fmu):
     return {n: a[:, j] for j, n in enumerate(NAMES)}
 
 
+def run_ecos(fmu):
+    """ecos (the Open Simulation Platform's other co-simulation engine,
+    through ecospy), in a process of its own: see run_ecos.py."""
+    import os
+    import subprocess
+    env = {**os.environ, "LD_LIBRARY_PATH": str(Path(sys.executable).parent.parent / "lib")}
+    r = subprocess.run([sys.executable, str(Path(__file__).parent / "run_ecos.py"), str(fmu), *cross_check.OUTPUTS],
+                       capture_output=True, text=True, env=env, check=True)
+    lines = [l for l in r.stdout.splitlines() if l and (l[0].isdigit() or l.startswith("time"))]
+    a = np.array([[float(x) for x in l.split(",")] for l in lines[1:]])
+    return {n: a[:, j] for j, n in enumerate(NAMES)}
+
+
 # (FMI version, importer, its version, run); FMI 3.0 is not in libcosim 0.0.6.
 IMPORTERS = [
     ("2.0", "fmpy", installed("fmpy"), run_fmpy),
     ("2.0", "libcosimpy", installed("libcosimpy"), run_libcosim),
+    ("2.0", "ecospy", installed("ecospy"), run_ecos),
     ("3.0", "fmpy", installed("fmpy"), run_fmpy),
+    ("3.0", "ecospy", installed("ecospy"), run_ecos),
 ]
 
 
