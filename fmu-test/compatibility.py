@@ -83,11 +83,34 @@ def run_ecos(fmu):
     return {n: a[:, j] for j, n in enumerate(NAMES)}
 
 
+FMI_RS = ROOT / "import" / "fmi-rs"
+
+
+def fmi_rs_version():
+    """The `fmi` crate's version in import/fmi-rs/Cargo.lock."""
+    lock = (FMI_RS / "Cargo.lock").read_text().split("[[package]]")
+    block = next(b for b in lock if '\nname = "fmi"\n' in b)
+    return block.split('version = "')[1].split('"')[0]
+
+
+def run_fmi_rs(fmu):
+    """The `fmi` crate of crates.io (rust-fmi): import/fmi-rs, built here
+    (cargo, --locked; its bindgen needs libclang)."""
+    import subprocess
+    subprocess.run(["cargo", "build", "-q", "--release", "--locked", "--manifest-path", str(FMI_RS / "Cargo.toml")],
+                   check=True)
+    r = subprocess.run([str(FMI_RS / "target" / "release" / "fmi-rs-run"), str(fmu), *cross_check.OUTPUTS],
+                       capture_output=True, text=True, check=True)
+    a = np.array([[float(x) for x in l.split(",")] for l in r.stdout.splitlines()[1:]])
+    return {n: a[:, j] for j, n in enumerate(NAMES)}
+
+
 # (FMI version, importer, its version, run); FMI 3.0 is not in libcosim 0.0.6.
 IMPORTERS = [
     ("2.0", "fmpy", installed("fmpy"), run_fmpy),
     ("2.0", "libcosimpy", installed("libcosimpy"), run_libcosim),
     ("2.0", "ecospy", installed("ecospy"), run_ecos),
+    ("2.0", "rust-fmi", fmi_rs_version(), run_fmi_rs),
     ("3.0", "fmpy", installed("fmpy"), run_fmpy),
     ("3.0", "ecospy", installed("ecospy"), run_ecos),
 ]
