@@ -10,7 +10,7 @@ wheel="$(bash python/build-wheel.sh)"
 venv="$root/target/wheel-venv"
 rm -rf "$venv"
 python3 -m venv "$venv"
-pins=$(grep -E '^(numpy|pytest|fmpy|libcosimpy|dask\[distributed\]|matplotlib)==' fmu-test/requirements.txt)
+pins=$(grep -E '^(numpy|pytest|fmpy|libcosimpy|dask\[distributed\]|matplotlib|nbclient|nbformat|ipykernel)==' fmu-test/requirements.txt)
 # shellcheck disable=SC2086
 "$venv/bin/pip" install -q "$wheel" $pins -c fmu-test/constraints.txt
 echo "installed $(basename "$wheel") ($(du -h "$wheel" | cut -f1)) into $venv"
