@@ -43,6 +43,10 @@ echo "== platforms: the glibc check, the run in glibc 2.17, the DLL's imports, t
 echo "== the Python package: the wheel built, installed into a fresh venv, tested there (python/tests)"
 bash python/test-wheel.sh
 
+echo "== the release bundle (cargo xtask dist), checked as a user who downloaded it would"
+bundle="$(cargo xtask dist | sed -n 's/^wrote //p')"
+"$venv/bin/python" scripts/check_dist.py "$bundle"
+
 echo "== fmu-test: the FMU through fmpy (Python venv with pinned packages), one process per file"
 machine
 # One pytest process per file: a crash of a foreign importer (libcosim is

@@ -107,11 +107,22 @@ fn target_dir(name: &str) -> PathBuf {
     crate::workspace::target_dir().join(name)
 }
 
-fn package_args(cmd: &mut Command, packages: &[&str]) {
+/// The cargo arguments that select the libraries of `packages`.
+fn libraries(packages: &[&str]) -> Vec<String> {
+    let mut out = vec!["--lib".to_string()];
     for p in packages {
-        cmd.args(["--package", p]);
+        out.extend(["--package".to_string(), p.to_string()]);
     }
+    out
 }
+
+/// The cargo arguments that select the command line's binary.
+const CLI: [&str; 4] = [
+    "--bin",
+    "rocket-guidance",
+    "--package",
+    "rocket-guidance-cli",
+];
 
 /// What is missing for the glibc 2.17 build, if anything.
 fn zig_missing() -> Option<String> {
@@ -135,20 +146,20 @@ fn linux_glibc217(
     platform: Platform,
     target: &str,
     dir: &str,
-    packages: &[&str],
+    select: &[String],
 ) -> Result<Binaries, TaskError> {
     let dir = target_dir(dir);
     let mut path = OsString::from(tools().join("venv/bin"));
     path.push(":");
     path.push(std::env::var_os("PATH").unwrap_or_default());
     let mut cmd = Command::new(tools().join("bin/cargo-zigbuild"));
-    cmd.args(["zigbuild", "--release", "--lib"])
+    cmd.args(["zigbuild", "--release"])
+        .args(select)
         .arg("--target")
         .arg(format!("{target}.2.17"))
         .arg("--target-dir")
         .arg(&dir)
         .env("PATH", path);
-    package_args(&mut cmd, packages);
     run(cmd, &format!("cargo zigbuild ({target}, glibc 2.17)"))?;
     Ok(Binaries {
         platform,
@@ -209,7 +220,7 @@ fn win64_tools() -> (Option<DebianRust>, String) {
 }
 
 /// win64 with Debian's rustc and the standard library built from source.
-fn win64(debian: DebianRust, packages: &[&str]) -> Result<Binaries, TaskError> {
+fn win64(debian: DebianRust, select: &[String]) -> Result<Binaries, TaskError> {
     const TARGET: &str = "x86_64-pc-windows-gnu";
     let dir = target_dir("cross-win64");
     let mut cmd = Command::new(&debian.cargo);
@@ -223,19 +234,14 @@ fn win64(debian: DebianRust, packages: &[&str]) -> Result<Binaries, TaskError> {
             cmd.env_remove(k.as_ref());
         }
     }
-    cmd.args([
-        "build",
-        "--release",
-        "--lib",
-        "-Zbuild-std=std,panic_unwind",
-    ])
-    .args(["--target", TARGET])
-    .arg("--target-dir")
-    .arg(&dir)
-    .env("RUSTC", &debian.rustc)
-    .env("RUSTC_BOOTSTRAP", "1")
-    .env("CARGO_PROFILE_RELEASE_STRIP", "symbols");
-    package_args(&mut cmd, packages);
+    cmd.args(["build", "--release", "-Zbuild-std=std,panic_unwind"])
+        .args(select)
+        .args(["--target", TARGET])
+        .arg("--target-dir")
+        .arg(&dir)
+        .env("RUSTC", &debian.rustc)
+        .env("RUSTC_BOOTSTRAP", "1")
+        .env("CARGO_PROFILE_RELEASE_STRIP", "symbols");
     run(cmd, "cargo build (win64, Debian's rustc with -Zbuild-std)")?;
     Ok(Binaries {
         platform: Platform::Win64,
@@ -274,6 +280,7 @@ pub fn build(packages: &[&str], native: &Path) -> Result<Vec<Binaries>, TaskErro
         );
         return Ok(vec![native_linux()]);
     }
+    let select = libraries(packages);
     let mut out = Vec::new();
     let zig = zig_missing();
     match &zig {
@@ -281,7 +288,7 @@ pub fn build(packages: &[&str], native: &Path) -> Result<Vec<Binaries>, TaskErro
             Platform::Linux64,
             "x86_64-unknown-linux-gnu",
             "cross-linux64",
-            packages,
+            &select,
         )?),
         Some(why) => {
             skip("the glibc 2.17 build of linux64", why.clone())?;
@@ -293,15 +300,40 @@ pub fn build(packages: &[&str], native: &Path) -> Result<Vec<Binaries>, TaskErro
             Platform::Aarch64Linux,
             "aarch64-unknown-linux-gnu",
             "cross-aarch64",
-            packages,
+            &select,
         )?),
         Some(why) => skip("aarch64-linux (FMI 3.0 only)", why)?,
     }
     match win64_tools() {
-        (Some(debian), _) => out.push(win64(debian, packages)?),
+        (Some(debian), _) => out.push(win64(debian, &select)?),
         (None, why) => skip("win64", why)?,
     }
     Ok(out)
+}
+
+/// The platforms not built, each with why.
+pub type Skipped = Vec<(Platform, String)>;
+
+/// The command line for the release bundle: Linux x86_64 for glibc 2.17
+/// and Windows x86_64, each if its tools are there; with, for each
+/// platform that could not be built, why (the bundle's README names them).
+pub fn build_cli() -> Result<(Vec<Binaries>, Skipped), TaskError> {
+    let select: Vec<String> = CLI.iter().map(|s| s.to_string()).collect();
+    let (mut built, mut missing) = (Vec::new(), Vec::new());
+    match zig_missing() {
+        None => built.push(linux_glibc217(
+            Platform::Linux64,
+            "x86_64-unknown-linux-gnu",
+            "cross-linux64",
+            &select,
+        )?),
+        Some(why) => missing.push((Platform::Linux64, why)),
+    }
+    match win64_tools() {
+        (Some(debian), _) => built.push(win64(debian, &select)?),
+        (None, why) => missing.push((Platform::Win64, why)),
+    }
+    Ok((built, missing))
 }
 
 #[cfg(test)]

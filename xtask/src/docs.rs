@@ -368,13 +368,9 @@ pub fn variables_path() -> PathBuf {
     crate::workspace::root().join("docs").join("variables.md")
 }
 
-/// Writes `docs/variables.md` and `docs/names.md` ([`crate::names`]).
+/// Writes `docs/variables.md`.
 pub fn write() -> Result<Vec<PathBuf>, TaskError> {
-    let mut out = write_to(variables_path())?;
-    let names = crate::names::path();
-    std::fs::write(&names, crate::names::page()?).map_err(TaskError::io(&names))?;
-    out.push(names);
-    Ok(out)
+    write_to(variables_path())
 }
 
 /// Writes the variables page to `path`.

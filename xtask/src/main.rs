@@ -5,6 +5,7 @@
 //!   (`modelDescription.xml`, `binaries/linux64/<Unit>.so` for glibc 2.17 and
 //!   `binaries/win64/<Unit>.dll`, see [`cross`]; `resources/`, `documentation/index.html`).
 //! * `model-description`: only regenerates `modelDescription/`.
+//! * `dist`: the release bundle `target/dist/rocket-guidance-VERSION/` ([`dist`]).
 //! * `docs`: regenerates `docs/variables.md` (the units' variables, [`docs`])
 //!   and `docs/names.md` (every name of each thing, [`names`]).
 //! * `bench`: `fmu`, the release CLI, the unit of the commit before
@@ -15,6 +16,7 @@
 //!   `results/fmu/T*.csv`, and compared with the CLI's `results/T*.csv`.
 
 mod cross;
+mod dist;
 mod docs;
 mod error;
 mod licenses;
@@ -37,7 +39,13 @@ fn main() -> ExitCode {
             _ => Err(error::TaskError::Usage("cargo xtask fmu [--out DIR]")),
         },
         Some("model-description") => package::write_model_description().map(wrote),
-        Some("docs") => docs::write().map(wrote),
+        Some("docs") => docs::write()
+            .and_then(|mut v| {
+                v.push(names::write()?);
+                Ok(v)
+            })
+            .map(wrote),
+        Some("dist") => dist::dist().map(|p| println!("wrote {}", p.display())),
         Some("example") => package::fmu(None).and_then(|ps| package::example(&ps[0])),
         Some("bench") => package::fmu(None)
             .and_then(|_| cargo(&["build", "--release", "--bin", "rocket-guidance"]))
@@ -54,7 +62,7 @@ fn main() -> ExitCode {
                 })
             }),
         _ => Err(error::TaskError::Usage(
-            "cargo xtask fmu [--out DIR] | model-description | docs | example | bench",
+            "cargo xtask fmu [--out DIR] | model-description | docs | dist | example | bench",
         )),
     };
     match r {

@@ -26,6 +26,13 @@ fn unit_text(v: &Var) -> String {
     }
 }
 
+/// Writes `docs/names.md`.
+pub fn write() -> Result<PathBuf, TaskError> {
+    let p = path();
+    std::fs::write(&p, page()?).map_err(TaskError::io(&p))?;
+    Ok(p)
+}
+
 /// The page.
 pub fn page() -> Result<String, TaskError> {
     let [g2, _] = descriptions("RocketGuidance")?;
