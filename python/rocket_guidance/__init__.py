@@ -12,7 +12,8 @@ path (A. Codoban's method), from Python.
 * ``closed_loop(H, ..., plant=dict(...), **guidance)``: RocketGuidance
   flying RocketPlant (the two units' models under a fixed-step master).
 * ``sample(n, spec)`` and ``run_cases(samples, spec)``: a dispersion study's
-  cases, as ``rocket-guidance sweep``, with the interpreter released.
+  cases, as ``rocket-guidance sweep``, with the interpreter released;
+  ``run_loop_cases`` the closed loop's, as ``rocket-guidance loop-sweep``.
 * ``fmu_path(name, fmi_version)``: the FMUs shipped in the package;
   ``parameterize_fmu`` a copy with other start values, ``write_ssp`` the
   closed loop as an SSP package for FMI tools.
@@ -31,7 +32,7 @@ import numpy as np
 from . import _native
 from .errors import Error, ParameterError, SolverError, SpecError, TableError
 
-__all__ = ["simulate", "closed_loop", "sample", "run_cases", "fmu_path", "parameterize_fmu", "write_ssp",
+__all__ = ["simulate", "closed_loop", "sample", "run_cases", "run_loop_cases", "fmu_path", "parameterize_fmu", "write_ssp",
            "PARAMETERS", "COLUMNS", "LOOP_COLUMNS",
            "Error", "ParameterError", "TableError", "SpecError", "SolverError"]
 __version__ = _native.__version__
@@ -184,15 +185,7 @@ def run_cases(samples, spec=None, *, aeroTable=None, massTable=None, threads=Non
     _refuse_renamed("run_cases", renamed)
     if renamed:
         raise TypeError(f"run_cases() got an unexpected keyword argument '{next(iter(renamed))}'")
-    names = [k for k in samples if k != "case"]
-    columns = [np.asarray(samples[k], dtype=np.float64) for k in names]
-    n = len(columns[0]) if columns else len(samples.get("case", []))
-    if any(len(c) != n for c in columns):
-        raise ValueError("run_cases: the sample columns differ in length")
-    cases = np.asarray(samples["case"], dtype=np.int64) if "case" in samples else np.arange(n)
-    values = np.column_stack(columns).ravel().tolist() if columns else []
-    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or threads < 1):
-        raise ParameterError("threads", f"threads = {threads!r}: expected None (one per core) or a count >= 1")
+    names, cases, values, n = _block("run_cases", samples, threads)
     report, close = _progress(progress, n, "case")
     try:
         data, reasons = _native.run_cases(names, cases.tolist(), values, _spec_text(spec), _path(aeroTable),
@@ -201,6 +194,51 @@ def run_cases(samples, spec=None, *, aeroTable=None, massTable=None, threads=Non
         close()
     out = {"case": cases}
     out.update(_columns(["max_alpha", "max_beta", "max_beta_rate", "final_V"], data, n))
+    out["valid"] = np.array([r == "" for r in reasons], dtype=bool)
+    out["reason"] = list(reasons)
+    return out
+
+
+def _block(call, samples, threads):
+    """A block of cases as the native calls take it: the quantities' names,
+    the indices, the values case after case, the count."""
+    names = [k for k in samples if k != "case"]
+    columns = [np.asarray(samples[k], dtype=np.float64) for k in names]
+    n = len(columns[0]) if columns else len(samples.get("case", []))
+    if any(len(c) != n for c in columns):
+        raise ValueError(f"{call}: the sample columns differ in length")
+    cases = np.asarray(samples["case"], dtype=np.int64) if "case" in samples else np.arange(n)
+    values = np.column_stack(columns).ravel().tolist() if columns else []
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or threads < 1):
+        raise ParameterError("threads", f"threads = {threads!r}: expected None (one per core) or a count >= 1")
+    return names, cases, values, n
+
+
+def run_loop_cases(samples, spec=None, *, H=0.01, line_feedback=True, lineBandwidth=2.0, lineDamping=0.7,
+                   lineIntegral=2.0 / 3.0, threads=None, progress=None):
+    """Runs closed-loop dispersion cases, as ``rocket-guidance loop-sweep``
+    does: each case's rocket (RocketPlant's equations, the spec's values
+    and the real rocket's departures: thrustScale, the launch errors, the
+    servo, windScale, a gust) flown by the nominal law with its loop on the
+    measured deviation (``line_feedback``, ``lineBandwidth``, ``lineDamping``,
+    ``lineIntegral``: RocketGuidance's), under a Jacobi master of step ``H``
+    holding ``beta_hold``. ``samples`` as ``sample`` returns them (of the
+    same spec: None is data/dispersion.toml; data/real_flight.toml is the
+    real rocket's study); ``threads`` and ``progress`` as ``run_cases``'s;
+    Ctrl-C stops it. Returns a dict: ``case``, ``max_deviation``,
+    ``final_deviation`` (m), ``max_beta`` (rad), ``saturated``, ``valid``
+    (bool) and ``reason``: loop-sweep's cases.csv columns, bit for bit."""
+    names, cases, values, n = _block("run_loop_cases", samples, threads)
+    design = (float(lineBandwidth), float(lineDamping), float(lineIntegral)) if line_feedback else None
+    report, close = _progress(progress, n, "case")
+    try:
+        data, saturated, reasons = _native.run_loop_cases(names, cases.tolist(), values, _spec_text(spec),
+                                                          float(H), design, threads, report)
+    finally:
+        close()
+    out = {"case": cases}
+    out.update(_columns(["max_deviation", "final_deviation", "max_beta"], data, n))
+    out["saturated"] = np.array(saturated, dtype=bool)
     out["valid"] = np.array([r == "" for r in reasons], dtype=bool)
     out["reason"] = list(reasons)
     return out

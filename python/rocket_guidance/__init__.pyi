@@ -71,6 +71,18 @@ def run_cases(
     threads: Optional[int] = ...,  # None: one per core
     progress: Union[None, bool, Callable[[int, int], None]] = ...,
 ) -> Dict[str, Union[np.ndarray, List[str]]]: ...
+def run_loop_cases(
+    samples: Mapping[str, Union[Sequence[float], npt.ArrayLike]],
+    spec: Optional[Union[str, os.PathLike]] = ...,
+    *,
+    H: float = ...,
+    line_feedback: bool = ...,
+    lineBandwidth: float = ...,
+    lineDamping: float = ...,
+    lineIntegral: float = ...,
+    threads: Optional[int] = ...,
+    progress: Union[None, bool, Callable[[int, int], None]] = ...,
+) -> Dict[str, Union[np.ndarray, List[str]]]: ...
 def fmu_path(name: str = ..., fmi_version: str = ...) -> str: ...
 def parameterize_fmu(name_or_path: _File, dst: _File, *, fmi_version: str = ...,
                      **start_values: Union[float, int, str, os.PathLike]) -> str: ...

@@ -279,48 +279,11 @@ fn run_cases<'py>(
     threads: Option<usize>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<(Bound<'py, PyBytes>, Vec<String>)> {
-    if threads == Some(0) {
-        return Err(parameter_error(
-            py,
-            "threads",
-            "threads = 0: expected None (one per core) or a count >= 1".into(),
-        ));
-    }
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
-        .build()
-        .map_err(|e| PyValueError::new_err(format!("run_cases: no thread pool: {e}")))?;
+    let pool = pool(py, threads)?;
     let s = self::spec(py, spec)?;
-    let m = names.len();
-    if values.len() != m * indices.len() {
-        return Err(PyValueError::new_err(format!(
-            "{} values for {} cases of {m} quantities",
-            values.len(),
-            indices.len()
-        )));
-    }
-    for n in &names {
-        if !s.quantities.contains_key(n) {
-            return Err(parameter_error(
-                py,
-                n,
-                format!("'{n}' is not a quantity of the spec"),
-            ));
-        }
-    }
+    check_cases(py, &s, &names, &indices, &values)?;
     let (aero, mass) = load_tables(py, aero, mass)?;
-    let cases: Vec<Case> = indices
-        .iter()
-        .enumerate()
-        .map(|(k, &index)| Case {
-            index,
-            values: names
-                .iter()
-                .cloned()
-                .zip(values[k * m..(k + 1) * m].iter().copied())
-                .collect(),
-        })
-        .collect();
+    let cases = cases_of(&names, &indices, &values);
     let results = watch::watched(py, cases.len(), progress, |w| {
         pool.install(|| {
             cases
@@ -357,12 +320,154 @@ fn run_cases<'py>(
     Ok((PyBytes::new(py, &out), reasons))
 }
 
+/// The cases `(index, values)`, values in the order of `names`.
+fn cases_of(names: &[String], indices: &[usize], values: &[f64]) -> Vec<Case> {
+    let m = names.len();
+    indices
+        .iter()
+        .enumerate()
+        .map(|(k, &index)| Case {
+            index,
+            values: names
+                .iter()
+                .cloned()
+                .zip(values[k * m..(k + 1) * m].iter().copied())
+                .collect(),
+        })
+        .collect()
+}
+
+/// Checks a block of cases against the spec: as many values as names
+/// times cases, each name a quantity of the spec.
+fn check_cases(
+    py: Python<'_>,
+    s: &Spec,
+    names: &[String],
+    indices: &[usize],
+    values: &[f64],
+) -> PyResult<()> {
+    if values.len() != names.len() * indices.len() {
+        return Err(PyValueError::new_err(format!(
+            "{} values for {} cases of {} quantities",
+            values.len(),
+            indices.len(),
+            names.len()
+        )));
+    }
+    for n in names {
+        if !s.quantities.contains_key(n) {
+            return Err(parameter_error(
+                py,
+                n,
+                format!("'{n}' is not a quantity of the spec"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Runs closed-loop cases, as `rocket-guidance loop-sweep` does
+/// ([`rocket_guidance_dispersion::closed_loop::run_loop_case`]: the
+/// dispersed plant flown by the nominal law under a Jacobi master of step
+/// `step` holding `beta_hold`, the loop on if `design` is given), watched
+/// as `run_cases`. Returns per case: max_deviation, final_deviation,
+/// max_beta (bytes, a column each), saturated, and the failure reasons.
+#[pyfunction]
+#[pyo3(signature = (names, indices, values, spec, step, design, threads, progress))]
+#[allow(clippy::type_complexity)]
+#[allow(clippy::too_many_arguments)]
+fn run_loop_cases<'py>(
+    py: Python<'py>,
+    names: Vec<String>,
+    indices: Vec<usize>,
+    values: Vec<f64>,
+    spec: Option<&str>,
+    step: f64,
+    design: Option<(f64, f64, f64)>,
+    threads: Option<usize>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<(Bound<'py, PyBytes>, Vec<bool>, Vec<String>)> {
+    use rocket_guidance::guidance::steer::LineFeedback;
+    use rocket_guidance_dispersion::closed_loop::{LoopOptions, run_loop_case};
+    let s = self::spec(py, spec)?;
+    check_cases(py, &s, &names, &indices, &values)?;
+    if !(step.is_finite() && step > 0.0) {
+        return Err(parameter_error(
+            py,
+            "H",
+            format!("H = {step}: expected a finite communication step > 0 s"),
+        ));
+    }
+    let feedback = match design {
+        None => None,
+        Some((bandwidth, damping, integral)) => {
+            let f = LineFeedback {
+                bandwidth,
+                damping,
+                integral,
+            };
+            f.validate().map_err(|e| invalid(py, e))?;
+            Some(f)
+        }
+    };
+    let options = LoopOptions { step, feedback };
+    let pool = pool(py, threads)?;
+    let (aero, mass) = rocket_guidance::model::example_tables();
+    let cases = cases_of(&names, &indices, &values);
+    let results = watch::watched(py, cases.len(), progress, |w| {
+        pool.install(|| {
+            cases
+                .par_iter()
+                .map(|c| {
+                    if w.stopped() {
+                        return None;
+                    }
+                    let r = run_loop_case(&s, &aero, &mass, c, options);
+                    w.tick();
+                    Some(r)
+                })
+                .collect::<Vec<_>>()
+        })
+    })?;
+    let results: Vec<_> = results.into_iter().flatten().collect();
+    let mut out = Vec::with_capacity(results.len() * 3 * 8);
+    let metrics: [fn(&rocket_guidance_dispersion::closed_loop::LoopResult) -> f64; 3] =
+        [|r| r.max_deviation, |r| r.final_deviation, |r| r.max_beta];
+    for f in metrics {
+        for r in &results {
+            out.extend_from_slice(&f(r).to_ne_bytes());
+        }
+    }
+    let saturated = results.iter().map(|r| r.saturated).collect();
+    let reasons = results
+        .into_iter()
+        .map(|r| r.failure.unwrap_or_default())
+        .collect();
+    Ok((PyBytes::new(py, &out), saturated, reasons))
+}
+
+/// A pool of `threads` workers (`None`: one per core).
+fn pool(py: Python<'_>, threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
+    if threads == Some(0) {
+        return Err(parameter_error(
+            py,
+            "threads",
+            "threads = 0: expected None (one per core) or a count >= 1".into(),
+        ));
+    }
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| PyValueError::new_err(format!("no thread pool: {e}")))
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(registry, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(sample, m)?)?;
     m.add_function(wrap_pyfunction!(run_cases, m)?)?;
+    m.add_function(wrap_pyfunction!(run_loop_cases, m)?)?;
     m.add_function(wrap_pyfunction!(system::closed_loop, m)?)?;
     m.add("LOOP_COLUMNS", system::COLUMNS.to_vec())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

@@ -101,3 +101,27 @@ def test_ctrl_c_raises_keyboard_interrupt_promptly_and_stops_the_work(call):
     print(f"{call}: KeyboardInterrupt {latency:.3f} s after SIGINT; CPU in the 0.5 s after it {float(cpu[1]):.3f} s")
     assert latency < 5.0
     assert cpu[0] == "cpu" and float(cpu[1]) < 0.1
+
+
+def test_run_loop_cases_equals_loop_sweeps_cases_to_the_bit(tmp_path):
+    """The real rocket's closed-loop study (data/real_flight.toml, the loop at
+    3 rad/s): the package's cases are the CLI's cases.csv, every column, on
+    any number of threads."""
+    import csv
+    from conftest import CLI, ROOT
+    spec = ROOT / "data" / "real_flight.toml"
+    out = tmp_path / "loop"
+    subprocess.run([str(CLI), "loop-sweep", "--spec", str(spec), "--samples", "12", "--bandwidth", "3",
+                    "--out", str(out)], check=True, capture_output=True)
+    rows = list(csv.DictReader(open(out / "cases.csv")))
+    for threads in (1, None):
+        r = rg.run_loop_cases(rg.sample(12, spec), spec, lineBandwidth=3.0, threads=threads, progress=False)
+        for k in ("max_deviation", "final_deviation", "max_beta"):
+            assert r[k].tolist() == [float(row[k]) for row in rows], k
+        assert r["saturated"].tolist() == [row["saturated"] == "1" for row in rows]
+        assert r["valid"].tolist() == [row["valid"] == "1" for row in rows]
+    assert r["max_deviation"].max() > 0.05  # a real rocket
+    off = rg.run_loop_cases(rg.sample(3, spec), spec, line_feedback=False, progress=False)
+    assert off["max_deviation"].min() > r["max_deviation"][:3].max()
+    with pytest.raises(rg.ParameterError, match="lineDamping"):
+        rg.run_loop_cases(rg.sample(1), lineDamping=-1.0)
