@@ -245,3 +245,39 @@ fn descriptions_state_the_ranges() {
         }
     }
 }
+
+/// A range's `min` and `max` are exactly the doubles [`Range::allows`]
+/// accepts at its edges: the bound itself allowed, the next double out
+/// refused; an `AtMost` range's upper bound (another parameter's value) and
+/// a finite range have none.
+#[test]
+fn every_ranges_bounds_are_the_edges_it_allows() {
+    for p in &REAL {
+        let (min, max) = p.range.bounds();
+        let far = 1e300;
+        match p.range {
+            Range::Finite => assert_eq!((min, max), (None, None), "{}", p.name),
+            Range::PositiveAtMost(_) | Range::NonNegativeAtMost(_) => assert_eq!(max, None),
+            _ => {}
+        }
+        if let Some(m) = min {
+            assert!(p.range.allows(m, far), "{} min {m:e}", p.name);
+            assert!(
+                !p.range.allows(m.next_down(), far),
+                "{} below {m:e}",
+                p.name
+            );
+        }
+        if let Some(m) = max {
+            assert!(p.range.allows(m, far), "{} max {m:e}", p.name);
+            assert!(!p.range.allows(m.next_up(), far), "{} above {m:e}", p.name);
+        }
+    }
+    assert_eq!(Range::Positive.bounds(), (Some(f64::from_bits(1)), None));
+    assert_eq!(Range::NonNegative.bounds(), (Some(0.0), None));
+    assert_eq!(
+        THETA.range.bounds().1,
+        Some(std::f64::consts::FRAC_PI_2.next_down())
+    );
+    assert_eq!(Range::NonNegativeAtMost("t_a").bounds(), (Some(0.0), None));
+}

@@ -326,3 +326,39 @@ fn the_units_warnings_are_kept() {
         t.warnings
     );
 }
+
+/// An Enumeration takes its item's name, its value, or a whole Real (a
+/// number from Python or the CLI); anything else is refused naming it. An
+/// empty table name is the unit's "none" (still air), not a file.
+#[test]
+fn enumerations_take_names_values_and_whole_numbers() {
+    // A weaker motor: with the measured state the law follows the plant's
+    // speed, with its own it does not.
+    let fly = |v: Value| {
+        let mut s = System::new(0.01, 2.0);
+        s.guidance = vec![("stateSource".into(), v)];
+        s.plant = vec![
+            ("windTable".into(), Value::Text(String::new())),
+            ("thrustScale".into(), real(0.9)),
+        ];
+        run(&s, &mut |_, _| true).map(|t| t.deviation)
+    };
+    let measured = fly(Value::Text("measured".into())).unwrap();
+    let internal = fly(Value::Text("internal".into())).unwrap();
+    assert_ne!(measured, internal);
+    assert_eq!(fly(Value::Integer(2)).unwrap(), measured);
+    assert_eq!(fly(Value::Real(2.0)).unwrap(), measured);
+    assert_eq!(fly(Value::Real(1.0)).unwrap(), internal);
+    for bad in [
+        Value::Real(1.5),
+        Value::Real(3e9),
+        Value::Real(-3e9),
+        Value::Real(f64::NAN),
+    ] {
+        let e = fly(bad.clone()).expect_err("refused").to_string();
+        assert!(
+            e.contains("stateSource") && e.contains("expected one of internal, measured"),
+            "{bad:?}: {e}"
+        );
+    }
+}
