@@ -14,12 +14,13 @@ use std::sync::OnceLock;
 /// written again.
 pub fn bundled_resources() -> io::Result<PathBuf> {
     static DIR: OnceLock<Result<PathBuf, String>> = OnceLock::new();
-    DIR.get_or_init(|| write().map_err(|e| e.to_string()))
+    DIR.get_or_init(|| write_in(&std::env::temp_dir()).map_err(|e| e.to_string()))
         .clone()
         .map_err(io::Error::other)
 }
 
-fn write() -> io::Result<PathBuf> {
+/// Writes the folder under `root`.
+fn write_in(root: &std::path::Path) -> io::Result<PathBuf> {
     let tables = rocket_plant_unit::bundled_tables();
     // FNV-1a of the contents: another version's tables get another folder.
     let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
@@ -28,7 +29,7 @@ fn write() -> io::Result<PathBuf> {
             hash = (hash ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
         }
     }
-    let dir = std::env::temp_dir().join(format!(
+    let dir = root.join(format!(
         "rocket-guidance-{}-tables-{hash:016x}",
         env!("CARGO_PKG_VERSION")
     ));
@@ -43,4 +44,28 @@ fn write() -> io::Result<PathBuf> {
         std::fs::rename(&part, &file)?;
     }
     Ok(dir)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A bundled file that is there with other content (a partial write, an
+    /// edit) is written again; the others are kept. (In a folder of its own:
+    /// the other tests read the shared one meanwhile.)
+    #[test]
+    fn a_changed_file_is_written_again() {
+        let root = std::env::temp_dir().join(format!("rocket-system-{}", std::process::id()));
+        let dir = write_in(&root).unwrap();
+        let aero = dir.join("aero.csv");
+        std::fs::write(&aero, "mach,CD0\n").unwrap();
+        assert_eq!(write_in(&root).unwrap(), dir);
+        let (name, text) = rocket_plant_unit::bundled_tables()
+            .into_iter()
+            .find(|(n, _)| *n == "aero.csv")
+            .unwrap();
+        assert_eq!(name, "aero.csv");
+        assert_eq!(std::fs::read_to_string(&aero).unwrap(), text);
+        std::fs::remove_dir_all(&root).unwrap();
+    }
 }
