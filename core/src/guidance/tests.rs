@@ -432,3 +432,31 @@ fn run_while_stops_where_told_on_the_whole_runs_points() {
     assert!(finished && all.error.is_none());
     assert_eq!(all.samples, whole.samples);
 }
+
+/// A target in the past, beyond the grid's slack, is refused and moves
+/// nothing; one within the slack is the present (no step); a non-finite one
+/// is refused.
+#[test]
+fn a_target_in_the_past_or_not_finite_is_refused() {
+    let model = Arc::new(FlightModel::paper_example(50_000.0).unwrap());
+    let mut g = Guidance::new(model, SolverOptions::default()).unwrap();
+    g.step_to(0.5, |_| {}).unwrap();
+    let before = g.state;
+    let slack = crate::grid::TIME_SLACK;
+    for target in [0.5 - 3.0 * slack, 0.4, f64::NAN, f64::INFINITY] {
+        let e = g.step_to(target, |_| {}).unwrap_err();
+        assert!(matches!(e, GuidanceError::BadStep { .. }), "{target}: {e}");
+        assert_eq!(g.state, before, "{target}");
+    }
+    let mut points = 0;
+    for target in [0.5 - 0.5 * slack, 0.5 - slack] {
+        assert!(
+            g.step_while(target, |_| {
+                points += 1;
+                true
+            })
+            .unwrap()
+        );
+    }
+    assert_eq!((points, g.state), (0, before));
+}
