@@ -284,23 +284,9 @@ fn run_cases<'py>(
     check_cases(py, &s, &names, &indices, &values)?;
     let (aero, mass) = load_tables(py, aero, mass)?;
     let cases = cases_of(&names, &indices, &values);
-    let results = watch::watched(py, cases.len(), progress, |w| {
-        pool.install(|| {
-            cases
-                .par_iter()
-                .map(|c| {
-                    if w.stopped() {
-                        return None;
-                    }
-                    let r = run_case(&s, &aero, &mass, c);
-                    w.tick();
-                    Some(r)
-                })
-                .collect::<Vec<_>>()
-        })
+    let results = run_all(py, &pool, &cases, progress, |c| {
+        run_case(&s, &aero, &mass, c)
     })?;
-    // A case is skipped only after a signal, which `watched` raised.
-    let results: Vec<_> = results.into_iter().flatten().collect();
     let mut out = Vec::with_capacity(results.len() * 4 * 8);
     let metrics: [fn(&rocket_guidance_dispersion::CaseResult) -> f64; 4] = [
         |r| r.max_alpha,
@@ -318,6 +304,35 @@ fn run_cases<'py>(
         .map(|r| r.failure.unwrap_or_default())
         .collect();
     Ok((PyBytes::new(py, &out), reasons))
+}
+
+/// `run` of every case on `pool`, in the order given, watched
+/// ([`watch::watched`]: a signal stops the workers between two cases and
+/// is raised).
+fn run_all<R: Send>(
+    py: Python<'_>,
+    pool: &rayon::ThreadPool,
+    cases: &[Case],
+    progress: Option<Py<PyAny>>,
+    run: impl Fn(&Case) -> R + Sync,
+) -> PyResult<Vec<R>> {
+    let results = watch::watched(py, cases.len(), progress, |w| {
+        pool.install(|| {
+            cases
+                .par_iter()
+                .map(|c| {
+                    if w.stopped() {
+                        return None;
+                    }
+                    let r = run(c);
+                    w.tick();
+                    Some(r)
+                })
+                .collect::<Vec<_>>()
+        })
+    })?;
+    // A case is skipped only after a signal, which `watched` raised.
+    Ok(results.into_iter().flatten().collect())
 }
 
 /// The cases `(index, values)`, values in the order of `names`.
@@ -414,22 +429,9 @@ fn run_loop_cases<'py>(
     let pool = pool(py, threads)?;
     let (aero, mass) = rocket_guidance::model::example_tables();
     let cases = cases_of(&names, &indices, &values);
-    let results = watch::watched(py, cases.len(), progress, |w| {
-        pool.install(|| {
-            cases
-                .par_iter()
-                .map(|c| {
-                    if w.stopped() {
-                        return None;
-                    }
-                    let r = run_loop_case(&s, &aero, &mass, c, options);
-                    w.tick();
-                    Some(r)
-                })
-                .collect::<Vec<_>>()
-        })
+    let results = run_all(py, &pool, &cases, progress, |c| {
+        run_loop_case(&s, &aero, &mass, c, options)
     })?;
-    let results: Vec<_> = results.into_iter().flatten().collect();
     let mut out = Vec::with_capacity(results.len() * 3 * 8);
     let metrics: [fn(&rocket_guidance_dispersion::closed_loop::LoopResult) -> f64; 3] =
         [|r| r.max_deviation, |r| r.final_deviation, |r| r.max_beta];
