@@ -287,18 +287,13 @@ fn run_cases<'py>(
     let results = run_all(py, &pool, &cases, progress, |c| {
         run_case(&s, &aero, &mass, c)
     })?;
-    let mut out = Vec::with_capacity(results.len() * 4 * 8);
     let metrics: [fn(&rocket_guidance_dispersion::CaseResult) -> f64; 4] = [
         |r| r.max_alpha,
         |r| r.max_beta,
         |r| r.max_beta_rate,
         |r| r.final_v,
     ];
-    for f in metrics {
-        for r in &results {
-            out.extend_from_slice(&f(r).to_ne_bytes());
-        }
-    }
+    let out = metric_bytes(&results, &metrics);
     let reasons = results
         .into_iter()
         .map(|r| r.failure.unwrap_or_default())
@@ -333,6 +328,18 @@ fn run_all<R: Send>(
     })?;
     // A case is skipped only after a signal, which `watched` raised.
     Ok(results.into_iter().flatten().collect())
+}
+
+/// Each metric of every result, as native-endian f64 bytes, a column per
+/// metric.
+fn metric_bytes<R>(results: &[R], metrics: &[fn(&R) -> f64]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(results.len() * metrics.len() * 8);
+    for f in metrics {
+        for r in results {
+            out.extend_from_slice(&f(r).to_ne_bytes());
+        }
+    }
+    out
 }
 
 /// The cases `(index, values)`, values in the order of `names`.
@@ -432,14 +439,9 @@ fn run_loop_cases<'py>(
     let results = run_all(py, &pool, &cases, progress, |c| {
         run_loop_case(&s, &aero, &mass, c, options)
     })?;
-    let mut out = Vec::with_capacity(results.len() * 3 * 8);
     let metrics: [fn(&rocket_guidance_dispersion::closed_loop::LoopResult) -> f64; 3] =
         [|r| r.max_deviation, |r| r.final_deviation, |r| r.max_beta];
-    for f in metrics {
-        for r in &results {
-            out.extend_from_slice(&f(r).to_ne_bytes());
-        }
-    }
+    let out = metric_bytes(&results, &metrics);
     let saturated = results.iter().map(|r| r.saturated).collect();
     let reasons = results
         .into_iter()
